@@ -1,0 +1,307 @@
+#include "lamarck_core/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace lamarck {
+
+namespace {
+
+/// Reads the keys of one YAML map into fields, remembering which keys it consumed so that
+/// unknown keys can be reported.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
+    if (node_ && !node_.IsMap()) {
+      throw std::runtime_error("config: '" + path_ + "' must be a map");
+    }
+  }
+
+  template <typename T>
+  void read(const std::string& key, T& value) {
+    used_.insert(key);
+    if (!node_ || !node_[key]) {
+      return;
+    }
+    try {
+      value = node_[key].as<T>();
+    } catch (const YAML::Exception& e) {
+      throw std::runtime_error("config: '" + name(key) + "' has the wrong type: " + e.what());
+    }
+  }
+
+  void read(const std::string& key, std::vector<Vec2>& value) {
+    used_.insert(key);
+    if (!node_ || !node_[key]) {
+      return;
+    }
+    value.clear();
+    for (const auto& item : node_[key]) {
+      if (!item.IsSequence() || item.size() != 2) {
+        throw std::runtime_error("config: '" + name(key) + "' must be a list of [x, y] pairs");
+      }
+      value.push_back(Vec2{item[0].as<double>(), item[1].as<double>()});
+    }
+  }
+
+  Section child(const std::string& key) {
+    used_.insert(key);
+    return Section(node_ ? node_[key] : YAML::Node(), name(key));
+  }
+
+  void finish() const {
+    if (!node_) {
+      return;
+    }
+    for (const auto& item : node_) {
+      const auto key = item.first.as<std::string>();
+      if (used_.count(key) == 0) {
+        throw std::runtime_error("config: unknown key '" + name(key) + "'");
+      }
+    }
+  }
+
+ private:
+  std::string name(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  YAML::Node node_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+void require(bool ok, const std::string& what) {
+  if (!ok) {
+    throw std::runtime_error("config: " + what);
+  }
+}
+
+template <typename Visitor>
+void visitConfig(Config& c, Visitor&& section_of) {
+  {
+    auto s = section_of("robot");
+    auto& r = c.robot;
+    s.read("max_modules", r.max_modules);
+    s.read("core_size", r.core_size);
+    s.read("core_mass", r.core_mass);
+    s.read("core_slot_offset", r.core_slot_offset);
+    s.read("brick_size", r.brick_size);
+    s.read("brick_mass", r.brick_mass);
+    s.read("brick_slot_offset", r.brick_slot_offset);
+    s.read("hinge_frame_size", r.hinge_frame_size);
+    s.read("hinge_frame_mass", r.hinge_frame_mass);
+    s.read("hinge_frame_offset", r.hinge_frame_offset);
+    s.read("hinge_servo1_size", r.hinge_servo1_size);
+    s.read("hinge_servo1_mass", r.hinge_servo1_mass);
+    s.read("hinge_servo2_size", r.hinge_servo2_size);
+    s.read("hinge_servo2_mass", r.hinge_servo2_mass);
+    s.read("hinge_servo_offset", r.hinge_servo_offset);
+    s.read("hinge_joint_offset", r.hinge_joint_offset);
+    s.read("hinge_range", r.hinge_range);
+    s.read("hinge_effort", r.hinge_effort);
+    s.read("hinge_velocity", r.hinge_velocity);
+    s.finish();
+  }
+  {
+    auto s = section_of("physics");
+    auto& p = c.physics;
+    s.read("timestep", p.timestep);
+    s.read("integrator", p.integrator);
+    s.read("armature", p.armature);
+    s.read("kp", p.kp);
+    s.read("kv", p.kv);
+    s.read("friction", p.friction);
+    s.read("gravity", p.gravity);
+    s.read("ground_size", p.ground_size);
+    s.finish();
+  }
+  {
+    auto s = section_of("cpg");
+    s.read("initial_state", c.cpg.initial_state);
+    s.read("neighbour_distance", c.cpg.neighbour_distance);
+    s.read("output_limit", c.cpg.output_limit);
+    s.finish();
+  }
+  {
+    auto s = section_of("task");
+    auto& t = c.task;
+    s.read("duration", t.duration);
+    s.read("control_rate", t.control_rate);
+    s.read("sample_rate", t.sample_rate);
+    s.read("targets", t.targets);
+    s.read("target_tolerance", t.target_tolerance);
+    s.read("path_penalty", t.path_penalty);
+    s.read("steering_exponent", t.steering_exponent);
+    s.read("steering", t.steering);
+    s.finish();
+  }
+  {
+    auto s = section_of("brain");
+    s.read("grid_size", c.brain.grid_size);
+    s.read("init_sigma", c.brain.init_sigma);
+    s.read("mutation_probability", c.brain.mutation_probability);
+    s.read("mutation_sigma", c.brain.mutation_sigma);
+    s.finish();
+  }
+  {
+    auto s = section_of("cppn");
+    auto& n = c.cppn;
+    s.read("overall_mutation_rate", n.overall_mutation_rate);
+    s.read("add_link_prob", n.add_link_prob);
+    s.read("remove_link_prob", n.remove_link_prob);
+    s.read("add_neuron_prob", n.add_neuron_prob);
+    s.read("mutate_weights_prob", n.mutate_weights_prob);
+    s.read("max_weight", n.max_weight);
+    s.read("weight_mutation_max_power", n.weight_mutation_max_power);
+    s.read("weight_replacement_max_power", n.weight_replacement_max_power);
+    s.read("mutate_activation_prob", n.mutate_activation_prob);
+    s.read("initial_mutations", n.initial_mutations);
+    s.finish();
+  }
+  {
+    auto s = section_of("revde");
+    auto& r = c.revde;
+    s.read("population", r.population);
+    s.read("initial_sigma", r.initial_sigma);
+    s.read("scaling_factor", r.scaling_factor);
+    s.read("crossover_rate", r.crossover_rate);
+    s.read("iterations", r.iterations);
+    s.finish();
+  }
+  {
+    auto s = section_of("evolution");
+    auto& e = c.evolution;
+    s.read("population", e.population);
+    s.read("offspring", e.offspring);
+    s.read("generations", e.generations);
+    s.read("tournament_size", e.tournament_size);
+    s.read("crossover_probability", e.crossover_probability);
+    s.read("mutation_probability", e.mutation_probability);
+    s.read("max_in_flight", e.max_in_flight);
+    s.finish();
+  }
+}
+
+Config fromNode(const YAML::Node& root) {
+  Config c;
+  Section top(root, "");
+  top.read("threads", c.threads);
+  visitConfig(c, [&top](const std::string& key) { return top.child(key); });
+  top.finish();
+  validateConfig(c);
+  return c;
+}
+
+}  // namespace
+
+void validateTask(const TaskConfig& t) {
+  require(std::isfinite(t.duration) && t.duration > 0.0 && t.duration <= 3600.0,
+          "task.duration must be in (0, 3600] s");
+  require(std::isfinite(t.control_rate) && t.control_rate > 0.0 && t.control_rate <= 1000.0,
+          "task.control_rate must be in (0, 1000] Hz");
+  require(std::isfinite(t.sample_rate) && t.sample_rate > 0.0 && t.sample_rate <= 1000.0,
+          "task.sample_rate must be in (0, 1000] Hz");
+  require(!t.targets.empty() && t.targets.size() <= 100, "task.targets must list 1 to 100 targets");
+  for (const Vec2& p : t.targets) {
+    require(std::isfinite(p.x) && std::isfinite(p.y), "task.targets must be finite");
+  }
+  require(std::isfinite(t.target_tolerance) && t.target_tolerance > 0.0, "task.target_tolerance must be positive");
+  require(std::isfinite(t.path_penalty) && t.path_penalty >= 0.0, "task.path_penalty must be non-negative");
+  require(std::isfinite(t.steering_exponent) && t.steering_exponent >= 0.0,
+          "task.steering_exponent must be non-negative");
+}
+
+void validateConfig(const Config& c) {
+  require(c.robot.max_modules >= 1, "robot.max_modules must be at least 1");
+  require(c.physics.timestep > 0.0 && c.physics.timestep <= 0.05, "physics.timestep must be in (0, 0.05] s");
+  require(c.physics.integrator == "Euler" || c.physics.integrator == "RK4" || c.physics.integrator == "implicit",
+          "physics.integrator must be Euler, RK4 or implicit");
+  require(c.physics.armature >= 0.0, "physics.armature must be non-negative");
+  require(c.cpg.neighbour_distance >= 0, "cpg.neighbour_distance must be non-negative");
+  require(c.cpg.output_limit > 0.0, "cpg.output_limit must be positive");
+  validateTask(c.task);
+  require(c.brain.grid_size >= 3 && c.brain.grid_size % 2 == 1, "brain.grid_size must be odd and at least 3");
+  require(c.revde.population >= 3, "revde.population must be at least 3");
+  require(c.revde.iterations >= 1, "revde.iterations must be at least 1");
+  require(c.evolution.population >= 2 && c.evolution.offspring >= 1 && c.evolution.generations >= 0,
+          "evolution: population >= 2, offspring >= 1, generations >= 0");
+  require(c.evolution.offspring <= c.evolution.population, "evolution.offspring must not exceed the population");
+  require(c.evolution.max_in_flight >= 1, "evolution.max_in_flight must be at least 1");
+  require(c.threads >= 0, "threads must be non-negative");
+}
+
+Config parseConfig(const std::string& yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(std::string("config: not valid YAML: ") + e.what());
+  }
+  if (root.IsNull()) {
+    root = YAML::Node(YAML::NodeType::Map);
+  }
+  return fromNode(root);
+}
+
+Config loadConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw std::runtime_error("config: cannot read " + path);
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return parseConfig(text.str());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+namespace {
+
+/// Writes the fields that visitConfig reads, with the same names.
+class Writer {
+ public:
+  explicit Writer(YAML::Emitter& out) : out_(out) {}
+  template <typename T>
+  void read(const std::string& key, T& value) {
+    out_ << YAML::Key << key << YAML::Value << value;
+  }
+  void read(const std::string& key, std::array<double, 3>& value) {
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << value[0] << value[1] << value[2]
+         << YAML::EndSeq;
+  }
+  void read(const std::string& key, std::vector<Vec2>& value) {
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+    for (const Vec2& p : value) {
+      out_ << YAML::Flow << YAML::BeginSeq << p.x << p.y << YAML::EndSeq;
+    }
+    out_ << YAML::EndSeq;
+  }
+  void finish() { out_ << YAML::EndMap; }
+
+ private:
+  YAML::Emitter& out_;
+};
+
+}  // namespace
+
+std::string configToYaml(const Config& config) {
+  Config copy = config;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "threads" << YAML::Value << copy.threads;
+  visitConfig(copy, [&out](const std::string& key) {
+    out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    return Writer(out);
+  });
+  out << YAML::EndMap;
+  return out.c_str();
+}
+
+}  // namespace lamarck
