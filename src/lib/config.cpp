@@ -247,15 +247,61 @@ Config parseConfig(const std::string& yaml_text) {
   return fromNode(root);
 }
 
-Config loadConfig(const std::string& path) {
+namespace {
+
+/// Copies `overrides` onto `base`, descending into maps; other values are replaced.
+void mergeInto(YAML::Node base, const YAML::Node& overrides) {
+  for (const auto& item : overrides) {
+    const auto key = item.first.as<std::string>();
+    if (item.second.IsMap() && base[key] && base[key].IsMap()) {
+      mergeInto(base[key], item.second);
+    } else {
+      base[key] = YAML::Clone(item.second);
+    }
+  }
+}
+
+/// Loads a file and, when it names a `base` file (relative to itself), that file beneath it.
+YAML::Node loadMerged(const std::string& path, int depth) {
+  if (depth > 8) {
+    throw std::runtime_error("config: 'base' files nest too deeply at " + path);
+  }
   std::ifstream in(path);
   if (!in) {
     throw std::runtime_error("config: cannot read " + path);
   }
   std::stringstream text;
   text << in.rdbuf();
+  YAML::Node root;
   try {
-    return parseConfig(text.str());
+    root = YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": config: not valid YAML: " + e.what());
+  }
+  if (root.IsNull()) {
+    root = YAML::Node(YAML::NodeType::Map);
+  }
+  if (!root.IsMap()) {
+    throw std::runtime_error(path + ": config: the top level must be a map");
+  }
+  if (!root["base"]) {
+    return root;
+  }
+  const auto base_name = root["base"].as<std::string>();
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  YAML::Node merged = loadMerged(base_name.front() == '/' ? base_name : dir + base_name, depth + 1);
+  root.remove("base");
+  mergeInto(merged, root);
+  return merged;
+}
+
+}  // namespace
+
+Config loadConfig(const std::string& path) {
+  const YAML::Node root = loadMerged(path, 0);
+  try {
+    return fromNode(root);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.10)
+project(lamarck_sim)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs roscpp geometry_msgs visualization_msgs tf2_ros)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES lamarck_sim_ros
+  CATKIN_DEPENDS lamarck_core lamarck_msgs roscpp geometry_msgs visualization_msgs tf2_ros
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+add_definitions(-DLAMARCK_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/paper.yaml")
+
+# Message conversions and the server logic, shared by the nodes of the other packages.
+add_library(lamarck_sim_ros src/conversions.cpp src/sim_server.cpp src/scene_publisher.cpp)
+target_link_libraries(lamarck_sim_ros ${catkin_LIBRARIES})
+add_dependencies(lamarck_sim_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(sim_server src/sim_server_node.cpp)
+target_link_libraries(sim_server lamarck_sim_ros ${catkin_LIBRARIES})
+
+add_executable(watch src/watch_main.cpp)
+target_link_libraries(watch lamarck_sim_ros ${catkin_LIBRARIES})
+
+# A command that needs no ROS master.
+add_executable(evaluate src/evaluate_main.cpp)
+target_link_libraries(evaluate ${catkin_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
+
+install(TARGETS lamarck_sim_ros sim_server watch evaluate
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

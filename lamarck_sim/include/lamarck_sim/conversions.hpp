@@ -1,0 +1,28 @@
+// Conversions between lamarck_msgs and the core's types.
+#pragma once
+
+#include <lamarck_msgs/CpgWeights.h>
+#include <lamarck_msgs/RobotBody.h>
+#include <lamarck_msgs/TaskSettings.h>
+#include <lamarck_msgs/Trajectory.h>
+
+#include <vector>
+
+#include "lamarck_core/body.hpp"
+#include "lamarck_core/config.hpp"
+#include "lamarck_core/simulator.hpp"
+
+namespace lamarck_sim {
+
+/// Throws std::invalid_argument (from Body::fromSpecs) for a body that is not valid.
+lamarck::Body bodyFromMsg(const lamarck_msgs::RobotBody& msg, int max_modules);
+lamarck_msgs::RobotBody bodyToMsg(const lamarck::Body& body);
+
+lamarck::TaskConfig taskFromMsg(const lamarck_msgs::TaskSettings& msg);
+lamarck_msgs::TaskSettings taskToMsg(const lamarck::TaskConfig& task);
+
+lamarck_msgs::CpgWeights weightsToMsg(const std::vector<double>& weights);
+
+lamarck_msgs::Trajectory trajectoryToMsg(const lamarck::EvaluationResult& result);
+
+}  // namespace lamarck_sim

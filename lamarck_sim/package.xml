@@ -1,0 +1,18 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>lamarck_sim</name>
+  <version>0.1.0</version>
+  <description>MuJoCo simulation service: evaluates CPG brains of modular robots on the point-navigation
+    task, and shows an evaluation live in rviz.</description>
+  <maintainer email="lamarck@example.org">Lamarck suite maintainers</maintainer>
+  <license>MIT</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>lamarck_core</depend>
+  <depend>lamarck_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2_ros</depend>
+  <exec_depend>rviz</exec_depend>
+  <test_depend>rostest</test_depend>
+</package>

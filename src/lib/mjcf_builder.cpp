@@ -1,0 +1,215 @@
+#include "lamarck_core/mjcf_builder.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <cstring>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace lamarck {
+
+namespace {
+
+struct Vec3 {
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+};
+
+Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+
+Vec3 turn(const IntRotation& r, const Vec3& v) {
+  return {r[0][0] * v.x + r[0][1] * v.y + r[0][2] * v.z, r[1][0] * v.x + r[1][1] * v.y + r[1][2] * v.z,
+          r[2][0] * v.x + r[2][1] * v.y + r[2][2] * v.z};
+}
+
+/// A pose inside one MuJoCo body.
+struct Pose {
+  Vec3 position;
+  IntRotation rotation = rotationZ(0);
+};
+
+std::string numbers(std::initializer_list<double> values) {
+  std::ostringstream out;
+  out << std::setprecision(12);
+  bool first = true;
+  for (double v : values) {
+    out << (first ? "" : " ") << v;
+    first = false;
+  }
+  return out.str();
+}
+
+std::string poseAttributes(const Pose& p) {
+  const IntRotation& r = p.rotation;
+  return "pos=\"" + numbers({p.position.x, p.position.y, p.position.z}) + "\" xyaxes=\"" +
+         numbers({static_cast<double>(r[0][0]), static_cast<double>(r[1][0]), static_cast<double>(r[2][0]),
+                  static_cast<double>(r[0][1]), static_cast<double>(r[1][1]), static_cast<double>(r[2][1])}) +
+         "\"";
+}
+
+std::string boxGeom(const std::string& name, const Pose& pose, const std::array<double, 3>& size, double mass,
+                    const char* rgba) {
+  return "<geom name=\"" + name + "\" type=\"box\" " + poseAttributes(pose) + " size=\"" +
+         numbers({size[0] / 2.0, size[1] / 2.0, size[2] / 2.0}) + "\" mass=\"" + numbers({mass}) + "\" rgba=\"" +
+         rgba + "\"/>\n";
+}
+
+class Builder {
+ public:
+  Builder(const Body& body, const RobotConfig& robot, const PhysicsConfig& physics)
+      : body_(body), robot_(robot), physics_(physics) {
+    owner_.assign(body.size(), 0);
+    attachment_.assign(body.size(), Pose{});
+    place(0, 0, Pose{});
+  }
+
+  std::string build() const {
+    std::ostringstream xml;
+    xml << "<mujoco model=\"lamarck_robot\">\n"
+        << "<compiler angle=\"radian\"/>\n"
+        << "<option timestep=\"" << numbers({physics_.timestep}) << "\" integrator=\"" << physics_.integrator
+        << "\" gravity=\"0 0 " << numbers({physics_.gravity}) << "\"/>\n"
+        << "<default><geom friction=\""
+        << numbers({physics_.friction[0], physics_.friction[1], physics_.friction[2]}) << "\"/></default>\n"
+        << "<worldbody>\n"
+        << "<geom name=\"ground\" type=\"plane\" size=\""
+        << numbers({physics_.ground_size / 2.0, physics_.ground_size / 2.0, 0.1}) << "\" rgba=\"0.8 0.9 0.8 1\"/>\n";
+    emitBody(xml, 0);
+    xml << "</worldbody>\n<actuator>\n";
+    for (int h : body_.hinges()) {
+      const std::string joint = "hinge_" + std::to_string(h);
+      xml << "<position name=\"" << joint << "_position\" joint=\"" << joint << "\" kp=\"" << numbers({physics_.kp})
+          << "\" ctrllimited=\"true\" ctrlrange=\"" << numbers({-robot_.hinge_range, robot_.hinge_range})
+          << "\" forcelimited=\"true\" forcerange=\"" << numbers({-robot_.hinge_effort, robot_.hinge_effort})
+          << "\"/>\n";
+      xml << "<velocity name=\"" << joint << "_velocity\" joint=\"" << joint << "\" kv=\"" << numbers({physics_.kv})
+          << "\" ctrllimited=\"true\" ctrlrange=\"" << numbers({-robot_.hinge_velocity, robot_.hinge_velocity})
+          << "\" forcelimited=\"true\" forcerange=\"" << numbers({-robot_.hinge_effort, robot_.hinge_effort})
+          << "\"/>\n";
+    }
+    xml << "</actuator>\n</mujoco>\n";
+    return xml.str();
+  }
+
+ private:
+  /// Records module m as attached at `at` (in the frame of MuJoCo body `owner`), then its children.
+  void place(int m, int owner, const Pose& at) {
+    owner_[static_cast<std::size_t>(m)] = owner;
+    attachment_[static_cast<std::size_t>(m)] = at;
+    const Module& module = body_.module(m);
+    for (int c : module.children) {
+      const Module& child = body_.module(c);
+      const IntRotation turned =
+          multiply(multiply(at.rotation, rotationZ(slotQuarterTurns(module.type, child.slot))), rotationX(child.rotation));
+      switch (module.type) {
+        case ModuleType::kCore:
+          place(c, owner, Pose{at.position + turn(turned, {robot_.core_slot_offset, 0, 0}), turned});
+          break;
+        case ModuleType::kBrick: {
+          const Vec3 centre = brickCentre(at);
+          place(c, owner, Pose{centre + turn(turned, {robot_.brick_slot_offset, 0, 0}), turned});
+          break;
+        }
+        case ModuleType::kHinge: {
+          // A hinge's child sits on the servo body, in the servo's own frame.
+          const IntRotation roll = rotationX(child.rotation);
+          const double offset = robot_.hinge_servo1_size[0] / 2.0 + robot_.hinge_servo2_size[0];
+          place(c, m, Pose{turn(roll, {offset, 0, 0}), roll});
+          break;
+        }
+      }
+    }
+  }
+
+  Vec3 brickCentre(const Pose& at) const { return at.position + turn(at.rotation, {robot_.brick_size[0] / 2.0, 0, 0}); }
+
+  /// Pose of a hinge's servo body in the frame of the body the hinge is attached to.
+  Pose servoPose(const Pose& at) const {
+    const Vec3 frame = at.position + turn(at.rotation, {robot_.hinge_frame_offset / 2.0, 0, 0});
+    return Pose{frame + turn(at.rotation, {robot_.hinge_servo_offset, 0, 0}), at.rotation};
+  }
+
+  /// Emits MuJoCo body `owner` (0: the core; otherwise the servo of hinge module `owner`).
+  void emitBody(std::ostringstream& xml, int owner) const {
+    if (owner == 0) {
+      xml << "<body name=\"core\" pos=\"0 0 0\">\n<freejoint name=\"root\"/>\n";
+    } else {
+      const Pose& at = attachment_[static_cast<std::size_t>(owner)];
+      xml << "<body name=\"servo_" << owner << "\" " << poseAttributes(servoPose(at)) << ">\n";
+      xml << "<joint name=\"hinge_" << owner << "\" type=\"hinge\" axis=\"0 1 0\" pos=\""
+          << numbers({robot_.hinge_joint_offset - robot_.hinge_servo_offset, 0, 0}) << "\" limited=\"true\" range=\""
+          << numbers({-robot_.hinge_range, robot_.hinge_range}) << "\" armature=\"" << numbers({physics_.armature})
+          << "\"/>\n";
+      xml << boxGeom("m" + std::to_string(owner) + "_servo1", Pose{}, robot_.hinge_servo1_size,
+                     robot_.hinge_servo1_mass, "0.2 0.7 0.2 1");
+      xml << boxGeom("m" + std::to_string(owner) + "_servo2",
+                     Pose{{robot_.hinge_servo1_size[0] / 2.0 + robot_.hinge_servo2_size[0] / 2.0, 0, 0}},
+                     robot_.hinge_servo2_size, robot_.hinge_servo2_mass, "0.2 0.7 0.2 1");
+      xml << "<site name=\"module_" << owner << "\" pos=\"0 0 0\" size=\"0.005\"/>\n";
+    }
+    for (std::size_t m = 0; m < body_.size(); ++m) {
+      if (owner_[m] != owner || (static_cast<int>(m) == owner && owner != 0)) {
+        continue;
+      }
+      const Pose& at = attachment_[m];
+      const std::string name = "m" + std::to_string(m);
+      switch (body_.module(static_cast<int>(m)).type) {
+        case ModuleType::kCore:
+          xml << boxGeom(name + "_core", at, robot_.core_size, robot_.core_mass, "1 0.85 0.1 1");
+          xml << "<site name=\"module_" << m << "\" " << poseAttributes(at) << " size=\"0.005\"/>\n";
+          break;
+        case ModuleType::kBrick: {
+          const Pose centre{brickCentre(at), at.rotation};
+          xml << boxGeom(name + "_brick", centre, robot_.brick_size, robot_.brick_mass, "0.85 0.2 0.2 1");
+          xml << "<site name=\"module_" << m << "\" " << poseAttributes(centre) << " size=\"0.005\"/>\n";
+          break;
+        }
+        case ModuleType::kHinge: {
+          const Pose frame{at.position + turn(at.rotation, {robot_.hinge_frame_size[0] / 2.0, 0, 0}), at.rotation};
+          xml << boxGeom(name + "_frame", frame, robot_.hinge_frame_size, robot_.hinge_frame_mass, "0.2 0.7 0.2 1");
+          emitBody(xml, static_cast<int>(m));
+          break;
+        }
+      }
+    }
+    xml << "</body>\n";
+  }
+
+  const Body& body_;
+  const RobotConfig& robot_;
+  const PhysicsConfig& physics_;
+  std::vector<int> owner_;       // MuJoCo body (0 core, else hinge module index) of each module
+  std::vector<Pose> attachment_;  // where each module attaches, in its owner's frame
+};
+
+}  // namespace
+
+std::string buildMjcf(const Body& body, const RobotConfig& robot, const PhysicsConfig& physics) {
+  return Builder(body, robot, physics).build();
+}
+
+void ModelDeleter::operator()(mjModel_* model) const { mj_deleteModel(model); }
+
+ModelPtr compileMjcf(const std::string& xml) {
+  // mjVFS holds fixed arrays of a few megabytes: keep it off the stack.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "robot.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
+    throw std::runtime_error("MuJoCo: cannot create the in-memory model file");
+  }
+  const int index = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  std::array<char, 1000> error{};
+  mjModel* model = mj_loadXML(name, vfs.get(), error.data(), static_cast<int>(error.size()));
+  mj_deleteVFS(vfs.get());
+  if (model == nullptr) {
+    throw std::runtime_error(std::string("MuJoCo could not compile the robot: ") + error.data());
+  }
+  return ModelPtr(model);
+}
+
+}  // namespace lamarck

@@ -1,0 +1,257 @@
+#include "lamarck_core/simulator.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "lamarck_core/point_navigation.hpp"
+
+namespace lamarck {
+
+namespace {
+
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+/// Warnings that mean the physics can no longer be trusted.
+constexpr std::array<int, 6> kFatalWarnings{mjWARN_BADQACC, mjWARN_BADQPOS, mjWARN_BADQVEL,
+                                            mjWARN_BADCTRL, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL};
+
+std::string fatalWarning(const mjData* d) {
+  for (int w : kFatalWarnings) {
+    if (d->warning[w].number > 0) {
+      std::ostringstream out;
+      out << "MuJoCo warning " << w << " at t = " << d->time << " s (";
+      switch (w) {
+        case mjWARN_BADQACC:
+          out << "bad qacc: the simulation diverged";
+          break;
+        case mjWARN_BADQPOS:
+          out << "bad qpos";
+          break;
+        case mjWARN_BADQVEL:
+          out << "bad qvel";
+          break;
+        case mjWARN_BADCTRL:
+          out << "bad ctrl";
+          break;
+        default:
+          out << "contact or constraint buffer full";
+      }
+      out << ")";
+      return out.str();
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+double simulationTime(const mjData* data) { return data->time; }
+
+Vec2 corePosition(const mjData* data) { return Vec2{data->qpos[0], data->qpos[1]}; }
+
+int stepsPer(double period, double timestep, const char* what) {
+  const double ratio = period / timestep;
+  const double rounded = std::round(ratio);
+  if (rounded < 1.0 || std::fabs(ratio - rounded) > 1e-6 * std::max(1.0, ratio)) {
+    std::ostringstream out;
+    out << what << " period " << period << " s is not a whole number of physics timesteps (" << timestep << " s)";
+    throw std::invalid_argument(out.str());
+  }
+  return static_cast<int>(rounded);
+}
+
+Simulator::Simulator(const Body& body, const Config& config)
+    : body_(body),
+      config_(config),
+      layout_(CpgLayout::fromBody(body, config.cpg.neighbour_distance)),
+      mjcf_(buildMjcf(body, config.robot, config.physics)),
+      model_(compileMjcf(mjcf_)) {
+  for (int h : body_.hinges()) {
+    const int joint = mj_name2id(model_.get(), mjOBJ_JOINT, ("hinge_" + std::to_string(h)).c_str());
+    hinge_joint_.push_back(joint);
+    hinge_qpos_.push_back(model_->jnt_qposadr[joint]);
+  }
+  // Drop the robot so that its lowest corner touches the ground.
+  DataPtr data(mj_makeData(model_.get()));
+  mj_kinematics(model_.get(), data.get());
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int g = 0; g < model_->ngeom; ++g) {
+    if (model_->geom_bodyid[g] == 0 || model_->geom_type[g] != mjGEOM_BOX) {
+      continue;
+    }
+    const mjtNum* axes = data->geom_xmat + 9 * g;
+    const mjtNum* half = model_->geom_size + 3 * g;
+    const double reach = std::fabs(axes[6]) * half[0] + std::fabs(axes[7]) * half[1] + std::fabs(axes[8]) * half[2];
+    lowest = std::min(lowest, data->geom_xpos[3 * g + 2] - reach);
+  }
+  start_height_ = -lowest;
+}
+
+Simulator::~Simulator() = default;
+
+std::string Simulator::checkBatch(const std::vector<std::vector<double>>& batch, const TaskConfig& task) const {
+  if (batch.empty()) {
+    return "the batch holds no weight vectors";
+  }
+  try {
+    validateTask(task);
+    const double dt = config_.physics.timestep;
+    stepsPer(1.0 / task.control_rate, dt, "control");
+    stepsPer(1.0 / task.sample_rate, dt, "sample");
+  } catch (const std::exception& e) {
+    return std::string("task: ") + e.what();
+  }
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    const std::string problem = checkWeights(layout_, batch[k]);
+    if (!problem.empty()) {
+      return "vector " + std::to_string(k) + ": " + problem;
+    }
+  }
+  return {};
+}
+
+std::vector<EvaluationResult> Simulator::evaluate(const std::vector<std::vector<double>>& batch,
+                                                  const TaskConfig& task, int threads) const {
+  const std::string problem = checkBatch(batch, task);
+  if (!problem.empty()) {
+    throw std::invalid_argument(problem);
+  }
+  if (threads <= 0) {
+    threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  }
+  threads = std::min<int>(threads, static_cast<int>(batch.size()));
+  std::vector<EvaluationResult> results(batch.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    DataPtr data(mj_makeData(model_.get()));
+    for (std::size_t k = next++; k < batch.size(); k = next++) {
+      results[k] = run(data.get(), batch[k], task, nullptr, 0.0);
+    }
+  };
+  if (threads == 1) {
+    worker();
+    return results;
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(threads));
+  for (int t = 0; t < threads; ++t) {
+    pool.emplace_back(worker);
+  }
+  for (auto& t : pool) {
+    t.join();
+  }
+  return results;
+}
+
+EvaluationResult Simulator::evaluateOne(const std::vector<double>& weights, const TaskConfig& task,
+                                        const FrameCallback& on_frame, double frame_period) const {
+  const std::string problem = checkBatch({weights}, task);
+  if (!problem.empty()) {
+    throw std::invalid_argument(problem);
+  }
+  DataPtr data(mj_makeData(model_.get()));
+  return run(data.get(), weights, task, on_frame, frame_period);
+}
+
+EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, const TaskConfig& task,
+                                const FrameCallback& on_frame, double frame_period) const {
+  const mjModel* m = model_.get();
+  const double dt = config_.physics.timestep;
+  const int control_steps = stepsPer(1.0 / task.control_rate, dt, "control");
+  const int sample_steps = stepsPer(1.0 / task.sample_rate, dt, "sample");
+  const int frame_steps = on_frame ? std::max(1, static_cast<int>(std::lround(frame_period / dt))) : 0;
+  const auto total_steps = static_cast<long>(std::lround(task.duration / dt));
+  const double control_period = 1.0 / task.control_rate;
+
+  mj_resetData(m, d);
+  d->qpos[2] = start_height_;
+  mj_kinematics(m, d);
+
+  CpgNetwork cpg(layout_, weights, config_.cpg.initial_state);
+  Steering steering(task);
+  const std::size_t hinges = hinge_qpos_.size();
+  // Side of each hinge, fixed at the first control step: +1 left (world anchor x > 0), -1 right.
+  std::vector<int> side(hinges, 0);
+  for (std::size_t i = 0; i < hinges; ++i) {
+    const double x = d->xanchor[3 * hinge_joint_[i]];
+    side[i] = x > 0.0 ? 1 : (x < 0.0 ? -1 : 0);
+  }
+
+  EvaluationResult result;
+  result.qpos_width = m->nq;
+  const auto sample = [&]() {
+    result.times.push_back(d->time);
+    result.core_positions.push_back({d->qpos[0], d->qpos[1], d->qpos[2]});
+    result.qpos.insert(result.qpos.end(), d->qpos, d->qpos + m->nq);
+  };
+  const auto samples_expected = static_cast<std::size_t>(total_steps / sample_steps + 1);
+  result.times.reserve(samples_expected);
+  result.core_positions.reserve(samples_expected);
+  result.qpos.reserve(samples_expected * static_cast<std::size_t>(m->nq));
+  sample();
+  if (on_frame) {
+    on_frame(m, d);
+  }
+  const double limit = config_.cpg.output_limit;
+  for (long step = 0; step < total_steps; ++step) {
+    if (step % control_steps == 0) {
+      result.problem = fatalWarning(d);
+      if (!result.problem.empty()) {
+        break;
+      }
+      cpg.step(control_period);
+      double left = 1.0;
+      double right = 1.0;
+      steering.update(Vec2{d->qpos[0], d->qpos[1]}, left, right);
+      for (std::size_t i = 0; i < hinges; ++i) {
+        double target = std::clamp(cpg.x(static_cast<int>(i)), -limit, limit);
+        target *= side[i] > 0 ? left : (side[i] < 0 ? right : 1.0);
+        d->ctrl[2 * i] = target;
+        d->ctrl[2 * i + 1] = 0.0;
+      }
+    }
+    mj_step(m, d);
+    if ((step + 1) % sample_steps == 0) {
+      sample();
+    }
+    if (frame_steps > 0 && (step + 1) % frame_steps == 0) {
+      on_frame(m, d);
+    }
+  }
+  if (result.problem.empty()) {
+    result.problem = fatalWarning(d);
+  }
+  for (double v : result.qpos) {
+    if (!std::isfinite(v) && result.problem.empty()) {
+      result.problem = "the state became non-finite (NaN or infinity)";
+    }
+  }
+  result.final_position = result.core_positions.back();
+  if (!result.problem.empty()) {
+    result.stable = false;
+    result.fitness = std::numeric_limits<double>::quiet_NaN();
+    return result;
+  }
+  std::vector<Vec2> path;
+  path.reserve(result.core_positions.size());
+  for (const auto& p : result.core_positions) {
+    path.push_back(Vec2{p[0], p[1]});
+  }
+  const FitnessResult fitness = pointNavigationFitness(path, task);
+  result.fitness = fitness.fitness;
+  result.targets_reached = fitness.targets_reached;
+  return result;
+}
+
+}  // namespace lamarck
