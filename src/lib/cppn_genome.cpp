@@ -1,0 +1,764 @@
+#include "lamarck_core/cppn_genome.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace lamarck {
+
+namespace {
+
+[[noreturn]] void rejectGenome(const std::string& what) {
+  throw std::invalid_argument("invalid CPPN genome: " + what);
+}
+
+[[noreturn]] void rejectInnovations(const std::string& what) {
+  throw std::invalid_argument("invalid innovation database: " + what);
+}
+
+constexpr std::uint32_t outputId(int output) { return static_cast<std::uint32_t>(cppn::kNumInputs + output); }
+
+/// The kind a fixed node must have, or kHidden for ids from kFirstHiddenId on.
+CppnNodeKind expectedKind(std::uint32_t id) {
+  if (id == static_cast<std::uint32_t>(cppn::kInputBias)) {
+    return CppnNodeKind::kBias;
+  }
+  if (id < static_cast<std::uint32_t>(cppn::kNumInputs)) {
+    return CppnNodeKind::kInput;
+  }
+  if (id < cppn::kFirstHiddenId) {
+    return CppnNodeKind::kOutput;
+  }
+  return CppnNodeKind::kHidden;
+}
+
+CppnActivation expectedFixedActivation(CppnNodeKind kind) {
+  return kind == CppnNodeKind::kOutput ? CppnActivation::kTanh : CppnActivation::kLinear;
+}
+
+std::string kindName(CppnNodeKind kind) {
+  switch (kind) {
+    case CppnNodeKind::kInput:
+      return "input";
+    case CppnNodeKind::kBias:
+      return "bias";
+    case CppnNodeKind::kOutput:
+      return "output";
+    case CppnNodeKind::kHidden:
+      return "hidden";
+  }
+  return "unknown";
+}
+
+bool isSource(CppnNodeKind kind) { return kind == CppnNodeKind::kInput || kind == CppnNodeKind::kBias; }
+
+CppnActivation randomActivation(Rng& rng) {
+  return static_cast<CppnActivation>(rng.below(static_cast<std::uint64_t>(cppn::kNumActivations)));
+}
+
+/// Finds a cycle in a directed graph given as adjacency lists over node indices; returns the
+/// nodes on it (first node repeated at the end), or an empty vector.
+std::vector<std::size_t> findCycle(const std::vector<std::vector<std::size_t>>& out) {
+  enum class Mark : std::uint8_t { kNew, kOnStack, kDone };
+  std::vector<Mark> mark(out.size(), Mark::kNew);
+  for (std::size_t root = 0; root < out.size(); ++root) {
+    if (mark[root] != Mark::kNew) {
+      continue;
+    }
+    // Iterative depth-first search: (node, next edge to follow).
+    std::vector<std::pair<std::size_t, std::size_t>> stack{{root, 0}};
+    mark[root] = Mark::kOnStack;
+    while (!stack.empty()) {
+      auto& [node, edge] = stack.back();
+      if (edge == out[node].size()) {
+        mark[node] = Mark::kDone;
+        stack.pop_back();
+        continue;
+      }
+      const std::size_t next = out[node][edge++];
+      if (mark[next] == Mark::kOnStack) {
+        std::vector<std::size_t> cycle{next};
+        for (auto it = stack.rbegin(); it != stack.rend() && it->first != next; ++it) {
+          cycle.push_back(it->first);
+        }
+        cycle.push_back(next);
+        std::reverse(cycle.begin(), cycle.end());
+        return cycle;
+      }
+      if (mark[next] == Mark::kNew) {
+        mark[next] = Mark::kOnStack;
+        stack.emplace_back(next, 0);
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+CppnInputs cppnInputs(double x, double y, double z, double chain_length) {
+  CppnInputs in{};
+  in[cppn::kInputBias] = 1.0;
+  in[cppn::kInputX] = x;
+  in[cppn::kInputY] = y;
+  in[cppn::kInputZ] = z;
+  in[cppn::kInputChainLength] = chain_length;
+  return in;
+}
+
+double applyActivation(CppnActivation activation, double x) {
+  switch (activation) {
+    case CppnActivation::kTanh:
+      return std::tanh(x);
+    case CppnActivation::kSignedStep:
+      return x > 0.0 ? 1.0 : -1.0;
+    case CppnActivation::kSignedGauss:
+      return 2.0 * std::exp(-x * x) - 1.0;
+    case CppnActivation::kSignedSine:
+      return std::sin(x);
+    case CppnActivation::kLinear:
+      return x;
+  }
+  return x;
+}
+
+std::string activationName(CppnActivation activation) {
+  switch (activation) {
+    case CppnActivation::kTanh:
+      return "tanh";
+    case CppnActivation::kSignedStep:
+      return "signed step";
+    case CppnActivation::kSignedGauss:
+      return "signed gauss";
+    case CppnActivation::kSignedSine:
+      return "signed sine";
+    case CppnActivation::kLinear:
+      return "linear";
+  }
+  return "unknown";
+}
+
+std::string mutationName(CppnMutation mutation) {
+  switch (mutation) {
+    case CppnMutation::kAddNeuron:
+      return "add neuron";
+    case CppnMutation::kAddLink:
+      return "add link";
+    case CppnMutation::kRemoveLink:
+      return "remove link";
+    case CppnMutation::kWeights:
+      return "mutate weights";
+    case CppnMutation::kActivation:
+      return "change activation";
+  }
+  return "unknown";
+}
+
+// ---------------------------------------------------------------------------------------------
+// InnovationDatabase
+
+std::uint32_t InnovationDatabase::linkInnovation(std::uint32_t from, std::uint32_t to) {
+  const auto [it, inserted] = links_.emplace(std::make_pair(from, to), next_innovation_);
+  if (inserted) {
+    ++next_innovation_;
+  }
+  return it->second;
+}
+
+std::uint32_t InnovationDatabase::splitNode(std::uint32_t from, std::uint32_t to,
+                                            const std::function<bool(std::uint32_t)>& has_node) {
+  std::vector<std::uint32_t>& made = splits_[std::make_pair(from, to)];
+  for (std::uint32_t id : made) {
+    if (!has_node(id)) {
+      return id;
+    }
+  }
+  // A genome can hold the node of an earlier split of this link and the link itself again (the
+  // link re-added, or inherited enabled from a parent that never split it); then it needs a
+  // further node.
+  const std::uint32_t id = next_node_id_++;
+  made.push_back(id);
+  return id;
+}
+
+std::optional<std::uint32_t> InnovationDatabase::findLink(std::uint32_t from, std::uint32_t to) const {
+  const auto it = links_.find(std::make_pair(from, to));
+  if (it == links_.end()) {
+    return std::nullopt;
+  }
+  return it->second;
+}
+
+InnovationRecord InnovationDatabase::toRecord() const {
+  InnovationRecord r;
+  for (const auto& [key, innovation] : links_) {
+    r.link_from.push_back(key.first);
+    r.link_to.push_back(key.second);
+    r.link_innovations.push_back(innovation);
+  }
+  for (const auto& [key, nodes] : splits_) {
+    for (std::uint32_t node : nodes) {
+      r.split_from.push_back(key.first);
+      r.split_to.push_back(key.second);
+      r.split_node.push_back(node);
+    }
+  }
+  r.next_innovation = next_innovation_;
+  r.next_node_id = next_node_id_;
+  return r;
+}
+
+InnovationDatabase InnovationDatabase::fromRecord(const InnovationRecord& r) {
+  if (r.link_from.size() != r.link_innovations.size() || r.link_to.size() != r.link_innovations.size()) {
+    rejectInnovations("link_innovations, link_from and link_to differ in length");
+  }
+  if (r.split_to.size() != r.split_from.size() || r.split_node.size() != r.split_from.size()) {
+    rejectInnovations("split_from, split_to and split_node differ in length");
+  }
+  if (r.next_node_id < cppn::kFirstHiddenId) {
+    rejectInnovations("next_node_id " + std::to_string(r.next_node_id) + " is below the first hidden id " +
+                      std::to_string(cppn::kFirstHiddenId));
+  }
+  InnovationDatabase db;
+  std::set<std::uint32_t> innovations;
+  for (std::size_t i = 0; i < r.link_innovations.size(); ++i) {
+    const std::uint32_t innovation = r.link_innovations[i];
+    if (innovation >= r.next_innovation) {
+      rejectInnovations("link innovation " + std::to_string(innovation) + " is not below next_innovation " +
+                        std::to_string(r.next_innovation));
+    }
+    if (!innovations.insert(innovation).second) {
+      rejectInnovations("link innovation " + std::to_string(innovation) + " is given twice");
+    }
+    if (!db.links_.emplace(std::make_pair(r.link_from[i], r.link_to[i]), innovation).second) {
+      rejectInnovations("link " + std::to_string(r.link_from[i]) + " -> " + std::to_string(r.link_to[i]) +
+                        " has two innovation numbers");
+    }
+  }
+  std::set<std::uint32_t> nodes;
+  for (std::size_t i = 0; i < r.split_node.size(); ++i) {
+    const std::uint32_t node = r.split_node[i];
+    if (node < cppn::kFirstHiddenId || node >= r.next_node_id) {
+      rejectInnovations("split node id " + std::to_string(node) + " is outside the hidden ids " +
+                        std::to_string(cppn::kFirstHiddenId) + ".." + std::to_string(r.next_node_id) + ")");
+    }
+    if (!nodes.insert(node).second) {
+      rejectInnovations("split node id " + std::to_string(node) + " is given twice");
+    }
+    db.splits_[std::make_pair(r.split_from[i], r.split_to[i])].push_back(node);
+  }
+  db.next_innovation_ = r.next_innovation;
+  db.next_node_id_ = r.next_node_id;
+  return db;
+}
+
+// ---------------------------------------------------------------------------------------------
+// CppnNetwork
+
+CppnNetwork::CppnNetwork(const CppnGenome& genome) {
+  const auto& nodes = genome.nodes();
+  node_count_ = nodes.size();
+  std::map<std::uint32_t, std::size_t> index;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    index[nodes[i].id] = i;
+  }
+  std::vector<std::vector<std::pair<std::size_t, double>>> incoming(nodes.size());
+  std::vector<std::vector<std::size_t>> outgoing(nodes.size());
+  std::vector<int> pending(nodes.size(), 0);
+  for (const CppnLinkGene& link : genome.links()) {  // innovation order: a fixed summation order
+    if (!link.enabled) {
+      continue;
+    }
+    const std::size_t from = index.at(link.from);
+    const std::size_t to = index.at(link.to);
+    incoming[to].emplace_back(from, link.weight);
+    outgoing[from].push_back(to);
+    ++pending[to];
+  }
+  // Kahn's algorithm, always taking the ready node of the lowest index (id) for a fixed order.
+  std::set<std::size_t> ready;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (pending[i] == 0) {
+      ready.insert(i);
+    }
+  }
+  while (!ready.empty()) {
+    const std::size_t i = *ready.begin();
+    ready.erase(ready.begin());
+    if (!isSource(nodes[i].kind)) {
+      steps_.push_back(Step{i, nodes[i].activation, std::move(incoming[i])});
+    }
+    for (std::size_t to : outgoing[i]) {
+      if (--pending[to] == 0) {
+        ready.insert(to);
+      }
+    }
+  }
+  for (int o = 0; o < cppn::kNumOutputs; ++o) {
+    outputs_[static_cast<std::size_t>(o)] = index.at(outputId(o));
+  }
+}
+
+CppnOutputs CppnNetwork::evaluate(const CppnInputs& inputs) const {
+  std::vector<double> value(node_count_, 0.0);
+  // Nodes are sorted by id, and the inputs are ids 0..kNumInputs-1.
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    value[i] = inputs[i];
+  }
+  for (const Step& step : steps_) {
+    double sum = 0.0;
+    for (const auto& [from, weight] : step.incoming) {
+      sum += weight * value[from];
+    }
+    value[step.node] = applyActivation(step.activation, sum);
+  }
+  CppnOutputs out{};
+  for (std::size_t o = 0; o < out.size(); ++o) {
+    out[o] = value[outputs_[o]];
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// CppnGenome: construction and access
+
+CppnGenome CppnGenome::minimal(InnovationDatabase& innovations) {
+  CppnGenome g;
+  for (std::uint32_t id = 0; id < cppn::kFirstHiddenId; ++id) {
+    const CppnNodeKind kind = expectedKind(id);
+    g.nodes_.push_back(CppnNodeGene{id, kind, expectedFixedActivation(kind)});
+  }
+  for (int o = 0; o < cppn::kNumOutputs; ++o) {
+    for (int i = 0; i < cppn::kNumInputs; ++i) {
+      const auto from = static_cast<std::uint32_t>(i);
+      const std::uint32_t to = outputId(o);
+      g.insertLink(CppnLinkGene{innovations.linkInnovation(from, to), from, to, 0.0, true});
+    }
+  }
+  return g;
+}
+
+CppnGenome CppnGenome::random(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config) {
+  CppnGenome g = minimal(innovations);
+  for (int k = 0; k < config.initial_mutations; ++k) {
+    g.mutate(innovations, rng, config);
+  }
+  return g;
+}
+
+const CppnNodeGene* CppnGenome::findNode(std::uint32_t id) const {
+  const auto it = std::lower_bound(nodes_.begin(), nodes_.end(), id,
+                                   [](const CppnNodeGene& n, std::uint32_t v) { return n.id < v; });
+  return it != nodes_.end() && it->id == id ? &*it : nullptr;
+}
+
+const CppnLinkGene* CppnGenome::findLink(std::uint32_t innovation) const {
+  const auto it = std::lower_bound(links_.begin(), links_.end(), innovation,
+                                   [](const CppnLinkGene& l, std::uint32_t v) { return l.innovation < v; });
+  return it != links_.end() && it->innovation == innovation ? &*it : nullptr;
+}
+
+int CppnGenome::hiddenCount() const {
+  return static_cast<int>(std::count_if(nodes_.begin(), nodes_.end(),
+                                        [](const CppnNodeGene& n) { return n.kind == CppnNodeKind::kHidden; }));
+}
+
+int CppnGenome::enabledLinkCount() const {
+  return static_cast<int>(
+      std::count_if(links_.begin(), links_.end(), [](const CppnLinkGene& l) { return l.enabled; }));
+}
+
+void CppnGenome::insertLink(const CppnLinkGene& link) {
+  const auto it = std::lower_bound(links_.begin(), links_.end(), link.innovation,
+                                   [](const CppnLinkGene& l, std::uint32_t v) { return l.innovation < v; });
+  links_.insert(it, link);
+}
+
+void CppnGenome::insertNode(const CppnNodeGene& node) {
+  const auto it = std::lower_bound(nodes_.begin(), nodes_.end(), node.id,
+                                   [](const CppnNodeGene& n, std::uint32_t v) { return n.id < v; });
+  nodes_.insert(it, node);
+}
+
+CppnOutputs CppnGenome::evaluate(const CppnInputs& inputs) const { return CppnNetwork(*this).evaluate(inputs); }
+
+// ---------------------------------------------------------------------------------------------
+// Mutation
+
+std::optional<CppnMutation> CppnGenome::mutate(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config) {
+  // The order of the wheel is part of the random stream; keep it fixed.
+  const std::array<std::pair<CppnMutation, double>, 5> wheel{{
+      {CppnMutation::kAddNeuron, config.add_neuron_prob},
+      {CppnMutation::kAddLink, config.add_link_prob},
+      {CppnMutation::kRemoveLink, config.remove_link_prob},
+      {CppnMutation::kWeights, config.mutate_weights_prob},
+      {CppnMutation::kActivation, config.mutate_activation_prob},
+  }};
+  double total = 0.0;
+  for (const auto& entry : wheel) {
+    total += std::max(0.0, entry.second);
+  }
+  if (!(total > 0.0)) {
+    return std::nullopt;
+  }
+  for (int attempt = 0; attempt < cppn::kMaxMutationAttempts; ++attempt) {
+    double r = rng.uniform(0.0, total);
+    std::optional<CppnMutation> chosen;
+    for (const auto& entry : wheel) {
+      const double p = std::max(0.0, entry.second);
+      if (p > 0.0) {
+        chosen = entry.first;  // the last positive entry also catches rounding at the top end
+        if (r < p) {
+          break;
+        }
+      }
+      r -= p;
+    }
+    if (applyMutation(*chosen, innovations, rng, config)) {
+      return chosen;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<CppnMutation> CppnGenome::mutateAfterCrossover(InnovationDatabase& innovations, Rng& rng,
+                                                             const CppnConfig& config) {
+  if (!rng.bernoulli(config.overall_mutation_rate)) {
+    return std::nullopt;
+  }
+  return mutate(innovations, rng, config);
+}
+
+bool CppnGenome::applyMutation(CppnMutation mutation, InnovationDatabase& innovations, Rng& rng,
+                               const CppnConfig& config) {
+  switch (mutation) {
+    case CppnMutation::kAddNeuron:
+      return mutateAddNeuron(innovations, rng);
+    case CppnMutation::kAddLink:
+      return mutateAddLink(innovations, rng, config);
+    case CppnMutation::kRemoveLink:
+      return mutateRemoveLink(rng);
+    case CppnMutation::kWeights:
+      return mutateWeights(rng, config);
+    case CppnMutation::kActivation:
+      return mutateActivation(rng);
+  }
+  return false;
+}
+
+bool CppnGenome::mutateAddLink(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config) {
+  // reach[i][j]: a path of link genes leads from node i to node j (indices into nodes_). A new
+  // link i -> j keeps the graph acyclic exactly when j does not reach i.
+  const std::size_t n = nodes_.size();
+  const auto indexOf = [this](std::uint32_t id) { return static_cast<std::size_t>(findNode(id) - nodes_.data()); };
+  std::vector<std::vector<std::size_t>> children(n);
+  std::vector<std::vector<bool>> linked(n, std::vector<bool>(n, false));
+  std::vector<int> in_degree(n, 0);
+  for (const CppnLinkGene& l : links_) {
+    const std::size_t from = indexOf(l.from);
+    const std::size_t to = indexOf(l.to);
+    children[from].push_back(to);
+    linked[from][to] = true;
+    ++in_degree[to];
+  }
+  std::vector<std::size_t> order;  // topological
+  for (std::size_t i = 0; i < n; ++i) {
+    if (in_degree[i] == 0) {
+      order.push_back(i);
+    }
+  }
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    for (std::size_t c : children[order[k]]) {
+      if (--in_degree[c] == 0) {
+        order.push_back(c);
+      }
+    }
+  }
+  std::vector<std::vector<bool>> reach(n, std::vector<bool>(n, false));
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    for (std::size_t c : children[*it]) {
+      reach[*it][c] = true;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (reach[c][j]) {
+          reach[*it][j] = true;
+        }
+      }
+    }
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (nodes_[i].kind == CppnNodeKind::kOutput) {
+      continue;
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      // reach[j][i] also covers an existing gene j -> i, which would make a 2-cycle.
+      if (i == j || isSource(nodes_[j].kind) || linked[i][j] || reach[j][i]) {
+        continue;
+      }
+      candidates.emplace_back(nodes_[i].id, nodes_[j].id);
+    }
+  }
+  if (candidates.empty()) {
+    return false;
+  }
+  const auto [from, to] = candidates[rng.below(candidates.size())];
+  const double weight = rng.uniform(-config.weight_replacement_max_power, config.weight_replacement_max_power);
+  insertLink(CppnLinkGene{innovations.linkInnovation(from, to), from, to,
+                          std::clamp(weight, -config.max_weight, config.max_weight), true});
+  return true;
+}
+
+bool CppnGenome::mutateRemoveLink(Rng& rng) {
+  if (links_.size() < 2) {
+    return false;
+  }
+  std::map<std::uint32_t, int> in_count;
+  std::map<std::uint32_t, int> out_count;
+  for (const CppnLinkGene& l : links_) {
+    ++out_count[l.from];
+    ++in_count[l.to];
+  }
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const CppnLinkGene& l = links_[i];
+    const bool strands_from = findNode(l.from)->kind == CppnNodeKind::kHidden && out_count[l.from] == 1;
+    const bool strands_to = findNode(l.to)->kind == CppnNodeKind::kHidden && in_count[l.to] == 1;
+    if (!strands_from && !strands_to) {
+      candidates.push_back(i);
+    }
+  }
+  if (candidates.empty()) {
+    return false;
+  }
+  links_.erase(links_.begin() + static_cast<std::ptrdiff_t>(candidates[rng.below(candidates.size())]));
+  return true;
+}
+
+bool CppnGenome::mutateAddNeuron(InnovationDatabase& innovations, Rng& rng) {
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    if (links_[i].enabled && findNode(links_[i].from)->kind != CppnNodeKind::kBias) {
+      candidates.push_back(i);
+    }
+  }
+  if (candidates.empty()) {
+    return false;
+  }
+  CppnLinkGene& split = links_[candidates[rng.below(candidates.size())]];
+  split.enabled = false;
+  const std::uint32_t from = split.from;
+  const std::uint32_t to = split.to;
+  const double weight = split.weight;  // copied: insertLink below invalidates `split`
+  const std::uint32_t node =
+      innovations.splitNode(from, to, [this](std::uint32_t id) { return hasNode(id); });
+  insertNode(CppnNodeGene{node, CppnNodeKind::kHidden, randomActivation(rng)});
+  const std::uint32_t in_innovation = innovations.linkInnovation(from, node);
+  const std::uint32_t out_innovation = innovations.linkInnovation(node, to);
+  insertLink(CppnLinkGene{in_innovation, from, node, 1.0, true});
+  insertLink(CppnLinkGene{out_innovation, node, to, weight, true});
+  return true;
+}
+
+bool CppnGenome::mutateWeights(Rng& rng, const CppnConfig& config) {
+  if (links_.empty()) {
+    return false;
+  }
+  for (CppnLinkGene& l : links_) {
+    double w = l.weight;
+    if (rng.bernoulli(cppn::kWeightReplacementRate)) {
+      w = rng.uniform(-config.weight_replacement_max_power, config.weight_replacement_max_power);
+    } else {
+      w += rng.uniform(-config.weight_mutation_max_power, config.weight_mutation_max_power);
+    }
+    l.weight = std::clamp(w, -config.max_weight, config.max_weight);
+  }
+  return true;
+}
+
+bool CppnGenome::mutateActivation(Rng& rng) {
+  std::vector<std::size_t> hidden;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    if (nodes_[i].kind == CppnNodeKind::kHidden) {
+      hidden.push_back(i);
+    }
+  }
+  if (hidden.empty()) {
+    return false;
+  }
+  CppnNodeGene& node = nodes_[hidden[rng.below(hidden.size())]];
+  // One of the other activations, equally likely.
+  const auto offset = 1U + rng.below(static_cast<std::uint64_t>(cppn::kNumActivations - 1));
+  node.activation = static_cast<CppnActivation>((static_cast<std::uint64_t>(node.activation) + offset) %
+                                                static_cast<std::uint64_t>(cppn::kNumActivations));
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Crossover
+
+CppnGenome CppnGenome::crossover(const CppnGenome& a, const CppnGenome& b, bool a_is_fitter, Rng& rng) {
+  const CppnGenome& fit = a_is_fitter ? a : b;
+  const CppnGenome& other = a_is_fitter ? b : a;
+  CppnGenome child;
+  child.nodes_.reserve(fit.nodes_.size());
+  for (const CppnNodeGene& n : fit.nodes_) {
+    const CppnNodeGene* m = other.findNode(n.id);
+    if (m != nullptr && m->kind != n.kind) {
+      rejectGenome("crossover parents disagree on node " + std::to_string(n.id) + " (" + kindName(n.kind) +
+                   " and " + kindName(m->kind) + "): genomes of different runs?");
+    }
+    child.nodes_.push_back(m != nullptr && rng.bernoulli(0.5) ? *m : n);
+  }
+  // Every child link is one of the fitter parent's innovations, so the child has its topology
+  // (a DAG whose nodes all exist) and only weights, enabled flags and activations mix.
+  child.links_.reserve(fit.links_.size());
+  for (const CppnLinkGene& l : fit.links_) {
+    const CppnLinkGene* m = other.findLink(l.innovation);
+    if (m != nullptr && (m->from != l.from || m->to != l.to)) {
+      rejectGenome("crossover parents disagree on innovation " + std::to_string(l.innovation) + " (" +
+                   std::to_string(l.from) + " -> " + std::to_string(l.to) + " and " + std::to_string(m->from) +
+                   " -> " + std::to_string(m->to) + "): genomes of different runs?");
+    }
+    child.links_.push_back(m != nullptr && rng.bernoulli(0.5) ? *m : l);
+  }
+  return child;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Records
+
+CppnGenomeRecord CppnGenome::toRecord() const {
+  CppnGenomeRecord r;
+  for (const CppnNodeGene& n : nodes_) {
+    r.node_ids.push_back(n.id);
+    r.node_kinds.push_back(static_cast<std::uint8_t>(n.kind));
+    r.node_activations.push_back(static_cast<std::uint8_t>(n.activation));
+  }
+  for (const CppnLinkGene& l : links_) {
+    r.link_innovations.push_back(l.innovation);
+    r.link_from.push_back(l.from);
+    r.link_to.push_back(l.to);
+    r.link_weights.push_back(l.weight);
+    r.link_enabled.push_back(l.enabled ? 1U : 0U);
+  }
+  return r;
+}
+
+CppnGenome CppnGenome::fromRecord(const CppnGenomeRecord& r) {
+  const std::size_t n_nodes = r.node_ids.size();
+  if (r.node_kinds.size() != n_nodes || r.node_activations.size() != n_nodes) {
+    std::ostringstream out;
+    out << "node arrays differ in length (node_ids " << n_nodes << ", node_kinds " << r.node_kinds.size()
+        << ", node_activations " << r.node_activations.size() << ")";
+    rejectGenome(out.str());
+  }
+  const std::size_t n_links = r.link_innovations.size();
+  if (r.link_from.size() != n_links || r.link_to.size() != n_links || r.link_weights.size() != n_links ||
+      r.link_enabled.size() != n_links) {
+    std::ostringstream out;
+    out << "link arrays differ in length (link_innovations " << n_links << ", link_from " << r.link_from.size()
+        << ", link_to " << r.link_to.size() << ", link_weights " << r.link_weights.size() << ", link_enabled "
+        << r.link_enabled.size() << ")";
+    rejectGenome(out.str());
+  }
+  CppnGenome g;
+  std::set<std::uint32_t> ids;
+  for (std::size_t i = 0; i < n_nodes; ++i) {
+    const std::uint32_t id = r.node_ids[i];
+    const std::string where = "node " + std::to_string(i) + " (id " + std::to_string(id) + ")";
+    if (r.node_kinds[i] > static_cast<std::uint8_t>(CppnNodeKind::kHidden)) {
+      rejectGenome(where + " has unknown kind " + std::to_string(r.node_kinds[i]) +
+                   " (known: 0 input, 1 bias, 2 output, 3 hidden)");
+    }
+    if (r.node_activations[i] >= static_cast<std::uint8_t>(cppn::kNumActivations)) {
+      rejectGenome(where + " has unknown activation " + std::to_string(r.node_activations[i]) +
+                   " (known: 0 tanh, 1 signed step, 2 signed gauss, 3 signed sine, 4 linear)");
+    }
+    const auto kind = static_cast<CppnNodeKind>(r.node_kinds[i]);
+    const auto activation = static_cast<CppnActivation>(r.node_activations[i]);
+    if (!ids.insert(id).second) {
+      rejectGenome("duplicate node id " + std::to_string(id));
+    }
+    const CppnNodeKind expected = expectedKind(id);
+    if (kind != expected) {
+      rejectGenome(where + " is " + kindName(kind) + ", but id " + std::to_string(id) + " must be " +
+                   kindName(expected) + " (ids 0 bias, 1..4 inputs, 5..9 outputs, 10.. hidden)");
+    }
+    if (kind != CppnNodeKind::kHidden && activation != expectedFixedActivation(kind)) {
+      rejectGenome(where + " (" + kindName(kind) + ") has activation " + activationName(activation) + ", not " +
+                   activationName(expectedFixedActivation(kind)));
+    }
+    g.nodes_.push_back(CppnNodeGene{id, kind, activation});
+  }
+  for (std::uint32_t id = 0; id < cppn::kFirstHiddenId; ++id) {
+    if (ids.count(id) == 0) {
+      rejectGenome("fixed node " + std::to_string(id) + " (" + kindName(expectedKind(id)) + ") is missing");
+    }
+  }
+  std::sort(g.nodes_.begin(), g.nodes_.end(),
+            [](const CppnNodeGene& x, const CppnNodeGene& y) { return x.id < y.id; });
+
+  std::set<std::uint32_t> innovations;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> connections;
+  for (std::size_t i = 0; i < n_links; ++i) {
+    const std::uint32_t from = r.link_from[i];
+    const std::uint32_t to = r.link_to[i];
+    const std::string where = "link " + std::to_string(i) + " (innovation " + std::to_string(r.link_innovations[i]) +
+                              ", " + std::to_string(from) + " -> " + std::to_string(to) + ")";
+    if (!innovations.insert(r.link_innovations[i]).second) {
+      rejectGenome("duplicate link innovation " + std::to_string(r.link_innovations[i]));
+    }
+    const CppnNodeGene* source = g.findNode(from);
+    const CppnNodeGene* target = g.findNode(to);
+    if (source == nullptr) {
+      rejectGenome(where + " is dangling: node " + std::to_string(from) + " does not exist");
+    }
+    if (target == nullptr) {
+      rejectGenome(where + " is dangling: node " + std::to_string(to) + " does not exist");
+    }
+    if (from == to) {
+      rejectGenome(where + " is a self-loop (no recurrent links allowed)");
+    }
+    if (isSource(target->kind)) {
+      rejectGenome(where + " leads into " + kindName(target->kind) + " node " + std::to_string(to));
+    }
+    if (source->kind == CppnNodeKind::kOutput) {
+      rejectGenome(where + " leaves output node " + std::to_string(from) + " (outputs are sinks)");
+    }
+    if (!connections.insert(std::make_pair(from, to)).second) {
+      rejectGenome(where + " duplicates another link between the same nodes");
+    }
+    if (!std::isfinite(r.link_weights[i])) {
+      rejectGenome(where + " has a non-finite weight");
+    }
+    if (r.link_enabled[i] > 1U) {
+      rejectGenome(where + " has enabled flag " + std::to_string(r.link_enabled[i]) + " (must be 0 or 1)");
+    }
+    g.links_.push_back(CppnLinkGene{r.link_innovations[i], from, to, r.link_weights[i], r.link_enabled[i] == 1U});
+  }
+  std::sort(g.links_.begin(), g.links_.end(),
+            [](const CppnLinkGene& x, const CppnLinkGene& y) { return x.innovation < y.innovation; });
+
+  // Recurrence over all link genes (a disabled gene may be enabled again through crossover).
+  std::vector<std::vector<std::size_t>> out(g.nodes_.size());
+  const auto indexOf = [&g](std::uint32_t id) {
+    return static_cast<std::size_t>(g.findNode(id) - g.nodes_.data());
+  };
+  for (const CppnLinkGene& l : g.links_) {
+    out[indexOf(l.from)].push_back(indexOf(l.to));
+  }
+  const std::vector<std::size_t> cycle = findCycle(out);
+  if (!cycle.empty()) {
+    std::ostringstream msg;
+    msg << "links form a cycle (no recurrence allowed):";
+    for (std::size_t k = 0; k < cycle.size(); ++k) {
+      msg << (k == 0 ? " " : " -> ") << g.nodes_[cycle[k]].id;
+    }
+    rejectGenome(msg.str());
+  }
+  return g;
+}
+
+}  // namespace lamarck

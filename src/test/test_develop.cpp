@@ -1,0 +1,210 @@
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <map>
+#include <tuple>
+#include <set>
+
+#include "lamarck_core/cppn_genome.hpp"
+#include "lamarck_core/develop.hpp"
+
+using lamarck::Body;
+using lamarck::CppnConfig;
+using lamarck::CppnGenome;
+using lamarck::CppnGenomeRecord;
+using lamarck::GridPosition;
+using lamarck::InnovationDatabase;
+using lamarck::ModuleSpec;
+using lamarck::ModuleType;
+using lamarck::RobotConfig;
+using lamarck::Rng;
+namespace cppn = lamarck::cppn;
+
+namespace {
+
+constexpr int kCore = 0;
+constexpr int kBrick = 1;
+constexpr int kHinge = 2;
+
+bool sameSpecs(const std::vector<ModuleSpec>& a, const std::vector<ModuleSpec>& b) {
+  if (a.size() != b.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].type != b[i].type || a[i].rotation != b[i].rotation || a[i].parent != b[i].parent ||
+        a[i].slot != b[i].slot) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::uint32_t outputNode(int output) { return static_cast<std::uint32_t>(cppn::kNumInputs + output); }
+
+/// A genome with only the fixed nodes and the given links (from input, to output, weight).
+CppnGenome handMade(const std::vector<std::tuple<int, int, double>>& links) {
+  CppnGenomeRecord r;
+  for (std::uint32_t id = 0; id < cppn::kFirstHiddenId; ++id) {
+    r.node_ids.push_back(id);
+    r.node_kinds.push_back(id == 0 ? 1 : id < 5 ? 0 : 2);
+    r.node_activations.push_back(id < 5 ? 4 : 0);
+  }
+  std::uint32_t innovation = 0;
+  for (const auto& [from, to, weight] : links) {
+    r.link_innovations.push_back(innovation++);
+    r.link_from.push_back(static_cast<std::uint32_t>(from));
+    r.link_to.push_back(outputNode(to));
+    r.link_weights.push_back(weight);
+    r.link_enabled.push_back(1);
+  }
+  return CppnGenome::fromRecord(r);
+}
+
+const lamarck::Module* moduleAt(const Body& body, const GridPosition& cell) {
+  for (const auto& m : body.modules()) {
+    if (m.grid == cell) {
+      return &m;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(Develop, ZeroGenomeIsTheCoreAlone) {
+  // All outputs tie at tanh(0) = 0; ties go to "empty".
+  InnovationDatabase db;
+  const Body body = lamarck::developBody(CppnGenome::minimal(db), RobotConfig{});
+  EXPECT_EQ(body.size(), 1U);
+}
+
+TEST(Develop, AllBricksFillTheGridBreadthFirstAndStopAtTheLimit) {
+  // Brick always wins; rotation ties go to 0.
+  const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputBrick, 1.0}});
+  const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, RobotConfig{});
+  // Worked by hand: the core's four bricks, the front brick's three children, then the right
+  // brick (facing -y): front (0,-2), left would be (1,-1), already taken by the front brick's
+  // right child, so that branch ends; right (-1,-1). That is ten modules.
+  const std::vector<ModuleSpec> expected{
+      {kCore, 0, -1, 0}, {kBrick, 0, 0, 0}, {kBrick, 0, 0, 1}, {kBrick, 0, 0, 2}, {kBrick, 0, 0, 3},
+      {kBrick, 0, 1, 0}, {kBrick, 0, 1, 1}, {kBrick, 0, 1, 2}, {kBrick, 0, 2, 0}, {kBrick, 0, 2, 2},
+  };
+  EXPECT_TRUE(sameSpecs(specs, expected));
+  const Body body = lamarck::developBody(g, RobotConfig{});
+  EXPECT_TRUE(sameSpecs(body.specs(), specs));
+  EXPECT_EQ(body.module(9).grid, (GridPosition{-1, -1, 0}));
+  EXPECT_EQ(body.module(7).grid, (GridPosition{1, -1, 0}));
+}
+
+TEST(Develop, RespectsMaxModules) {
+  const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputBrick, 1.0}});
+  for (int limit = 1; limit <= 25; ++limit) {
+    RobotConfig robot;
+    robot.max_modules = limit;
+    const Body body = lamarck::developBody(g, robot);
+    EXPECT_EQ(static_cast<int>(body.size()), limit);
+  }
+  RobotConfig robot;
+  robot.max_modules = 0;
+  EXPECT_THROW(lamarck::developSpecs(g, robot), std::invalid_argument);
+}
+
+TEST(Develop, HingesAndRotationFollowTheHighestOutputs) {
+  const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputHinge, 1.0},
+                                 {cppn::kInputBias, cppn::kOutputRotation90, 1.0}});
+  const Body body = lamarck::developBody(g, RobotConfig{});
+  EXPECT_EQ(body.size(), 10U);
+  EXPECT_EQ(body.count(ModuleType::kHinge), 9);
+  for (std::size_t i = 1; i < body.size(); ++i) {
+    EXPECT_EQ(body.modules()[i].rotation, 1);
+  }
+  // A hinge's one slot points straight ahead, whatever its roll: four straight chains.
+  for (const auto& m : body.modules()) {
+    EXPECT_EQ(m.grid[2], 0);
+    if (m.type == ModuleType::kHinge) {
+      EXPECT_LE(m.children.size(), 1U);
+    }
+  }
+}
+
+TEST(Develop, AnEmptyCellStaysClaimed) {
+  // Empty wins at x = 1, chain length 1 (3x - 2d + 1 = 2 > 1), and loses to the brick (sum 1)
+  // at x = 1 with chain length 2 or 3. The core's front cell (1,0,0) is therefore empty at depth
+  // 1; the brick at (1,-1,0) (depth 2) later reaches it through its left slot at depth 3, where
+  // the CPPN would say brick, but the cell is claimed, so nothing grows there.
+  const CppnGenome g = handMade({{cppn::kInputX, cppn::kOutputEmpty, 3.0},
+                                 {cppn::kInputChainLength, cppn::kOutputEmpty, -2.0},
+                                 {cppn::kInputBias, cppn::kOutputEmpty, 1.0},
+                                 {cppn::kInputBias, cppn::kOutputBrick, 1.0}});
+  EXPECT_GT(g.evaluate(lamarck::cppnInputs(1, 0, 0, 1))[cppn::kOutputEmpty],
+            g.evaluate(lamarck::cppnInputs(1, 0, 0, 1))[cppn::kOutputBrick]);
+  EXPECT_LT(g.evaluate(lamarck::cppnInputs(1, 0, 0, 3))[cppn::kOutputEmpty],
+            g.evaluate(lamarck::cppnInputs(1, 0, 0, 3))[cppn::kOutputBrick]);
+  RobotConfig robot;
+  robot.max_modules = 20;
+  const Body body = lamarck::developBody(g, robot);
+  EXPECT_EQ(moduleAt(body, GridPosition{1, 0, 0}), nullptr);
+  const auto* brick = moduleAt(body, GridPosition{1, -1, 0});
+  ASSERT_NE(brick, nullptr);
+  EXPECT_EQ(brick->type, ModuleType::kBrick);
+  EXPECT_EQ(brick->depth, 2);
+  for (int c : brick->children) {
+    EXPECT_NE(body.module(c).slot, lamarck::slot::kBrickLeft);
+  }
+}
+
+TEST(Develop, RandomGenomesGiveValidVariedBodies) {
+  const CppnConfig config;
+  const RobotConfig robot;
+  constexpr int kGenomes = 500;
+  std::map<std::size_t, int> sizes;
+  int with_hinge = 0;
+  int hinges = 0;
+  int out_of_plane = 0;
+  for (std::uint64_t seed = 0; seed < kGenomes; ++seed) {
+    InnovationDatabase db;
+    Rng rng(lamarck::deriveSeed(seed, {static_cast<std::uint64_t>(lamarck::RandomPurpose::kTest)}));
+    const CppnGenome g = CppnGenome::random(db, rng, config);
+    const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, robot);
+    Body body = Body::fromSpecs(specs, robot.max_modules);  // throws if invalid
+    ASSERT_TRUE(sameSpecs(body.specs(), specs)) << "development order is not breadth-first by slot";
+    ASSERT_GE(body.size(), 1U);
+    ASSERT_LE(static_cast<int>(body.size()), robot.max_modules);
+    std::set<GridPosition> cells;
+    for (const auto& m : body.modules()) {
+      EXPECT_TRUE(cells.insert(m.grid).second) << "two modules in one cell, seed " << seed;
+      out_of_plane += m.grid[2] != 0 ? 1 : 0;
+    }
+    ++sizes[body.size()];
+    with_hinge += body.count(ModuleType::kHinge) > 0 ? 1 : 0;
+    hinges += body.count(ModuleType::kHinge);
+  }
+  const double share = static_cast<double>(with_hinge) / kGenomes;
+  std::cout << "[ stats    ] " << kGenomes << " random genomes: " << 100.0 * share << "% with a hinge, "
+            << hinges << " hinges, " << out_of_plane << " modules out of the plane; modules:";
+  for (const auto& [size, count] : sizes) {
+    std::cout << " " << size << ":" << count;
+  }
+  std::cout << std::endl;
+  RecordProperty("hinge_share_percent", static_cast<int>(100.0 * share + 0.5));
+  EXPECT_GE(share, 0.2);
+  EXPECT_GE(sizes.size(), 5U) << "too little variety in body size";
+}
+
+TEST(Develop, IsDeterministicForAGenome) {
+  const CppnConfig config;
+  const RobotConfig robot;
+  for (std::uint64_t seed = 0; seed < 100; ++seed) {
+    InnovationDatabase db;
+    Rng rng(seed);
+    CppnGenome g = CppnGenome::random(db, rng, config);
+    for (int k = 0; k < 20; ++k) {
+      g.mutate(db, rng, config);
+    }
+    const std::vector<ModuleSpec> first = lamarck::developSpecs(g, robot);
+    EXPECT_TRUE(sameSpecs(lamarck::developSpecs(g, robot), first));
+    // The same genome after a trip through its record develops the same body.
+    const CppnGenome copy = CppnGenome::fromRecord(g.toRecord());
+    EXPECT_TRUE(sameSpecs(lamarck::developBody(copy, robot).specs(), first));
+  }
+}
