@@ -142,6 +142,10 @@ Body Body::fromSpecs(const std::vector<ModuleSpec>& specs, int max_modules) {
         reject(out.str());
       }
       core_index = i;
+      if (spec.rotation != 0) {
+        reject("the core (module " + std::to_string(i) + ") has rotation " + std::to_string(spec.rotation) +
+               " (the core cannot be rotated)");
+      }
       if (spec.parent != -1) {
         std::ostringstream out;
         out << "the core (module " << i << ") has parent " << spec.parent << " (the core must be the root, parent -1)";
@@ -235,7 +239,6 @@ Body Body::fromSpecs(const std::vector<ModuleSpec>& specs, int max_modules) {
     m.slot = old == core_index ? 0 : spec.slot;
     if (old == core_index) {
       m.parent = -1;
-      m.rotation = 0;
       m.orientation = rotationZ(0);
     } else {
       m.parent = new_index[static_cast<std::size_t>(spec.parent)];
@@ -257,6 +260,18 @@ Body Body::fromSpecs(const std::vector<ModuleSpec>& specs, int max_modules) {
     body.modules_.push_back(m);
     for (int c : children_of[static_cast<std::size_t>(old)]) {
       queue.push_back(c);
+    }
+  }
+  // Two modules in one grid cell would intersect.
+  std::map<GridPosition, int> occupant;
+  for (std::size_t i = 0; i < body.modules_.size(); ++i) {
+    const auto placed = occupant.emplace(body.modules_[i].grid, body.original_index_[i]);
+    if (!placed.second) {
+      const GridPosition& g = body.modules_[i].grid;
+      std::ostringstream out;
+      out << "modules " << placed.first->second << " and " << body.original_index_[i] << " occupy the same grid cell ("
+          << g[0] << ", " << g[1] << ", " << g[2] << ")";
+      reject(out.str());
     }
   }
   return body;

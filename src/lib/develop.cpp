@@ -62,6 +62,11 @@ std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig
         continue;  // empty: the cell stays claimed
       }
       const ModuleType type = type_output == cppn::kOutputBrick ? ModuleType::kBrick : ModuleType::kHinge;
+      if (type == ModuleType::kHinge && cell[0] == 0 && cell[1] == 0) {
+        // Straight above or below the core: the brain genotype has no cell for a hinge there
+        // (its 2D projection is the core's cell), so the slot stays empty, as if the CPPN said so.
+        continue;
+      }
       const int rotation = argmax(out, cppn::kOutputRotation0, kRotationChoices) - cppn::kOutputRotation0;
       specs.push_back(ModuleSpec{static_cast<int>(type), rotation, parent.index, s});
       queue.push_back(Growing{static_cast<int>(specs.size()) - 1, type, depth, cell,

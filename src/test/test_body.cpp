@@ -108,3 +108,15 @@ TEST(BodyGrid, RotatedHingeTurnsBrickSlotsIntoZ) {
       {{kCore, 0, -1, 0}, {kHinge, 1, 0, 0}, {kBrick, 0, 1, 0}, {kBrick, 0, 2, lamarck::slot::kBrickLeft}}, 10);
   EXPECT_EQ(body.module(3).grid, (lamarck::GridPosition{2, 0, 1}));
 }
+
+TEST(BodyValidation, RejectsRotatedCore) {
+  EXPECT_NE(rejection({{kCore, 1, -1, 0}}).find("cannot be rotated"), std::string::npos);
+}
+
+TEST(BodyValidation, RejectsModulesInOneCell) {
+  // core -> front brick -> left brick -> left brick -> left brick: the fourth brick is back at
+  // the core's right... build a ring: (1,0) -> (1,1) -> (0,1) -> (0,0)? The core is there.
+  const std::string message =
+      rejection({{kCore, 0, -1, 0}, {kBrick, 0, 0, 0}, {kBrick, 0, 1, 1}, {kBrick, 0, 2, 1}, {kBrick, 0, 3, 1}});
+  EXPECT_NE(message.find("occupy the same grid cell (0, 0, 0)"), std::string::npos) << message;
+}

@@ -77,7 +77,8 @@ Body stackedRobot() {
 }
 
 /// A random body of 1..10 modules grown like a development: random parent with a free slot,
-/// random type (brick or hinge) and rotation; a module whose 3D cell is taken is not placed.
+/// random type (brick or hinge) and rotation; a module whose 3D cell is taken is not placed
+/// (Body::fromSpecs rejects it).
 Body randomBody(Rng& rng) {
   const int target = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(maxModules())));
   std::vector<ModuleSpec> specs{{kCore, 0, -1, 0}};
@@ -97,22 +98,10 @@ Body randomBody(Rng& rng) {
     ModuleSpec child{rng.bernoulli(0.55) ? kHinge : kBrick, static_cast<int>(rng.below(2)), parent, slot};
     std::vector<ModuleSpec> trial = specs;
     trial.push_back(child);
-    Body grown = Body::fromSpecs(trial, maxModules());
-    // Find the new module (the last spec) and reject it when its 3D cell is occupied.
-    const int new_spec = static_cast<int>(trial.size()) - 1;
-    int added = -1;
-    for (std::size_t m = 0; m < grown.size(); ++m) {
-      if (grown.originalIndex()[m] == new_spec) {
-        added = static_cast<int>(m);
-      }
-    }
-    bool collides = false;
-    for (std::size_t m = 0; m < grown.size(); ++m) {
-      collides = collides || (static_cast<int>(m) != added && grown.modules()[m].grid == grown.module(added).grid);
-    }
-    if (!collides) {
+    try {
+      body = Body::fromSpecs(trial, maxModules());  // rejects a module whose 3D cell is taken
       specs = trial;
-      body = grown;
+    } catch (const std::invalid_argument&) {
     }
   }
   return body;

@@ -15,7 +15,7 @@ namespace lamarck {
 enum class ModuleType : std::uint8_t { kCore = 0, kBrick = 1, kHinge = 2 };
 
 /// Slots of each module type. A child at slot s of its parent is turned about the parent's z
-/// axis by slotYaw(type, s) and placed one grid cell further along the turned x axis.
+/// axis by slotQuarterTurns(type, s) and placed one grid cell further along the turned x axis.
 namespace slot {
 constexpr int kCoreFront = 0;
 constexpr int kCoreRight = 1;
@@ -62,9 +62,10 @@ struct Module {
 /// message that names the first problem found.
 class Body {
  public:
-  /// Validates and builds a body. The specs may be in any order that lists a parent before its
-  /// children... or not: the body is re-ordered breadth-first (by slot) from the core, and
-  /// originalIndex() maps back.
+  /// Validates and builds a body. The specs may come in any order: the body is re-ordered
+  /// breadth-first (by slot) from the core, and originalIndex() maps back. Rejected: no core or
+  /// two, a rotated core, unknown types, rotations other than 0/1, missing parents, slots the
+  /// parent lacks or uses twice, cycles, more than max_modules, two modules in one grid cell.
   static Body fromSpecs(const std::vector<ModuleSpec>& specs, int max_modules);
 
   const std::vector<Module>& modules() const { return modules_; }

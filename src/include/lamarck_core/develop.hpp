@@ -7,7 +7,9 @@
 // CPPN then says "empty") and the CPPN is asked with (bias 1, x, y, z, chain length = tree depth
 // of the new module): the module type is the highest of (empty, brick, hinge) and the rotation
 // the highest of (rotation 0, rotation 90), ties going to the first. Development stops once
-// RobotConfig::max_modules modules exist. The same genome always develops the same body.
+// RobotConfig::max_modules modules exist. A hinge is never placed in the core's column
+// (2D cell (0, 0)): the brain genotype has no cell for it, so that slot stays empty.
+// The same genome always develops the same body.
 #pragma once
 
 #include <vector>

@@ -1,0 +1,27 @@
+# The two commands of the README, and their parts.
+#   make run    install what is missing, build, run the quick Lamarckian-vs-Darwinian job
+#   make test   install what is missing, build, run every test; ends with "N passed, N failed"
+SHELL := /bin/bash
+# Debian's python3 (with catkin_pkg) must come before any other on PATH.
+export PATH := /usr/bin:/bin:$(PATH)
+CATKIN := catkin_make --source . -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: deps build run test bench clean
+
+deps:
+	@bash scripts/install_deps.sh
+
+build: deps
+	$(CATKIN)
+
+run: build
+	@bash scripts/run_main.sh
+
+test: build
+	@bash scripts/run_tests.sh
+
+bench: build
+	@bash lamarck_sim/scripts/bench.sh
+
+clean:
+	rm -rf build devel

@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.10)
+project(lamarck_learning)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs lamarck_sim roscpp)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES lamarck_learning_ros
+  CATKIN_DEPENDS lamarck_core lamarck_msgs lamarck_sim roscpp)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+add_definitions(-DLAMARCK_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/paper.yaml")
+
+add_library(lamarck_learning_ros src/learner.cpp)
+target_link_libraries(lamarck_learning_ros ${catkin_LIBRARIES})
+add_dependencies(lamarck_learning_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(learner src/learner_node.cpp)
+target_link_libraries(learner lamarck_learning_ros ${catkin_LIBRARIES})
+
+add_executable(learn src/learn_main.cpp)
+target_link_libraries(learn ${catkin_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
+
+install(TARGETS lamarck_learning_ros learner learn
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

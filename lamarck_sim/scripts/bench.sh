@@ -1,0 +1,154 @@
+#!/usr/bin/env bash
+# bench.sh [ROBOT.yaml ...]
+#
+# Compares the cost of one evaluation through the `evaluate` command (controller, steering,
+# sampling and bookkeeping included) with MuJoCo's raw stepping of the same model
+# (`mujoco-testspeed` on the MJCF that the simulator builds), for each example robot in
+# config/robots/*.yaml or the robot files given. Target (DESIGN.md): ratio <= 1.15.
+#
+# Environment:
+#   BENCH_REPEAT      evaluations per evaluate call (default 3); testspeed steps as many
+#   BENCH_CONFIG      configuration file (default: config/paper.yaml of this workspace)
+#   LAMARCK_EVALUATE  the evaluate binary (default: devel/lib/lamarck_sim/evaluate)
+#   MUJOCO_TESTSPEED  the testspeed binary (default: mujoco-testspeed on the PATH)
+#
+# Each side runs twice, interleaved, and the minimum is kept to damp the noise of a shared
+# machine. testspeed runs with one thread and ctrlnoise 0 (all controls stay 0), so its robot
+# lies still while the evaluated one walks: contacts differ a little between the two.
+set -euo pipefail
+
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+python=/usr/bin/python3
+evaluate="${LAMARCK_EVALUATE:-$root/devel/lib/lamarck_sim/evaluate}"
+testspeed="${MUJOCO_TESTSPEED:-$(command -v mujoco-testspeed || true)}"
+config="${BENCH_CONFIG:-$root/config/paper.yaml}"
+repeat="${BENCH_REPEAT:-3}"
+
+if [[ ! -x "$evaluate" ]]; then
+  echo "bench.sh: no evaluate binary at $evaluate (build the workspace or set LAMARCK_EVALUATE)" >&2
+  exit 2
+fi
+if [[ -z "$testspeed" || ! -x "$testspeed" ]]; then
+  echo "bench.sh: mujoco-testspeed not found (Debian package libmujoco-dev / mujoco-tools, or set MUJOCO_TESTSPEED)" >&2
+  exit 2
+fi
+if [[ ! "$repeat" =~ ^[1-9][0-9]*$ ]]; then
+  echo "bench.sh: BENCH_REPEAT must be a positive integer, not '$repeat'" >&2
+  exit 2
+fi
+
+if [[ $# -gt 0 ]]; then
+  robots=("$@")
+else
+  shopt -s nullglob
+  robots=("$root"/config/robots/*.yaml)
+  shopt -u nullglob
+fi
+if [[ ${#robots[@]} -eq 0 ]]; then
+  echo "bench.sh: no robot files in $root/config/robots" >&2
+  exit 2
+fi
+
+# The task duration of the configuration (following `base` files, default 40 s as in config.hpp).
+duration="$("$python" - "$config" <<'EOF'
+import os, sys, yaml
+
+def load(path, depth=0):
+    if depth > 8:
+        sys.exit("bench.sh: 'base' files nest too deeply at " + path)
+    with open(path) as f:
+        node = yaml.safe_load(f) or {}
+    base = node.get("base")
+    if base is None:
+        return node
+    merged = load(base if base.startswith("/") else os.path.join(os.path.dirname(path), base), depth + 1)
+    def merge(into, over):
+        for k, v in over.items():
+            if isinstance(v, dict) and isinstance(into.get(k), dict):
+                merge(into[k], v)
+            else:
+                into[k] = v
+    merge(merged, {k: v for k, v in node.items() if k != "base"})
+    return merged
+
+print(float((load(sys.argv[1]).get("task") or {}).get("duration", 40.0)))
+EOF
+)"
+
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+# evaluate ROBOT XML -> "seconds_per_evaluation timestep integrator stable"
+run_evaluate() {
+  local status=0 json
+  json="$("$evaluate" "$1" --config "$config" --threads 1 --repeat "$repeat" --mjcf "$2")" || status=$?
+  if [[ $status -ne 0 && $status -ne 3 ]]; then
+    echo "bench.sh: evaluate failed on $1 (exit $status): $json" >&2
+    return 1
+  fi
+  "$python" -c '
+import json, sys
+d = json.loads(sys.argv[1])
+print(d["seconds_per_evaluation"], repr(float(d["timestep"])), d["integrator"], "yes" if d["stable"] else "no")
+' "$json"
+}
+
+# testspeed XML NSTEPS -> seconds for NSTEPS steps
+run_testspeed() {
+  local out
+  out="$("$testspeed" "$1" "$2" 1 0)"
+  "$python" -c '
+import re, sys
+text, steps = sys.argv[1], int(sys.argv[2])
+m = re.search(r"Simulation time\s*:\s*([0-9.eE+-]+)\s*s", text)
+if m:
+    print(float(m.group(1)))
+else:
+    m = re.search(r"Steps per second\s*:\s*([0-9.eE+-]+)", text)
+    if not m:
+        sys.exit("bench.sh: cannot parse the mujoco-testspeed output:\n" + text)
+    print(steps / float(m.group(1)))
+' "$out" "$2"
+}
+
+min() { "$python" -c 'import sys; print(min(float(a) for a in sys.argv[1:]))' "$@"; }
+
+echo "# Evaluation cost vs raw MuJoCo stepping"
+echo
+echo "config: $config, duration ${duration} s, evaluate --threads 1 --repeat $repeat, testspeed 1 thread ctrlnoise 0, best of 2 interleaved runs"
+echo
+echo "| robot | timestep | integrator | steps per evaluation | evaluate (s/eval) | testspeed (s/eval) | ratio | stable |"
+echo "|---|---:|---|---:|---:|---:|---:|---|"
+
+ratios=()
+for robot in "${robots[@]}"; do
+  name="$(basename "$robot" .yaml)"
+  xml="$tmp/$name.xml"
+  eval_times=()
+  speed_times=()
+  steps=""
+  for round in 1 2; do
+    read -r seconds timestep integrator stable < <(run_evaluate "$robot" "$xml")
+    eval_times+=("$seconds")
+    if [[ -z "$steps" ]]; then
+      steps="$("$python" -c 'import sys; print(round(float(sys.argv[1]) / float(sys.argv[2])))' "$duration" "$timestep")"
+    fi
+    total="$(run_testspeed "$xml" $((steps * repeat)))"
+    speed_times+=("$("$python" -c 'import sys; print(float(sys.argv[1]) / int(sys.argv[2]))' "$total" "$repeat")")
+    echo "  $name round $round: evaluate ${seconds} s, testspeed ${speed_times[-1]} s" >&2
+  done
+  e="$(min "${eval_times[@]}")"
+  t="$(min "${speed_times[@]}")"
+  ratio="$("$python" -c 'import sys; print("%.3f" % (float(sys.argv[1]) / float(sys.argv[2])))' "$e" "$t")"
+  ratios+=("$ratio")
+  printf '| %s | %s | %s | %s | %.3f | %.3f | %s | %s |\n' "$name" "$timestep" "$integrator" "$steps" "$e" "$t" \
+    "$ratio" "$stable"
+done
+
+echo
+"$python" -c '
+import sys
+r = [float(a) for a in sys.argv[1:]]
+mean = sum(r) / len(r)
+print("mean ratio evaluate / testspeed: %.3f over %d robots (target <= 1.15: %s)" % (mean, len(r), "met" if mean <= 1.15 else "not met"))
+' "${ratios[@]}"

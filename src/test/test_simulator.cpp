@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+
+#include "lamarck_core/random.hpp"
+#include "lamarck_core/robot_file.hpp"
+#include "lamarck_core/simulator.hpp"
+
+using lamarck::Body;
+using lamarck::Config;
+using lamarck::Simulator;
+
+namespace {
+
+const char* const kExamples[] = {"plus", "snake", "spider", "tee"};
+
+Config paperConfig() { return lamarck::loadConfig(std::string(LAMARCK_CONFIG_DIR) + "/paper.yaml"); }
+
+lamarck::RobotFile example(const std::string& name) {
+  return lamarck::loadRobotFile(std::string(LAMARCK_CONFIG_DIR) + "/robots/" + name + ".yaml");
+}
+
+std::vector<std::vector<double>> randomBatch(const Simulator& sim, int count, std::uint64_t seed) {
+  lamarck::Rng rng(seed);
+  std::vector<std::vector<double>> batch;
+  for (int k = 0; k < count; ++k) {
+    std::vector<double> w;
+    for (int i = 0; i < sim.layout().parameterCount(); ++i) {
+      w.push_back(rng.normal(0.0, 1.5));
+    }
+    batch.push_back(w);
+  }
+  return batch;
+}
+
+}  // namespace
+
+TEST(Simulator, ExamplesCompileWithActuatorsPerHinge) {
+  const Config config = paperConfig();
+  for (const char* name : kExamples) {
+    const lamarck::RobotFile robot = example(name);
+    const Body body = Body::fromSpecs(robot.modules, config.robot.max_modules);
+    const Simulator sim(body, config);
+    EXPECT_EQ(sim.model()->nu, 2 * static_cast<int>(body.hinges().size())) << name;
+    EXPECT_EQ(sim.model()->nq, 7 + static_cast<int>(body.hinges().size())) << name;
+    EXPECT_EQ(sim.model()->nsite, static_cast<int>(body.size())) << name;
+    EXPECT_EQ(static_cast<int>(robot.brain.size()), sim.layout().parameterCount()) << name << " brain length";
+  }
+}
+
+TEST(Simulator, RobotStartsOnTheGround) {
+  Config config = paperConfig();
+  config.task.duration = 0.2;
+  const lamarck::RobotFile robot = example("spider");
+  const Simulator sim(Body::fromSpecs(robot.modules, 10), config);
+  double lowest = INFINITY;
+  const auto on_frame = [&lowest](const mjModel* m, const mjData* d) {
+    if (d->time > 0.0) {
+      return;
+    }
+    for (int g = 1; g < m->ngeom; ++g) {
+      const mjtNum* r = d->geom_xmat + 9 * g;
+      const mjtNum* s = m->geom_size + 3 * g;
+      lowest = std::min(lowest, d->geom_xpos[3 * g + 2] - (std::fabs(r[6]) * s[0] + std::fabs(r[7]) * s[1] +
+                                                              std::fabs(r[8]) * s[2]));
+    }
+  };
+  sim.evaluateOne(robot.brain, config.task, on_frame, 0.1);
+  EXPECT_NEAR(lowest, 0.0, 1e-9);
+}
+
+TEST(Simulator, PlusRobotMoves) {
+  const Config config = paperConfig();
+  const lamarck::RobotFile robot = example("plus");
+  const Simulator sim(Body::fromSpecs(robot.modules, 10), config);
+  const auto result = sim.evaluate({robot.brain}, config.task, 1).front();
+  ASSERT_TRUE(result.stable) << result.problem;
+  EXPECT_GE(std::hypot(result.final_position[0], result.final_position[1]), 0.3);
+  EXPECT_EQ(result.times.size(), 201U);  // 40 s at 5 Hz, both ends included
+  EXPECT_EQ(result.qpos.size(), result.times.size() * static_cast<std::size_t>(result.qpos_width));
+}
+
+TEST(Simulator, DeterministicAcrossThreadsRunsAndBatches) {
+  Config config = paperConfig();
+  config.task.duration = 6.0;
+  const lamarck::RobotFile robot = example("spider");
+  const Simulator sim(Body::fromSpecs(robot.modules, 10), config);
+  const auto batch = randomBatch(sim, 4, 11);
+  const auto one = sim.evaluate(batch, config.task, 1);
+  const auto two = sim.evaluate(batch, config.task, 2);
+  const auto again = sim.evaluate(batch, config.task, 2);
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    EXPECT_EQ(one[k].fitness, two[k].fitness) << k;
+    EXPECT_EQ(one[k].fitness, again[k].fitness) << k;
+    EXPECT_EQ(one[k].qpos, two[k].qpos) << k;
+  }
+  // A vector's result does not depend on the rest of the batch.
+  const auto alone = sim.evaluate({batch[2]}, config.task, 1);
+  EXPECT_EQ(alone[0].fitness, one[2].fitness);
+  EXPECT_EQ(alone[0].qpos, one[2].qpos);
+}
+
+TEST(Simulator, RejectsBadBatches) {
+  const Config config = paperConfig();
+  const lamarck::RobotFile robot = example("plus");
+  const Simulator sim(Body::fromSpecs(robot.modules, 10), config);
+  EXPECT_NE(sim.checkBatch({}, config.task).find("no weight vectors"), std::string::npos);
+  EXPECT_NE(sim.checkBatch({robot.brain, {1.0, 2.0}}, config.task).find("vector 1"), std::string::npos);
+  std::vector<double> nan_brain = robot.brain;
+  nan_brain[0] = NAN;
+  EXPECT_NE(sim.checkBatch({nan_brain}, config.task).find("not finite"), std::string::npos);
+  lamarck::TaskConfig bad_task = config.task;
+  bad_task.control_rate = 3.0;  // 1/3 s is not a whole number of timesteps
+  EXPECT_NE(sim.checkBatch({robot.brain}, bad_task).find("control period"), std::string::npos);
+  EXPECT_THROW(sim.evaluate({}, config.task, 1), std::invalid_argument);
+}
+
+TEST(Simulator, ReportsUnstableSimulation) {
+  Config config = paperConfig();
+  config.physics.integrator = "Euler";
+  config.physics.timestep = 0.02;
+  config.physics.kp = 1e5;
+  config.robot.hinge_effort = 1e5;
+  config.task.duration = 4.0;
+  const lamarck::RobotFile robot = example("plus");
+  const Simulator sim(Body::fromSpecs(robot.modules, 10), config);
+  const auto result = sim.evaluate({robot.brain}, config.task, 1).front();
+  EXPECT_FALSE(result.stable);
+  EXPECT_TRUE(std::isnan(result.fitness));
+  EXPECT_FALSE(result.problem.empty());
+}

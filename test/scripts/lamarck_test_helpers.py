@@ -1,0 +1,57 @@
+"""Helpers shared by the rostest nodes: robot files and configs as messages."""
+import os
+
+import yaml
+from geometry_msgs.msg import Point
+from lamarck_msgs.msg import CpgWeights, Module, RobotBody, TaskSettings
+
+TYPES = {"core": 0, "brick": 1, "hinge": 2}
+SLOTS = {
+    0: {"front": 0, "right": 1, "back": 2, "left": 3},
+    1: {"front": 0, "left": 1, "right": 2},
+    2: {"attachment": 0},
+}
+
+
+def load_robot(path):
+    """Reads a robot file (README, "Robot files") into (name, RobotBody, CpgWeights)."""
+    with open(path) as stream:
+        data = yaml.safe_load(stream)
+    body = RobotBody()
+    for entry in data["body"]:
+        module = Module()
+        module.type = TYPES[entry["type"]]
+        module.parent = entry.get("parent", -1)
+        module.rotation = entry.get("rotation", 0) // 90
+        slot = entry.get("slot", 0)
+        if isinstance(slot, str):
+            parent_type = body.modules[module.parent].type
+            slot = SLOTS[parent_type][slot]
+        module.slot = slot
+        body.modules.append(module)
+    return data.get("name", os.path.basename(path)), body, CpgWeights(weights=data.get("brain", []))
+
+
+def load_task(config_path):
+    """The task section of a config file (following its `base` files) as TaskSettings."""
+    merged = {}
+    chain = []
+    path = config_path
+    while path:
+        with open(path) as stream:
+            data = yaml.safe_load(stream) or {}
+        chain.append(data)
+        base = data.get("base")
+        path = os.path.join(os.path.dirname(path), base) if base else None
+    for data in reversed(chain):
+        merged.update(data.get("task", {}))
+    task = TaskSettings()
+    task.duration = merged["duration"]
+    task.control_rate = merged["control_rate"]
+    task.sample_rate = merged["sample_rate"]
+    task.targets = [Point(x=p[0], y=p[1], z=0.0) for p in merged["targets"]]
+    task.target_tolerance = merged["target_tolerance"]
+    task.path_penalty = merged["path_penalty"]
+    task.steering_exponent = merged["steering_exponent"]
+    task.steering = merged["steering"]
+    return task

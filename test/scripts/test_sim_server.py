@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""rostest: sim_server answers Evaluate for the example robots, rejects malformed requests with
+a message naming the problem, and keeps serving afterwards."""
+import copy
+import glob
+import math
+import os
+import sys
+import unittest
+
+import rospy
+import rostest
+from lamarck_msgs.msg import CpgWeights, Module
+from lamarck_msgs.srv import Evaluate, EvaluateRequest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lamarck_test_helpers import load_robot, load_task  # noqa: E402
+
+
+class SimServerTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_sim_server")
+        rospy.wait_for_service("evaluate", timeout=60.0)
+        cls.evaluate = rospy.ServiceProxy("evaluate", Evaluate)
+        cls.task = load_task(rospy.get_param("~config"))
+        cls.robots = [load_robot(p) for p in sorted(glob.glob(os.path.join(rospy.get_param("~robots"), "*.yaml")))]
+        cls.plus = next(r for r in cls.robots if r[0] == "plus")
+
+    def request(self, body, brains):
+        return EvaluateRequest(body=body, brains=brains, task=self.task)
+
+    def assert_rejected(self, request, *words):
+        response = self.evaluate(request)
+        self.assertFalse(response.success, "accepted a bad request")
+        for word in words:
+            self.assertIn(word, response.message)
+        self.assertEqual(len(response.fitness), 0)
+        # The server keeps serving good requests.
+        self.assert_good(self.plus)
+
+    def assert_good(self, robot, copies=1):
+        name, body, brain = robot
+        response = self.evaluate(self.request(body, [brain] * copies))
+        self.assertTrue(response.success, name + ": " + response.message)
+        self.assertEqual(len(response.fitness), copies)
+        self.assertTrue(all(math.isfinite(f) for f in response.fitness), name)
+        self.assertEqual(len(set(response.fitness)), 1, name + ": copies of one brain differ")
+        samples = int(round(self.task.duration * self.task.sample_rate)) + 1
+        self.assertEqual(len(response.trajectories[0].core), samples)
+        self.assertEqual(len(response.trajectories[0].qpos), samples * response.trajectories[0].qpos_width)
+        return response
+
+    def test_examples(self):
+        self.assertGreaterEqual(len(self.robots), 4)
+        for robot in self.robots:
+            self.assert_good(robot, copies=2)
+
+    def test_cyclic_body(self):
+        _, body, brain = copy.deepcopy(self.plus)
+        body.modules[1].parent = 5  # hinge 1 under brick 5, which hangs from hinge 1
+        self.assert_rejected(self.request(body, [brain]), "cycle")
+
+    def test_too_many_modules(self):
+        _, body, brain = copy.deepcopy(self.plus)
+        body.modules.append(Module(type=Module.BRICK, parent=5, slot=0))
+        body.modules.append(Module(type=Module.BRICK, parent=9, slot=0))
+        self.assertEqual(len(body.modules), 11)
+        self.assert_rejected(self.request(body, [brain]), "11 modules")
+
+    def test_unknown_module_type(self):
+        _, body, brain = copy.deepcopy(self.plus)
+        body.modules[5].type = 7
+        self.assert_rejected(self.request(body, [brain]), "unknown module type 7")
+
+    def test_slot_used_twice(self):
+        _, body, brain = copy.deepcopy(self.plus)
+        body.modules[2].slot = 0  # the core's front slot already holds hinge 1
+        self.assert_rejected(self.request(body, [brain]), "used twice")
+
+    def test_wrong_weight_length(self):
+        _, body, brain = self.plus
+        short = CpgWeights(weights=brain.weights[:-1])
+        self.assert_rejected(self.request(body, [brain, short]), "vector 1", "values but this body's CPG needs")
+
+    def test_nan_weights(self):
+        _, body, brain = self.plus
+        bad = CpgWeights(weights=list(brain.weights))
+        bad.weights[3] = float("nan")
+        self.assert_rejected(self.request(body, [bad]), "not finite")
+
+    def test_empty_batch(self):
+        _, body, _ = self.plus
+        self.assert_rejected(self.request(body, []), "no weight vectors")
+
+
+if __name__ == "__main__":
+    rostest.rosrun("lamarck_tests", "sim_server_evaluate", SimServerTest)
