@@ -1,0 +1,17 @@
+# One robot ever made in a run: its genotypes, body, brain and what learning did.
+uint32 id                       # unique in the run, in order of birth
+uint32 generation               # 0: the initial population
+uint32[] parent_ids             # [first tournament winner, second]; empty in generation 0
+CppnGenome body_genome
+uint32 brain_grid_size          # G of the brain genotype
+float64[] brain_genotype        # (G*G-1) x 14, row-major: the genotype passed on to offspring
+                                # (after write-back in the Lamarckian system)
+RobotBody body                  # the developed body
+CpgWeights inherited            # weights read from the genotype at birth
+CpgWeights learned              # the best weights found by learning
+bool was_learned                # false for a body without hinges (fitness 0, not learned)
+float64 fitness_before          # fitness of the inherited weights
+float64 fitness_after           # fitness of the learned weights: the individual's fitness
+uint32 evaluations              # simulations spent on learning
+float64[] learning_curve        # best fitness after each RevDE iteration
+Trajectory trajectory           # the path of the learned brain
