@@ -78,8 +78,9 @@ revde:
 evolution:
   population: 50
   offspring: 25
-  generations: 30
+  generations: 30               # including the initial one: 50 + 29 x 25 = 775 bodies
   tournament_size: 2
   crossover_probability: 0.8
   mutation_probability: 0.8
-  max_in_flight: 25
+  max_in_flight: 25             # Learn requests in flight at once (a whole generation)
+  fixed_body_lamarckian: true   # inheritance of the fixed-body control runs

@@ -182,6 +182,7 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("crossover_probability", e.crossover_probability);
     s.read("mutation_probability", e.mutation_probability);
     s.read("max_in_flight", e.max_in_flight);
+    s.read("fixed_body_lamarckian", e.fixed_body_lamarckian);
     s.finish();
   }
 }
@@ -227,8 +228,9 @@ void validateConfig(const Config& c) {
   require(c.brain.grid_size >= 3 && c.brain.grid_size % 2 == 1, "brain.grid_size must be odd and at least 3");
   require(c.revde.population >= 3, "revde.population must be at least 3");
   require(c.revde.iterations >= 1, "revde.iterations must be at least 1");
-  require(c.evolution.population >= 2 && c.evolution.offspring >= 1 && c.evolution.generations >= 0,
-          "evolution: population >= 2, offspring >= 1, generations >= 0");
+  require(c.evolution.population >= 2 && c.evolution.offspring >= 1 && c.evolution.generations >= 1,
+          "evolution: population >= 2, offspring >= 1, generations >= 1");
+  require(c.evolution.tournament_size >= 1, "evolution.tournament_size must be at least 1");
   require(c.evolution.offspring <= c.evolution.population, "evolution.offspring must not exceed the population");
   require(c.evolution.max_in_flight >= 1, "evolution.max_in_flight must be at least 1");
   require(c.threads >= 0, "threads must be non-negative");

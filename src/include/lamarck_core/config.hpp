@@ -105,11 +105,12 @@ struct RevdeConfig {
 struct EvolutionConfig {
   int population = 50;
   int offspring = 25;
-  int generations = 30;
+  int generations = 30;  ///< including the initial population: 50 + 29 x 25 = 775 bodies
   int tournament_size = 2;
   double crossover_probability = 0.8;
   double mutation_probability = 0.8;
-  int max_in_flight = 25;
+  int max_in_flight = 25;              ///< Learn requests in flight at once
+  bool fixed_body_lamarckian = true;   ///< inheritance of the fixed-body control runs
 };
 
 struct Config {

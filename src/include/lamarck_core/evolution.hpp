@@ -1,0 +1,130 @@
+// The outer evolution loop of the paper (Algorithm 1), without the learning itself: breeding,
+// inheritance, selection. Learning happens outside (through the Learn service, many at once);
+// its results come back through setLearned in any order.
+//
+// Generation 0 is the initial population of random genotypes; every later generation breeds
+// `offspring` newborns from the current population:
+//   - two binary tournaments (with replacement) on fitness after learning pick two parents;
+//   - body: CPPN crossover of the parents (with crossover_probability, else a copy of the
+//     better parent's), then a CPPN mutation (with mutation_probability); in fixed_body mode
+//     the better parent's body genome unchanged;
+//   - brain: the better parent's brain genotype (fitness after learning; ties: the first
+//     parent), mutated;
+// and survivor selection keeps the best (population - offspring) of the old population plus
+// every newborn. Lamarckian: the learned weights are written back into the newborn's brain
+// genotype; Darwinian: the genotype stays as it was born.
+//
+// Every random draw comes from a stream seeded by (run seed, generation, newborn, purpose), and
+// breeding happens in id order, so a run with the same seed gives the same individuals whatever
+// the order in which learning results arrive.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "lamarck_core/body.hpp"
+#include "lamarck_core/brain_genotype.hpp"
+#include "lamarck_core/config.hpp"
+#include "lamarck_core/cppn_genome.hpp"
+#include "lamarck_core/random.hpp"
+
+namespace lamarck {
+
+enum class EvolutionMode { kLamarckian, kDarwinian, kFixedBody };
+
+/// "lamarckian", "darwinian" or "fixed_body"; throws std::invalid_argument otherwise.
+EvolutionMode parseEvolutionMode(const std::string& name);
+std::string evolutionModeName(EvolutionMode mode);
+
+/// What learning made of a newborn.
+struct LearningResult {
+  bool learned = false;
+  std::vector<double> weights;
+  double fitness_before = 0.0;
+  double fitness_after = 0.0;
+  int evaluations = 0;
+  std::vector<double> learning_curve;
+};
+
+struct Individual {
+  std::uint32_t id = 0;
+  std::uint32_t generation = 0;
+  std::vector<std::uint32_t> parents;
+  CppnGenome body_genome;
+  BrainGenotype brain;           ///< the genotype passed on (after write-back when Lamarckian)
+  Body body;
+  std::vector<double> inherited;  ///< CPG weights read from the brain genotype at birth
+  bool has_result = false;
+  LearningResult result;
+  double fitness() const { return result.fitness_after; }
+};
+
+struct GenerationSummary {
+  std::uint32_t index = 0;
+  std::vector<std::uint32_t> population;
+  std::vector<std::uint32_t> offspring;
+  double best_fitness = 0.0;
+  double mean_fitness = 0.0;
+  double median_fitness = 0.0;
+  double mean_fitness_before = 0.0;
+  double mean_learning_delta = 0.0;
+};
+
+/// A k-tournament with replacement: k random members, the fittest wins (ties: the first drawn).
+/// Returns an index into `fitness`.
+std::size_t tournament(const std::vector<double>& fitness, int size, Rng& rng);
+
+/// Indices of the survivors: the best `keep` of `old_fitness` (ties: the lower index) followed
+/// by every offspring, as indices old.size() + j.
+std::vector<std::size_t> survivorIndices(const std::vector<double>& old_fitness, std::size_t offspring, std::size_t keep);
+
+/// The parent whose brain is inherited: the better by fitness, ties to the first.
+const Individual& brainParent(const Individual& first, const Individual& second);
+
+class Evolution {
+ public:
+  Evolution(const Config& config, EvolutionMode mode, std::uint64_t seed);
+
+  EvolutionMode mode() const { return mode_; }
+  std::uint64_t seed() const { return seed_; }
+  /// Generations completed so far.
+  int completedGenerations() const { return completed_; }
+  bool done() const { return completed_ >= config_.evolution.generations; }
+
+  /// Makes the newborns of the next generation (the initial population first) and returns
+  /// their ids. Throws std::logic_error while newborns of the last call still await results.
+  std::vector<std::uint32_t> breed();
+
+  /// The seed of a newborn's learning.
+  std::uint64_t learningSeed(std::uint32_t id) const;
+
+  /// Stores a newborn's learning result; Lamarckian: writes the weights back into its brain
+  /// genotype. Throws std::invalid_argument for an unknown id or weights of the wrong length.
+  void setLearned(std::uint32_t id, const LearningResult& result);
+
+  /// After every newborn has a result: survivor selection and the generation's statistics.
+  GenerationSummary select();
+
+  const Individual& individual(std::uint32_t id) const { return individuals_.at(id); }
+  const std::map<std::uint32_t, Individual>& individuals() const { return individuals_; }
+  const std::vector<std::uint32_t>& population() const { return population_; }
+
+ private:
+  Individual makeIndividual(std::uint32_t generation, std::vector<std::uint32_t> parents, CppnGenome body_genome,
+                            BrainGenotype brain);
+  Rng stream(std::uint64_t generation, std::uint64_t newborn, RandomPurpose purpose) const;
+
+  Config config_;
+  EvolutionMode mode_;
+  std::uint64_t seed_;
+  InnovationDatabase innovations_;
+  std::map<std::uint32_t, Individual> individuals_;
+  std::vector<std::uint32_t> population_;
+  std::vector<std::uint32_t> newborns_;
+  std::uint32_t next_id_ = 0;
+  int completed_ = 0;
+};
+
+}  // namespace lamarck
