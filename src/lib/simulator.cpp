@@ -54,6 +54,11 @@ std::string fatalWarning(const mjData* d) {
   return {};
 }
 
+/// MuJoCo's default warning handler prints and appends to MUJOCO_LOG.TXT in the working
+/// directory. The simulator reads the warning counters of mjData instead and reports
+/// instability in the result, so the text warnings are dropped.
+void quietWarning(const char* /*message*/) {}
+
 }  // namespace
 
 double simulationTime(const mjData* data) { return data->time; }
@@ -77,6 +82,7 @@ Simulator::Simulator(const Body& body, const Config& config)
       layout_(CpgLayout::fromBody(body, config.cpg.neighbour_distance)),
       mjcf_(buildMjcf(body, config.robot, config.physics)),
       model_(compileMjcf(mjcf_)) {
+  mju_user_warning = quietWarning;
   for (int h : body_.hinges()) {
     const int joint = mj_name2id(model_.get(), mjOBJ_JOINT, ("hinge_" + std::to_string(h)).c_str());
     hinge_joint_.push_back(joint);
