@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.10)
+project(lamarck_evolution)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES lamarck_evolution_ros
+  CATKIN_DEPENDS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+add_definitions(-DLAMARCK_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/paper.yaml")
+
+add_library(lamarck_evolution_ros src/run_record.cpp src/evolver.cpp)
+target_link_libraries(lamarck_evolution_ros ${catkin_LIBRARIES})
+add_dependencies(lamarck_evolution_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(evolver src/evolver_node.cpp)
+target_link_libraries(evolver lamarck_evolution_ros ${catkin_LIBRARIES})
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
+  catkin_install_python(PROGRAMS scripts/report.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report.py)
+  catkin_add_nosetests(test/test_report.py)
+endif()
+
+install(TARGETS lamarck_evolution_ros evolver
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

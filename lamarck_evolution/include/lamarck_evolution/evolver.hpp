@@ -1,0 +1,54 @@
+// The evolver node: runs the evolution + learning loop of the paper, learning each newborn
+// through the Learn service (many requests in flight, over one or many learners), records the
+// run to a rosbag, publishes progress, and resumes from its bag after a crash.
+#pragma once
+
+#include <lamarck_msgs/Trajectory.h>
+#include <ros/ros.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lamarck_core/config.hpp"
+#include "lamarck_core/evolution.hpp"
+#include "lamarck_evolution/run_record.hpp"
+
+namespace lamarck_evolution {
+
+class Evolver {
+ public:
+  /// Reads ~config, ~mode (lamarckian | darwinian | fixed_body), ~seed, ~bag, ~learners (Learn
+  /// service names, default ["learn"]) and ~max_in_flight (default: the config's).
+  /// An existing bag is resumed: it must hold a run of the same mode, seed and configuration.
+  Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
+
+  /// Runs to the end (or until ROS shuts down); returns false when the run could not finish.
+  bool run();
+
+ private:
+  /// Learns the newborns that the bag does not hold yet, writing each to the bag when done.
+  bool learnNewborns(const std::vector<std::uint32_t>& ids);
+  void publishProgress(std::size_t done, std::size_t total);
+
+  lamarck::Config config_;
+  std::string config_yaml_;
+  lamarck::EvolutionMode mode_;
+  std::uint64_t seed_ = 0;
+  std::vector<std::string> learners_;
+  int max_in_flight_ = 1;
+  std::unique_ptr<lamarck::Evolution> evolution_;
+  std::unique_ptr<RunRecorder> recorder_;
+  RunContents previous_;  // what the bag held when this process started
+  ros::Publisher progress_;
+  ros::WallTime started_;
+  double previous_wall_seconds_ = 0.0;
+  std::uint64_t evaluations_total_ = 0;  // all individuals so far, including the bag's
+  std::uint64_t evaluations_here_ = 0;   // learned by this process
+  std::size_t learned_here_ = 0;
+  double best_so_far_ = 0.0;
+  double mean_so_far_ = 0.0;
+};
+
+}  // namespace lamarck_evolution

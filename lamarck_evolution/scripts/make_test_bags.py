@@ -1,0 +1,276 @@
+#!/usr/bin/env python3
+"""Write synthetic evolution bags with the real lamarck_msgs types, for developing and
+testing report.py without running a simulation.
+
+    make_test_bags.py --out DIR [--runs 2] [--population 8] [--offspring 4]
+                      [--generations 5] [--seed 1] [--systems lamarckian darwinian fixed_body]
+
+Writes DIR/<mode>_<run>.bag. The numbers come from a small seeded model, not from physics:
+each body has a learning potential (the fitness that learning adds) and a number of hinges
+(none: not learned, fitness 0); a Lamarckian newborn starts from a share of its parents'
+learned fitness, a Darwinian one only from its parents' inherited fitness; fixed-body runs
+copy a parent's body unchanged. Parents are chosen by binary tournament and the best
+`population` of parents and offspring survive. Messages are written in the evolver's layout:
+RunInfo first, then per generation its individuals (in a shuffled completion order) and its
+Generation record.
+"""
+
+import argparse
+import math
+import random
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import rosbag
+import yaml
+from genpy import Time
+from geometry_msgs.msg import Point
+from lamarck_msgs.msg import (CpgWeights, Generation, Individual, Module, RobotBody, RunInfo,
+                              Trajectory)
+
+MODES = ("lamarckian", "darwinian", "fixed_body")
+TARGETS = [[1.0, -1.0], [0.0, -2.0]]
+SAMPLE_RATE = 5.0
+GRID_SIZE = 3
+CORE_SLOT_CELLS = ((1, 0), (0, -1), (-1, 0), (0, 1))   # core slots front, right, back, left
+
+
+@dataclass
+class Settings:
+    population: int = 8
+    offspring: int = 4
+    generations: int = 5          # completed generations, the initial one included
+    revde_population: int = 10
+    revde_iterations: int = 3
+    samples: int = 20             # trajectory samples per robot
+
+    @property
+    def evaluations_per_learning(self):
+        return self.revde_population + (self.revde_iterations - 1) * 3 * self.revde_population
+
+
+@dataclass
+class Robot:
+    id: int
+    generation: int
+    parents: tuple
+    hinges: int
+    potential: float
+    fitness_before: float
+    fitness_after: float = 0.0
+    evaluations: int = 0
+    heading: float = 0.0
+
+
+@dataclass
+class RunTruth:
+    """What a run's bag should say, for checking the report against."""
+    mode: str
+    seed: int
+    bag: str
+    robots: dict = field(default_factory=dict)              # id -> Robot
+    populations: list = field(default_factory=list)         # ids after selection, per generation
+    evaluations: list = field(default_factory=list)         # cumulative, per generation
+    wall_seconds: list = field(default_factory=list)        # cumulative, per generation
+
+    def final_population_fitness(self):
+        return [self.robots[i].fitness_after for i in self.populations[-1]]
+
+    def newborns(self):
+        return [self.robots[i] for i in sorted(self.robots)]
+
+
+def config_yaml(settings, mode):
+    config = {
+        "mode": mode,
+        "task": {"duration": settings.samples / SAMPLE_RATE, "sample_rate": SAMPLE_RATE,
+                 "targets": TARGETS, "target_tolerance": 0.1},
+        "revde": {"population": settings.revde_population,
+                  "iterations": settings.revde_iterations},
+        "evolution": {"population": settings.population, "offspring": settings.offspring,
+                      "generations": settings.generations},
+    }
+    return yaml.safe_dump(config, sort_keys=False)
+
+
+def random_robot(rng, robot_id):
+    hinges = 0 if rng.random() < 0.1 else rng.randint(1, 4)
+    return Robot(id=robot_id, generation=0, parents=(), hinges=hinges,
+                 potential=rng.uniform(0.2, 1.0), fitness_before=abs(rng.gauss(0.0, 0.1)))
+
+
+def child_robot(rng, mode, robot_id, generation, first, second):
+    """A newborn of two parents, before learning."""
+    if mode == "fixed_body":
+        hinges, potential = first.hinges, first.potential
+    else:
+        hinges = max(0, min(4, first.hinges + rng.choice((-1, 0, 0, 1))))
+        potential = max(0.05, (first.potential + second.potential) / 2 + rng.gauss(0.0, 0.1))
+    if mode == "lamarckian":
+        start = 0.6 * (first.fitness_after + second.fitness_after) / 2
+    else:
+        start = 0.9 * (first.fitness_before + second.fitness_before) / 2
+    return Robot(id=robot_id, generation=generation, parents=(first.id, second.id),
+                 hinges=hinges, potential=potential,
+                 fitness_before=max(0.0, start + rng.gauss(0.0, 0.05)))
+
+
+def learn(rng, robot, mode, settings):
+    """What the learner would report: a body without hinges is not learned (fitness 0)."""
+    if robot.hinges == 0:
+        robot.fitness_before = robot.fitness_after = 0.0
+        return
+    scale = 0.15 if mode == "fixed_body" else 1.0
+    robot.fitness_after = robot.fitness_before + scale * robot.potential * rng.uniform(0.5, 1.0)
+    robot.evaluations = settings.evaluations_per_learning
+    robot.heading = rng.gauss(-0.8, 0.4)
+
+
+def tournament(rng, robots):
+    a, b = rng.sample(robots, 2)
+    return a if (a.fitness_after, -a.id) >= (b.fitness_after, -b.id) else b
+
+
+def select(robots, size):
+    return sorted(robots, key=lambda r: (-r.fitness_after, r.id))[:size]
+
+
+def body_message(robot):
+    modules = [Module(type=Module.CORE, rotation=0, parent=-1, slot=0, grid=[0, 0, 0])]
+    for slot in range(robot.hinges):
+        x, y = CORE_SLOT_CELLS[slot]
+        modules.append(Module(type=Module.HINGE, rotation=slot % 2, parent=0, slot=slot,
+                              grid=[x, y, 0]))
+    return RobotBody(modules=modules)
+
+
+def trajectory_message(rng, robot, settings):
+    """A wandering path from the origin whose length grows with the fitness."""
+    core, qpos, time = [], [], []
+    x = y = 0.0
+    step = 2.0 * robot.fitness_after / max(1, settings.samples - 1)
+    heading = robot.heading
+    for k in range(settings.samples):
+        if k:
+            heading += rng.gauss(0.0, 0.15)
+            x += step * math.cos(heading)
+            y += step * math.sin(heading)
+        time.append(k / SAMPLE_RATE)
+        core.append(Point(x=x, y=y, z=0.03))
+        qpos += [x, y, 0.03, 1.0, 0.0, 0.0, 0.0] + [0.0] * robot.hinges
+    return Trajectory(time=time, core=core, qpos_width=7 + robot.hinges, qpos=qpos)
+
+
+def individual_message(rng, robot, settings):
+    weights = [rng.uniform(-1, 1) for _ in range(robot.hinges)]
+    learned = [w + rng.gauss(0, 0.2) for w in weights] if robot.hinges else []
+    curve = [robot.fitness_before + (robot.fitness_after - robot.fitness_before) * (i + 1)
+             / settings.revde_iterations for i in range(settings.revde_iterations)]
+    return Individual(
+        id=robot.id, generation=robot.generation, parent_ids=list(robot.parents),
+        brain_grid_size=GRID_SIZE,
+        brain_genotype=[rng.uniform(-1, 1) for _ in range((GRID_SIZE ** 2 - 1) * 14)],
+        body=body_message(robot), inherited=CpgWeights(weights=weights),
+        learned=CpgWeights(weights=learned), was_learned=robot.hinges > 0,
+        fitness_before=robot.fitness_before, fitness_after=robot.fitness_after,
+        evaluations=robot.evaluations, learning_curve=curve if robot.hinges else [],
+        trajectory=trajectory_message(rng, robot, settings))
+
+
+def generation_message(index, population, offspring, evaluations, wall_seconds):
+    fitness = sorted(r.fitness_after for r in population)
+    middle = len(fitness) // 2
+    median = fitness[middle] if len(fitness) % 2 else (fitness[middle - 1] + fitness[middle]) / 2
+    return Generation(
+        index=index, population=[r.id for r in population], offspring=[r.id for r in offspring],
+        best_fitness=fitness[-1], mean_fitness=sum(fitness) / len(fitness), median_fitness=median,
+        mean_fitness_before=sum(r.fitness_before for r in offspring) / len(offspring),
+        mean_learning_delta=sum(r.fitness_after - r.fitness_before for r in offspring)
+        / len(offspring),
+        evaluations=evaluations, wall_seconds=wall_seconds)
+
+
+def write_run(path, mode, seed, settings, duplicate=False):
+    """Write one run's bag; return its RunTruth. With `duplicate`, one individual is
+    recorded a second time (identical), as a resumed run may do."""
+    rng = random.Random(f"{mode}-{seed}")
+    truth = RunTruth(mode=mode, seed=seed, bag=str(path))
+    clock = [0]
+
+    def stamp():
+        clock[0] += 1
+        return Time(1000 + clock[0])
+
+    speed = rng.uniform(150.0, 250.0)     # evaluations per wall second
+    evaluations, population, next_id = 0, [], 0
+    with rosbag.Bag(str(path), "w") as bag:
+        bag.write("/lamarck/run_info", RunInfo(mode=mode, seed=seed,
+                                               config_yaml=config_yaml(settings, mode),
+                                               started="2026-01-01T00:00:00Z"), stamp())
+        for index in range(settings.generations):
+            if index == 0:
+                born = [random_robot(rng, i) for i in range(settings.population)]
+            else:
+                born = [child_robot(rng, mode, next_id + k, index, tournament(rng, population),
+                                    tournament(rng, population))
+                        for k in range(settings.offspring)]
+            next_id += len(born)
+            messages = []
+            for robot in born:
+                learn(rng, robot, mode, settings)
+                truth.robots[robot.id] = robot
+                messages.append(individual_message(rng, robot, settings))
+            rng.shuffle(messages)                     # completion order, not id order
+            for message in messages:
+                bag.write("/lamarck/individuals", message, stamp())
+            population = select(population + born, settings.population)
+            evaluations += sum(r.evaluations for r in born)
+            wall = evaluations / speed
+            truth.populations.append([r.id for r in population])
+            truth.evaluations.append(evaluations)
+            truth.wall_seconds.append(wall)
+            bag.write("/lamarck/generations",
+                      generation_message(index, population, born, evaluations, wall), stamp())
+            if duplicate and index == 1:
+                bag.write("/lamarck/individuals", messages[0], stamp())
+    return truth
+
+
+def make_bags(out_dir, runs=2, systems=MODES, seed=1, settings=None, duplicate_first=False):
+    """Write runs x systems bags into out_dir; return their RunTruths."""
+    settings = settings or Settings()
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    truths = []
+    for mode in systems:
+        for run in range(runs):
+            path = out_dir / f"{mode}_{run}.bag"
+            truths.append(write_run(path, mode, seed + run, settings,
+                                    duplicate=duplicate_first and run == 0))
+    return truths
+
+
+def main():
+    parser = argparse.ArgumentParser(description="Write synthetic evolution bags.")
+    parser.add_argument("--out", required=True, type=Path)
+    parser.add_argument("--runs", type=int, default=2, help="runs per system")
+    parser.add_argument("--systems", nargs="+", default=list(MODES), choices=MODES)
+    parser.add_argument("--seed", type=int, default=1, help="seed of the first run")
+    parser.add_argument("--population", type=int, default=Settings.population)
+    parser.add_argument("--offspring", type=int, default=Settings.offspring)
+    parser.add_argument("--generations", type=int, default=Settings.generations)
+    parser.add_argument("--samples", type=int, default=Settings.samples)
+    parser.add_argument("--duplicate", action="store_true",
+                        help="record one individual twice in each system's first run")
+    args = parser.parse_args()
+    if args.population < 2 or args.offspring < 1 or args.generations < 1:
+        parser.error("need --population >= 2, --offspring >= 1, --generations >= 1")
+    settings = Settings(population=args.population, offspring=args.offspring,
+                        generations=args.generations, samples=args.samples)
+    for truth in make_bags(args.out, args.runs, args.systems, args.seed, settings,
+                           args.duplicate):
+        print(truth.bag)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,151 @@
+#include "lamarck_evolution/run_record.hpp"
+
+#include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include "lamarck_sim/conversions.hpp"
+
+namespace lamarck_evolution {
+
+namespace {
+
+bool fileExists(const std::string& path) { return std::ifstream(path).good(); }
+
+ros::Time stampNow() {
+  const ros::WallTime now = ros::WallTime::now();
+  return ros::Time(now.sec, now.nsec);
+}
+
+}  // namespace
+
+RunContents readRun(const std::string& path) {
+  RunContents contents;
+  try {
+    rosbag::Bag bag(path, rosbag::bagmode::Read);
+    rosbag::View view(bag);
+    for (const rosbag::MessageInstance& m : view) {
+      if (m.getTopic() == kRunInfoTopic) {
+        if (auto info = m.instantiate<lamarck_msgs::RunInfo>()) {
+          contents.info = *info;
+        }
+      } else if (m.getTopic() == kIndividualsTopic) {
+        if (auto individual = m.instantiate<lamarck_msgs::Individual>()) {
+          contents.individuals.emplace(individual->id, *individual);
+        }
+      } else if (m.getTopic() == kGenerationsTopic) {
+        if (auto generation = m.instantiate<lamarck_msgs::Generation>()) {
+          contents.generations.emplace(generation->index, *generation);
+        }
+      }
+    }
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error("cannot read the bag " + path + ": " + e.what());
+  }
+  return contents;
+}
+
+RunRecorder::RunRecorder(std::string path, bool append) : path_(std::move(path)), exists_(append) {
+  if (!append && fileExists(path_)) {
+    throw std::runtime_error("the bag " + path_ + " exists already");
+  }
+  if (append && !fileExists(path_)) {
+    throw std::runtime_error("the bag " + path_ + " does not exist");
+  }
+}
+
+template <typename Message>
+void RunRecorder::append(const std::string& topic, const Message& msg) {
+  // Open, write, close: the bag is indexed and complete on disk between messages.
+  rosbag::Bag bag;
+  bag.setCompression(rosbag::compression::LZ4);
+  bag.open(path_, exists_ ? rosbag::bagmode::Append : rosbag::bagmode::Write);
+  exists_ = true;
+  bag.write(topic, stampNow(), msg);
+  bag.close();
+}
+
+void RunRecorder::write(const std::string& topic, const lamarck_msgs::RunInfo& msg) { append(topic, msg); }
+void RunRecorder::write(const std::string& topic, const lamarck_msgs::Individual& msg) { append(topic, msg); }
+void RunRecorder::write(const std::string& topic, const lamarck_msgs::Generation& msg) { append(topic, msg); }
+
+lamarck_msgs::CppnGenome genomeToMsg(const lamarck::CppnGenome& genome) {
+  const lamarck::CppnGenomeRecord r = genome.toRecord();
+  lamarck_msgs::CppnGenome msg;
+  msg.node_ids = r.node_ids;
+  msg.node_kinds = r.node_kinds;
+  msg.node_activations = r.node_activations;
+  msg.link_innovations = r.link_innovations;
+  msg.link_from = r.link_from;
+  msg.link_to = r.link_to;
+  msg.link_weights = r.link_weights;
+  msg.link_enabled = r.link_enabled;
+  return msg;
+}
+
+lamarck::CppnGenome genomeFromMsg(const lamarck_msgs::CppnGenome& msg) {
+  lamarck::CppnGenomeRecord r;
+  r.node_ids = msg.node_ids;
+  r.node_kinds = msg.node_kinds;
+  r.node_activations = msg.node_activations;
+  r.link_innovations = msg.link_innovations;
+  r.link_from = msg.link_from;
+  r.link_to = msg.link_to;
+  r.link_weights = msg.link_weights;
+  r.link_enabled = msg.link_enabled;
+  return lamarck::CppnGenome::fromRecord(r);
+}
+
+lamarck_msgs::Individual individualToMsg(const lamarck::Individual& individual,
+                                         const lamarck_msgs::Trajectory& trajectory) {
+  lamarck_msgs::Individual msg;
+  msg.id = individual.id;
+  msg.generation = individual.generation;
+  msg.parent_ids = individual.parents;
+  msg.body_genome = genomeToMsg(individual.body_genome);
+  msg.brain_grid_size = static_cast<std::uint32_t>(individual.brain.gridSize());
+  msg.brain_genotype = individual.brain.values();
+  msg.body = lamarck_sim::bodyToMsg(individual.body);
+  msg.inherited = lamarck_sim::weightsToMsg(individual.inherited);
+  const lamarck::LearningResult& r = individual.result;
+  msg.learned = lamarck_sim::weightsToMsg(r.weights);
+  msg.was_learned = r.learned;
+  msg.fitness_before = r.fitness_before;
+  msg.fitness_after = r.fitness_after;
+  msg.evaluations = static_cast<std::uint32_t>(r.evaluations);
+  msg.learning_curve = r.learning_curve;
+  msg.trajectory = trajectory;
+  return msg;
+}
+
+lamarck::LearningResult learningFromMsg(const lamarck_msgs::Individual& msg) {
+  lamarck::LearningResult r;
+  r.learned = msg.was_learned;
+  r.weights = msg.learned.weights;
+  r.fitness_before = msg.fitness_before;
+  r.fitness_after = msg.fitness_after;
+  r.evaluations = static_cast<int>(msg.evaluations);
+  r.learning_curve = msg.learning_curve;
+  return r;
+}
+
+lamarck_msgs::Generation generationToMsg(const lamarck::GenerationSummary& summary, std::uint64_t evaluations,
+                                         double wall_seconds) {
+  lamarck_msgs::Generation msg;
+  msg.index = summary.index;
+  msg.population = summary.population;
+  msg.offspring = summary.offspring;
+  msg.best_fitness = summary.best_fitness;
+  msg.mean_fitness = summary.mean_fitness;
+  msg.median_fitness = summary.median_fitness;
+  msg.mean_fitness_before = summary.mean_fitness_before;
+  msg.mean_learning_delta = summary.mean_learning_delta;
+  msg.evaluations = evaluations;
+  msg.wall_seconds = wall_seconds;
+  return msg;
+}
+
+}  // namespace lamarck_evolution

@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""report.py against synthetic bags: its files exist and its numbers are those of the data.
+
+    source devel/setup.bash && /usr/bin/python3 lamarck_evolution/test/test_report.py
+
+No ROS master needed. The bags come from make_test_bags.py, whose in-memory record of each
+run (RunTruth) is the reference: the expected numbers below are computed from it directly,
+not by reading the bags back.
+"""
+
+import importlib.util
+import json
+import math
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+import numpy as np
+from scipy import stats
+
+SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
+REPORT = SCRIPTS / "report.py"
+FIGURES = ("fitness_mean_max.png", "newborn_fitness_before.png", "parents_vs_offspring.png",
+           "learning_delta.png", "trajectories.png")
+
+
+def load_script(name):
+    spec = importlib.util.spec_from_file_location(name, SCRIPTS / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+make_test_bags = load_script("make_test_bags")
+
+
+def run_report(bags, out):
+    return subprocess.run([sys.executable, str(REPORT), *map(str, bags), "--out", str(out)],
+                          capture_output=True, text=True, timeout=300)
+
+
+def by_mode(truths):
+    groups = {}
+    for truth in truths:
+        groups.setdefault(truth.mode, []).append(truth)
+    return groups
+
+
+class ReportOnThreeSystems(unittest.TestCase):
+    """Two runs of each system; each system's first run records one individual twice."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = Path(tempfile.mkdtemp(prefix="test_report_"))
+        settings = make_test_bags.Settings(population=8, offspring=4, generations=5, samples=12)
+        cls.truths = make_test_bags.make_bags(cls.tmp / "bags", runs=2, seed=7,
+                                              settings=settings, duplicate_first=True)
+        cls.groups = by_mode(cls.truths)
+        cls.out = cls.tmp / "report"
+        cls.result = run_report([t.bag for t in cls.truths], cls.out)
+        summary_path = cls.out / "summary.json"
+        cls.summary = json.loads(summary_path.read_text()) if summary_path.exists() else None
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_succeeds_and_prints_the_table(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr)
+        for mode in make_test_bags.MODES:
+            self.assertIn(f"| {mode} |", self.result.stdout)
+
+    def test_writes_every_figure_and_page(self):
+        for name in FIGURES + ("index.html", "summary.md", "summary.json"):
+            path = self.out / name
+            self.assertTrue(path.is_file() and path.stat().st_size > 0, f"missing {name}")
+        page = (self.out / "index.html").read_text()
+        for name in FIGURES:
+            self.assertIn(f"src='{name}'", page)
+        self.assertEqual(sorted(f["file"] for f in self.summary["figures"]), sorted(FIGURES))
+
+    def test_counts(self):
+        for mode, truths in self.groups.items():
+            system = self.summary["systems"][mode]
+            self.assertEqual(system["runs"], len(truths))
+            self.assertEqual(system["generations_per_run"], [len(t.populations) for t in truths])
+            self.assertEqual(system["individuals_per_run"], [len(t.robots) for t in truths])
+            self.assertEqual(system["duplicates_dropped"], 1)
+            not_learned = sum(1 for t in truths for r in t.newborns() if r.hinges == 0)
+            self.assertEqual(system["newborns_not_learned"], not_learned)
+
+    def test_final_fitness_is_that_of_the_last_population(self):
+        for mode, truths in self.groups.items():
+            system = self.summary["systems"][mode]
+            best = [max(t.final_population_fitness()) for t in truths]
+            mean = [float(np.mean(t.final_population_fitness())) for t in truths]
+            self.assertTrue(np.allclose(system["final_best_fitness_per_run"], best))
+            self.assertAlmostEqual(system["final_best_fitness"], float(np.mean(best)), places=12)
+            self.assertAlmostEqual(system["final_mean_fitness"], float(np.mean(mean)), places=12)
+            half = stats.t.ppf(0.975, len(best) - 1) * np.std(best, ddof=1) / math.sqrt(len(best))
+            self.assertAlmostEqual(system["final_best_fitness_ci"], half, places=12)
+
+    def test_evaluations_and_speed(self):
+        for mode, truths in self.groups.items():
+            system = self.summary["systems"][mode]
+            evaluations = [t.evaluations[-1] for t in truths]
+            rates = [t.evaluations[-1] / t.wall_seconds[-1] for t in truths]
+            self.assertEqual(system["evaluations_per_run"], evaluations)
+            self.assertAlmostEqual(system["evaluations"], float(np.mean(evaluations)))
+            self.assertAlmostEqual(system["evaluations_per_second"], float(np.mean(rates)))
+
+    def test_population_mean_per_generation(self):
+        for mode, truths in self.groups.items():
+            curve = self.summary["systems"][mode]["per_generation"]
+            for g in range(len(truths[0].populations)):
+                expected = np.mean([np.mean([t.robots[i].fitness_after for i in t.populations[g]])
+                                    for t in truths])
+                self.assertAlmostEqual(curve["population_mean_fitness"]["mean"][g], expected)
+
+    def test_lamarckian_vs_darwinian_p_values(self):
+        tests = {t["name"]: t for t in self.summary["tests"]}
+        self.assertEqual(set(tests), {"final_mean_fitness", "newborn_fitness_before",
+                                      "learning_delta"})
+        lam, dar = self.groups["lamarckian"], self.groups["darwinian"]
+        before = stats.mannwhitneyu([r.fitness_before for t in lam for r in t.newborns()],
+                                    [r.fitness_before for t in dar for r in t.newborns()],
+                                    alternative="two-sided").pvalue
+        final = stats.mannwhitneyu([np.mean(t.final_population_fitness()) for t in lam],
+                                   [np.mean(t.final_population_fitness()) for t in dar],
+                                   alternative="two-sided").pvalue
+        self.assertAlmostEqual(tests["newborn_fitness_before"]["p"], before, places=12)
+        self.assertAlmostEqual(tests["final_mean_fitness"]["p"], final, places=12)
+        self.assertEqual(self.summary["bonferroni_m"], 3)
+        for test in tests.values():
+            self.assertAlmostEqual(test["p_bonferroni"], min(1.0, 3 * test["p"]), places=12)
+
+    def test_learning_delta_against_fixed_bodies(self):
+        means = self.summary["learning_delta"]["mean_learning_delta"]
+        for mode, truths in self.groups.items():
+            expected = np.mean([r.fitness_after - r.fitness_before
+                                for t in truths for r in t.newborns()])
+            self.assertAlmostEqual(means[mode], expected, places=12)
+        percent = self.summary["learning_delta"]["percent_above_fixed_body"]["lamarckian"]
+        fixed = means["fixed_body"]
+        self.assertAlmostEqual(percent, (means["lamarckian"] - fixed) / abs(fixed) * 100)
+
+
+class ReportOnOneSystem(unittest.TestCase):
+    """A single Lamarckian run: no tests, no comparison, the figures it allows."""
+
+    def test_single_run(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            settings = make_test_bags.Settings(population=4, offspring=2, generations=3,
+                                               samples=5)
+            truths = make_test_bags.make_bags(Path(tmp) / "bags", runs=1,
+                                              systems=("lamarckian",), settings=settings)
+            result = run_report([truths[0].bag], Path(tmp) / "out")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            summary = json.loads((Path(tmp) / "out" / "summary.json").read_text())
+            self.assertEqual(list(summary["systems"]), ["lamarckian"])
+            self.assertEqual(summary["tests"], [])
+            self.assertIsNone(summary["systems"]["lamarckian"]["final_best_fitness_ci"])
+            self.assertAlmostEqual(summary["systems"]["lamarckian"]["final_best_fitness"],
+                                   max(truths[0].final_population_fitness()))
+            self.assertTrue((Path(tmp) / "out" / "fitness_mean_max.png").is_file())
+
+
+class ReportOnBadInput(unittest.TestCase):
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = Path(self.tmp.name)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def assert_fails(self, bag, words):
+        result = run_report([bag], self.dir / "out")
+        self.assertNotEqual(result.returncode, 0)
+        self.assertIn(str(bag), result.stderr)
+        for word in words:
+            self.assertIn(word, result.stderr)
+        self.assertNotIn("Traceback", result.stderr)
+
+    def test_corrupt_file(self):
+        bag = self.dir / "corrupt.bag"
+        bag.write_bytes(bytes(np.random.default_rng(3).integers(0, 256, 4096, dtype=np.uint8)))
+        self.assert_fails(bag, ["cannot read bag"])
+
+    def test_missing_file(self):
+        self.assert_fails(self.dir / "absent.bag", ["cannot read bag"])
+
+    def test_bag_without_run_info(self):
+        import rosbag
+        from genpy import Time
+        from lamarck_msgs.msg import Generation
+
+        bag = self.dir / "no_run_info.bag"
+        with rosbag.Bag(str(bag), "w") as writer:
+            writer.write("/lamarck/generations", Generation(index=0), Time(1))
+        self.assert_fails(bag, ["/lamarck/run_info"])
+
+
+if __name__ == "__main__":
+    unittest.main()
