@@ -36,7 +36,7 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   private_nh.param<std::string>("mode", mode, "lamarckian");
   private_nh.param("seed", seed, 1);
   private_nh.param<std::string>("bag", bag, "");
-  private_nh.param("learners", learners_, std::vector<std::string>{"learn"});
+  learners_ = lamarck_sim::readNameList(private_nh, "learners", {"learn"});
   config_ = lamarck::loadConfig(config_path);
   private_nh.param("max_in_flight", max_in_flight_, config_.evolution.max_in_flight);
   if (bag.empty()) {

@@ -33,7 +33,7 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   std::string config_path;
   private_nh.param<std::string>("config", config_path, LAMARCK_DEFAULT_CONFIG);
   config_ = lamarck::loadConfig(config_path);
-  private_nh.param("sim_servers", servers_, std::vector<std::string>{"evaluate"});
+  servers_ = lamarck_sim::readNameList(private_nh, "sim_servers", {"evaluate"});
   private_nh.param("call_timeout", call_timeout_, 60.0);
   if (servers_.empty()) {
     throw std::runtime_error("~sim_servers lists no server");

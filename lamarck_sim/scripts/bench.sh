@@ -15,6 +15,10 @@
 # Each side runs twice, interleaved, and the minimum is kept to damp the noise of a shared
 # machine. testspeed runs with one thread and ctrlnoise 0 (all controls stay 0), so its robot
 # lies still while the evaluated one walks: contacts differ a little between the two.
+# The MJCF that evaluate writes has the core at z = 0, half inside the ground (the simulator
+# lifts the robot only when an evaluation starts), so before testspeed runs it this script
+# adds the keyframe "test" (which testspeed starts from) holding the same start pose: the
+# robot lifted until its lowest box corner touches the ground.
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -93,21 +97,88 @@ print(d["seconds_per_evaluation"], repr(float(d["timestep"])), d["integrator"], 
 ' "$json"
 }
 
-# testspeed XML NSTEPS -> seconds for NSTEPS steps
+# start_pose IN.xml OUT.xml: adds the keyframe "test" with the simulator's start pose.
+start_pose() {
+  "$python" - "$1" "$2" <<'EOF'
+import sys
+import xml.etree.ElementTree as ET
+import numpy as np
+
+source, target = sys.argv[1], sys.argv[2]
+tree = ET.parse(source)
+root = tree.getroot()
+
+def frame(element):
+    position = np.array([float(v) for v in element.get("pos", "0 0 0").split()])
+    rotation = np.eye(3)
+    if element.get("xyaxes"):
+        a = np.array([float(v) for v in element.get("xyaxes").split()])
+        x = a[:3] / np.linalg.norm(a[:3])
+        y = a[3:] - x * np.dot(x, a[3:])
+        y /= np.linalg.norm(y)
+        rotation = np.column_stack([x, y, np.cross(x, y)])
+    return position, rotation
+
+lowest = [np.inf]
+nq = [0]
+
+def walk(body, parent_position, parent_rotation):
+    p, r = frame(body)
+    position = parent_position + parent_rotation @ p
+    rotation = parent_rotation @ r
+    for child in body:
+        if child.tag == "freejoint" or (child.tag == "joint" and child.get("type") == "free"):
+            nq[0] += 7
+        elif child.tag == "joint":
+            nq[0] += {"ball": 4}.get(child.get("type", "hinge"), 1)
+        elif child.tag == "geom" and child.get("type") == "box":
+            gp, gr = frame(child)
+            centre = position + rotation @ gp
+            axes = rotation @ gr
+            half = [float(v) for v in child.get("size").split()]
+            reach = sum(abs(axes[2, k]) * half[k] for k in range(3))
+            lowest[0] = min(lowest[0], centre[2] - reach)
+        elif child.tag == "body":
+            walk(child, position, rotation)
+
+world = root.find("worldbody")
+robots = world.findall("body")
+if len(robots) != 1 or root.find("keyframe") is not None:
+    tree.write(target)  # not the simulator's layout, or a keyframe already: leave it alone
+    sys.exit(0)
+core = robots[0]
+base, _ = frame(core)
+walk(core, np.zeros(3), np.eye(3))
+if not np.isfinite(lowest[0]):
+    tree.write(target)
+    sys.exit(0)
+qpos = np.zeros(nq[0])
+qpos[0:3] = [base[0], base[1], base[2] - lowest[0]]
+qpos[3] = 1.0
+keyframe = ET.SubElement(root, "keyframe")
+ET.SubElement(keyframe, "key", name="test", qpos=" ".join(repr(float(v)) for v in qpos))
+tree.write(target)
+EOF
+}
+
+# testspeed XML NSTEPS -> "seconds_for_NSTEPS contacts_per_step"
 run_testspeed() {
   local out
   out="$("$testspeed" "$1" "$2" 1 0)"
   "$python" -c '
 import re, sys
 text, steps = sys.argv[1], int(sys.argv[2])
-m = re.search(r"Simulation time\s*:\s*([0-9.eE+-]+)\s*s", text)
+# "Steps per second" has more digits than "Simulation time" (printed to 0.01 s).
+m = re.search(r"Steps per second\s*:\s*([0-9.eE+-]+)", text)
 if m:
-    print(float(m.group(1)))
+    seconds = steps / float(m.group(1))
 else:
-    m = re.search(r"Steps per second\s*:\s*([0-9.eE+-]+)", text)
+    m = re.search(r"Simulation time\s*:\s*([0-9.eE+-]+)\s*s", text)
     if not m:
         sys.exit("bench.sh: cannot parse the mujoco-testspeed output:\n" + text)
-    print(steps / float(m.group(1)))
+    seconds = float(m.group(1))
+c = re.search(r"Contacts per step\s*:\s*([0-9.eE+-]+)", text)
+print(seconds, c.group(1) if c else "n/a")
 ' "$out" "$2"
 }
 
@@ -117,13 +188,14 @@ echo "# Evaluation cost vs raw MuJoCo stepping"
 echo
 echo "config: $config, duration ${duration} s, evaluate --threads 1 --repeat $repeat, testspeed 1 thread ctrlnoise 0, best of 2 interleaved runs"
 echo
-echo "| robot | timestep | integrator | steps per evaluation | evaluate (s/eval) | testspeed (s/eval) | ratio | stable |"
-echo "|---|---:|---|---:|---:|---:|---:|---|"
+echo "| robot | timestep | integrator | steps per evaluation | evaluate (s/eval) | testspeed (s/eval) | ratio | testspeed contacts/step | stable |"
+echo "|---|---:|---|---:|---:|---:|---:|---:|---|"
 
 ratios=()
 for robot in "${robots[@]}"; do
   name="$(basename "$robot" .yaml)"
   xml="$tmp/$name.xml"
+  posed="$tmp/$name.test.xml"
   eval_times=()
   speed_times=()
   steps=""
@@ -133,7 +205,10 @@ for robot in "${robots[@]}"; do
     if [[ -z "$steps" ]]; then
       steps="$("$python" -c 'import sys; print(round(float(sys.argv[1]) / float(sys.argv[2])))' "$duration" "$timestep")"
     fi
-    total="$(run_testspeed "$xml" $((steps * repeat)))"
+    if [[ $round -eq 1 ]]; then
+      start_pose "$xml" "$posed"
+    fi
+    read -r total contacts < <(run_testspeed "$posed" $((steps * repeat)))
     speed_times+=("$("$python" -c 'import sys; print(float(sys.argv[1]) / int(sys.argv[2]))' "$total" "$repeat")")
     echo "  $name round $round: evaluate ${seconds} s, testspeed ${speed_times[-1]} s" >&2
   done
@@ -141,8 +216,8 @@ for robot in "${robots[@]}"; do
   t="$(min "${speed_times[@]}")"
   ratio="$("$python" -c 'import sys; print("%.3f" % (float(sys.argv[1]) / float(sys.argv[2])))' "$e" "$t")"
   ratios+=("$ratio")
-  printf '| %s | %s | %s | %s | %.3f | %.3f | %s | %s |\n' "$name" "$timestep" "$integrator" "$steps" "$e" "$t" \
-    "$ratio" "$stable"
+  printf '| %s | %s | %s | %s | %.3f | %.3f | %s | %s | %s |\n' "$name" "$timestep" "$integrator" "$steps" "$e" "$t" \
+    "$ratio" "$contacts" "$stable"
 done
 
 echo

@@ -84,3 +84,31 @@ lamarck_msgs::Trajectory trajectoryToMsg(const lamarck::EvaluationResult& result
 }
 
 }  // namespace lamarck_sim
+
+namespace lamarck_sim {
+
+std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::string& key,
+                                      const std::vector<std::string>& fallback) {
+  std::vector<std::string> names;
+  if (nh.getParam(key, names)) {
+    return names;
+  }
+  std::string text;
+  if (!nh.getParam(key, text)) {
+    return fallback;
+  }
+  std::string current;
+  for (char c : text + ",") {
+    if (c == ',') {
+      if (!current.empty()) {
+        names.push_back(current);
+      }
+      current.clear();
+    } else if (c != '[' && c != ']' && c != ' ' && c != '\'' && c != '"') {
+      current += c;
+    }
+  }
+  return names;
+}
+
+}  // namespace lamarck_sim

@@ -1,5 +1,6 @@
 // timestep_study [--seed S] [--robots N] [--threads T] [--duration D] [--config FILE]
-//                [--robot-dir DIR] [--details FILE.csv]
+//                [--robot-dir DIR] [--details FILE.csv] [--screen-timestep DT]
+//                [--screen-integrator NAME]
 //
 // Chooses the physics timestep and integrator by measurement (DESIGN.md, "Simulation").
 //
@@ -13,8 +14,13 @@
 //   (a) Spearman's rank correlation with the reference is at least 0.95,
 //   (b) the median |F - F_ref| is at most min(3 x noise floor, 0.05),
 //   (c) no robot's simulation went unstable;
-// the fastest passing setting is the choice. The markdown table goes to stdout, progress to
-// stderr. Every random draw comes from lamarck::Rng streams derived from --seed, so the robot
+// the fastest passing setting is the choice. Settings with joint armature change the model
+// itself, so they are also compared with the reference at the same armature (a second table,
+// for information). The markdown tables go to stdout, progress to stderr.
+//
+// Random robots are kept only when they end more than 0.1 m from the start at a screening
+// setting (default 0.0005 s Euler: cheap, and close to the reference; a coarse RK4 step is a
+// bad screen, because robots that blow up numerically look like robots that move). Every random draw comes from lamarck::Rng streams derived from --seed, so the robot
 // set (and so every fitness in the table) is the same on every rerun; only the timings vary.
 #include <CLI/CLI.hpp>
 
@@ -64,6 +70,7 @@ constexpr double kMinSpearman = 0.95;       // criterion (a)
 constexpr double kNoiseFactor = 3.0;        // criterion (b): median |dF| <= min(3 noise, 0.05)
 constexpr double kMaxMedianDifference = 0.05;
 constexpr int kCandidateBodiesPerRobot = 200;  // give up after this many random bodies per robot
+constexpr double kFlownOff = 10.0;          // m: a core this far away after 40 s has blown up
 
 struct Setting {
   double timestep = 0.0005;
@@ -357,6 +364,7 @@ double spearman(const std::vector<double>& a, const std::vector<double>& b) {
 struct Row {
   Setting setting;
   double cost = 0.0;
+  int flown_off = 0;
   double speedup = 0.0;
   double rho = 0.0;
   double median_diff = 0.0;
@@ -375,6 +383,41 @@ std::string fixed(double v, int digits) {
   return out.str();
 }
 
+/// Compares one setting's outcomes with a reference's, over the robots stable in both. The
+/// cost is the median over the stable evaluations (an unstable one stops early).
+Row compare(const Setting& setting, const std::vector<Outcome>& outcomes, const std::vector<Outcome>& ref) {
+  Row row;
+  row.setting = setting;
+  std::vector<double> seconds;
+  std::vector<double> all_seconds;
+  std::vector<double> a;
+  std::vector<double> b;
+  std::vector<double> diffs;
+  for (std::size_t r = 0; r < outcomes.size(); ++r) {
+    const Outcome& o = outcomes[r];
+    all_seconds.push_back(o.seconds);
+    if (!o.stable) {
+      ++row.unstable;
+      continue;
+    }
+    seconds.push_back(o.seconds);
+    row.flown_off += o.distance > kFlownOff ? 1 : 0;
+    if (!ref[r].stable) {
+      continue;
+    }
+    a.push_back(ref[r].fitness);
+    b.push_back(o.fitness);
+    diffs.push_back(std::fabs(o.fitness - ref[r].fitness));
+  }
+  row.compared = static_cast<int>(diffs.size());
+  row.cost = median(seconds.empty() ? all_seconds : seconds);
+  row.rho = spearman(a, b);
+  row.median_diff = median(diffs);
+  row.max_diff =
+      diffs.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::max_element(diffs.begin(), diffs.end());
+  return row;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -386,6 +429,8 @@ int main(int argc, char** argv) {
   std::string config_path = LAMARCK_DEFAULT_CONFIG;
   std::string robot_dir;
   std::string details_path;
+  double screen_timestep = 0.0005;
+  std::string screen_integrator = "Euler";
   app.add_option("--seed", seed, "seed of the random robots");
   app.add_option("--robots", robot_count, "number of robots (example files first, then random ones)")
       ->check(CLI::PositiveNumber);
@@ -395,6 +440,9 @@ int main(int argc, char** argv) {
   app.add_option("--config", config_path, "configuration file (the task and the robot modules)");
   app.add_option("--robot-dir", robot_dir, "directory of example robot files (default: robots/ beside the config)");
   app.add_option("--details", details_path, "also write every robot's fitness per setting to this CSV file");
+  app.add_option("--screen-timestep", screen_timestep, "timestep of the screening of random robots")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--screen-integrator", screen_integrator, "integrator of the screening (Euler, RK4, implicit)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -407,7 +455,7 @@ int main(int argc, char** argv) {
 
     const Setting reference{0.0005, "RK4", 0.0};
     const Setting fine{0.00025, "RK4", 0.0};
-    const Setting screening{0.002, "RK4", 0.0};
+    const Setting screening{screen_timestep, screen_integrator, 0.0};
     std::vector<Setting> settings{reference, fine};
     for (double dt : {0.001, 0.002, 0.0025, 0.004, 0.005}) {
       settings.push_back(Setting{dt, "RK4", 0.0});
@@ -430,7 +478,9 @@ int main(int argc, char** argv) {
                                                  {0.004, "implicit", 0.002}}) {
       settings.push_back(s);
     }
-    for (const Setting& s : settings) {
+    std::vector<Setting> checked = settings;
+    checked.push_back(screening);
+    for (const Setting& s : checked) {
       lamarck::validateConfig(withSetting(config, s));
       lamarck::stepsPer(1.0 / config.task.control_rate, s.timestep, "control");
       lamarck::stepsPer(1.0 / config.task.sample_rate, s.timestep, "sample");
@@ -501,32 +551,7 @@ int main(int argc, char** argv) {
 
     std::vector<Row> rows;
     for (std::size_t s = 0; s < n_settings; ++s) {
-      Row row;
-      row.setting = settings[s];
-      std::vector<double> seconds;
-      std::vector<double> a;
-      std::vector<double> b;
-      std::vector<double> diffs;
-      for (std::size_t r = 0; r < n_robots; ++r) {
-        const Outcome& o = outcome[s][r];
-        seconds.push_back(o.seconds);
-        if (!o.stable) {
-          ++row.unstable;
-          continue;
-        }
-        if (!ref[r].stable) {
-          continue;
-        }
-        a.push_back(ref[r].fitness);
-        b.push_back(o.fitness);
-        diffs.push_back(std::fabs(o.fitness - ref[r].fitness));
-      }
-      row.compared = static_cast<int>(diffs.size());
-      row.cost = median(seconds);
-      row.rho = spearman(a, b);
-      row.median_diff = median(diffs);
-      row.max_diff = diffs.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                   : *std::max_element(diffs.begin(), diffs.end());
+      Row row = compare(settings[s], outcome[s], ref);
       row.pass = row.rho >= kMinSpearman && row.median_diff <= threshold && row.unstable == 0;
       rows.push_back(row);
     }
@@ -547,15 +572,44 @@ int main(int argc, char** argv) {
               << "- pass: Spearman >= " << kMinSpearman << ", median |dF| <= min(" << kNoiseFactor
               << " x noise floor, " << kMaxMedianDifference << ") = " << fixed(threshold, 5)
               << ", no unstable robot\n"
-              << "- cost: median wall time of one single-threaded evaluation, " << threads
-              << " evaluations in parallel\n\n";
-    std::cout << "| setting | cost per evaluation (s) | speed-up | Spearman | median abs dF | max abs dF | unstable | pass |\n"
-              << "|---|---:|---:|---:|---:|---:|---:|---|\n";
-    for (const Row& row : rows) {
-      std::cout << "| " << row.setting.label() << " | " << fixed(row.cost, 3) << " | " << fixed(row.speedup, 2)
-                << " | " << fixed(row.rho, 4) << " | " << fixed(row.median_diff, 4) << " | "
-                << fixed(row.max_diff, 4) << " | " << row.unstable << " | " << (row.pass ? "yes" : "no") << " |\n";
+              << "- cost: median wall time of one single-threaded evaluation (stable ones), " << threads
+              << " evaluations in parallel; speed-up = reference cost / cost\n"
+              << "- unstable: MuJoCo warning or NaN; \"> " << kFlownOff
+              << " m\": stable by that test but the core ended farther than " << kFlownOff
+              << " m away, a numerical blow-up (not a pass criterion)\n\n";
+    const auto printTable = [](const std::vector<Row>& table, bool with_pass) {
+      std::cout << "| setting | cost per evaluation (s) | speed-up | Spearman | median abs dF | max abs dF | unstable | > "
+                << kFlownOff << " m |" << (with_pass ? " pass |" : "") << "\n"
+                << "|---|---:|---:|---:|---:|---:|---:|---:|" << (with_pass ? "---|" : "") << "\n";
+      for (const Row& row : table) {
+        std::cout << "| " << row.setting.label() << " | " << fixed(row.cost, 3) << " | " << fixed(row.speedup, 2)
+                  << " | " << fixed(row.rho, 4) << " | " << fixed(row.median_diff, 4) << " | "
+                  << fixed(row.max_diff, 4) << " | " << row.unstable << " | " << row.flown_off << " |"
+                  << (with_pass ? (row.pass ? " yes |" : " no |") : "") << "\n";
+      }
+    };
+    printTable(rows, true);
+
+    // For information: armature changes the model, so compare its settings with the reference
+    // at the same armature as well (no noise floor is measured for that model).
+    for (std::size_t a = 0; a < n_settings; ++a) {
+      const Setting& base = settings[a];
+      if (base.armature <= 0.0 || base.timestep != reference.timestep || base.integrator != reference.integrator) {
+        continue;
+      }
+      std::vector<Row> armature_rows;
+      for (std::size_t s = 0; s < n_settings; ++s) {
+        if (settings[s].armature == base.armature) {
+          Row row = compare(settings[s], outcome[s], outcome[a]);
+          row.speedup = rows.front().cost / row.cost;
+          armature_rows.push_back(row);
+        }
+      }
+      std::cout << "\nFor information, the armature settings against " << base.label()
+                << " as their reference (speed-up still against " << reference.label() << "):\n\n";
+      printTable(armature_rows, false);
     }
+
     const Row* choice = nullptr;
     for (const Row& row : rows) {
       if (row.pass && (choice == nullptr || row.cost < choice->cost)) {

@@ -26,3 +26,15 @@ lamarck_msgs::CpgWeights weightsToMsg(const std::vector<double>& weights);
 lamarck_msgs::Trajectory trajectoryToMsg(const lamarck::EvaluationResult& result);
 
 }  // namespace lamarck_sim
+
+#include <ros/node_handle.h>
+#include <string>
+
+namespace lamarck_sim {
+
+/// Reads a list of names from a parameter given either as a list (launch files, rosparam) or
+/// as one string "a,b" / "[a, b]" (the _param:=value form of the command line).
+std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::string& key,
+                                      const std::vector<std::string>& fallback);
+
+}  // namespace lamarck_sim

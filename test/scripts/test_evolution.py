@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""rostest: tiny evolution runs of every system through the real nodes, recorded to bags:
+every individual and generation is in the bag; the same seed gives the same run (also with
+another number of sim threads), another seed another run; a run killed mid-generation and
+resumed ends as an unbroken run."""
+import os
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import rosbag
+import rospy
+import rostest
+import yaml
+
+INDIVIDUALS = "/lamarck/individuals"
+GENERATIONS = "/lamarck/generations"
+
+
+def merged_config(path):
+    chain = []
+    while path:
+        with open(path) as stream:
+            data = yaml.safe_load(stream) or {}
+        chain.append(data)
+        path = os.path.join(os.path.dirname(path), data["base"]) if data.get("base") else None
+    merged = {}
+    for data in reversed(chain):
+        for key, value in data.items():
+            if isinstance(value, dict):
+                merged.setdefault(key, {}).update(value)
+            else:
+                merged[key] = value
+    return merged
+
+
+def read_bag(path):
+    individuals, generations, info = {}, {}, None
+    with rosbag.Bag(path) as bag:
+        for topic, msg, _ in bag.read_messages():
+            if topic == INDIVIDUALS:
+                individuals.setdefault(msg.id, msg)
+            elif topic == GENERATIONS:
+                generations.setdefault(msg.index, msg)
+            else:
+                info = msg
+    return info, individuals, generations
+
+
+def essence(individual):
+    """What must be equal between two runs of one seed."""
+    return (
+        individual.generation,
+        tuple(individual.parent_ids),
+        tuple(individual.body_genome.link_innovations),
+        tuple(individual.body_genome.link_weights),
+        tuple((m.type, m.rotation, m.parent, m.slot) for m in individual.body.modules),
+        tuple(individual.brain_genotype),
+        tuple(individual.inherited.weights),
+        tuple(individual.learned.weights),
+        individual.fitness_before,
+        individual.fitness_after,
+        individual.evaluations,
+    )
+
+
+class EvolutionTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_evolution")
+        for name in ("/a/learn", "/b/learn"):
+            rospy.wait_for_service(name, timeout=60.0)
+        cls.config = rospy.get_param("~config")
+        cls.settings = merged_config(cls.config)["evolution"]
+        cls.dir = tempfile.mkdtemp(prefix="lamarck_evolution_test_")
+        cls.runs = {}
+
+    def evolver(self, mode, seed, bag, learner="/a/learn"):
+        name = "evolver_%s_%d_%d" % (mode, seed, int(time.time() * 1000) % 100000)
+        return subprocess.Popen(
+            ["rosrun", "lamarck_evolution", "evolver", "__name:=" + name, "_config:=" + self.config,
+             "_mode:=" + mode, "_seed:=%d" % seed, "_bag:=" + bag, "_learners:=" + learner],
+            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+
+    def run_to_end(self, mode, seed, learner="/a/learn", tag=""):
+        key = (mode, seed, learner)
+        if key in self.runs:
+            return self.runs[key]
+        bag = os.path.join(self.dir, "%s_%d%s_%s.bag" % (mode, seed, tag, learner.strip("/").replace("/", "_")))
+        process = self.evolver(mode, seed, bag, learner)
+        _, err = process.communicate(timeout=900)
+        self.assertEqual(process.returncode, 0, err.decode()[-2000:])
+        self.runs[key] = read_bag(bag)
+        return self.runs[key]
+
+    def expected_counts(self):
+        s = self.settings
+        return s["population"] + (s["generations"] - 1) * s["offspring"], s["generations"]
+
+    def check_complete(self, mode, run):
+        info, individuals, generations = run
+        count, generation_count = self.expected_counts()
+        self.assertEqual(info.mode, mode)
+        self.assertEqual(sorted(individuals), list(range(count)))
+        self.assertEqual(sorted(generations), list(range(generation_count)))
+        for individual in individuals.values():
+            self.assertGreater(len(individual.body.modules), 0)
+            self.assertEqual(len(individual.brain_genotype), (individual.brain_grid_size ** 2 - 1) * 14)
+            if individual.was_learned:
+                self.assertGreater(individual.evaluations, 0)
+                self.assertGreaterEqual(individual.fitness_after, individual.fitness_before)
+                self.assertGreater(len(individual.trajectory.core), 0)
+            else:
+                self.assertEqual(individual.fitness_after, 0.0)
+        last = generations[generation_count - 1]
+        self.assertEqual(len(last.population), self.settings["population"])
+        self.assertEqual(last.best_fitness, max(individuals[i].fitness_after for i in last.population))
+        for generation in generations.values():
+            for i in generation.offspring:
+                self.assertEqual(individuals[i].generation, generation.index)
+        for individual in individuals.values():
+            for parent in individual.parent_ids:
+                self.assertLess(individuals[parent].generation, individual.generation)
+
+    def test_systems_end_to_end(self):
+        for mode in ("lamarckian", "darwinian", "fixed_body"):
+            self.check_complete(mode, self.run_to_end(mode, 1))
+
+    def test_same_seed_same_run_with_other_thread_count(self):
+        _, a, ga = self.run_to_end("lamarckian", 1, "/a/learn")
+        _, b, gb = self.run_to_end("lamarckian", 1, "/b/learn")
+        self.assertEqual({i: essence(m) for i, m in a.items()}, {i: essence(m) for i, m in b.items()})
+        self.assertEqual({g: tuple(m.population) for g, m in ga.items()}, {g: tuple(m.population) for g, m in gb.items()})
+        _, c, _ = self.run_to_end("lamarckian", 2, "/a/learn")
+        self.assertNotEqual(essence(a[0]), essence(c[0]))
+
+    def test_resume_after_kill_equals_unbroken_run(self):
+        _, unbroken, unbroken_generations = self.run_to_end("lamarckian", 1, "/a/learn")
+        bag = os.path.join(self.dir, "killed.bag")
+        process = self.evolver("lamarckian", 1, bag)
+        population = self.settings["population"]
+        deadline = time.time() + 600
+        killed_at = None
+        while time.time() < deadline and process.poll() is None:
+            time.sleep(0.2)
+            try:
+                _, individuals, _ = read_bag(bag)
+            except Exception:  # the bag may be between writes
+                continue
+            if len(individuals) > population:  # inside the second generation
+                process.send_signal(signal.SIGKILL)
+                process.wait()
+                killed_at = len(individuals)
+                break
+        self.assertIsNotNone(killed_at, "the run ended before it could be killed mid-generation")
+        self.assertLess(killed_at, self.expected_counts()[0])
+        _, before_resume, _ = read_bag(bag)
+        process = self.evolver("lamarckian", 1, bag)
+        _, err = process.communicate(timeout=900)
+        self.assertEqual(process.returncode, 0, err.decode()[-2000:])
+        info, resumed, resumed_generations = read_bag(bag)
+        # Nothing recorded before the kill is lost, and the end is that of the unbroken run.
+        for i, msg in before_resume.items():
+            self.assertEqual(essence(resumed[i]), essence(msg))
+        self.assertEqual({i: essence(m) for i, m in resumed.items()}, {i: essence(m) for i, m in unbroken.items()})
+        self.assertEqual({g: tuple(m.population) for g, m in resumed_generations.items()},
+                         {g: tuple(m.population) for g, m in unbroken_generations.items()})
+
+    def test_resume_refuses_another_run(self):
+        bag = os.path.join(self.dir, "other.bag")
+        process = self.evolver("darwinian", 3, bag)
+        self.assertEqual(process.wait(timeout=900), 0)
+        process = self.evolver("lamarckian", 3, bag)
+        _, err = process.communicate(timeout=60)
+        self.assertNotEqual(process.returncode, 0)
+        self.assertIn("different run", err.decode())
+
+
+if __name__ == "__main__":
+    rostest.rosrun("lamarck_tests", "evolution_runs", EvolutionTest)
