@@ -40,3 +40,8 @@ install(TARGETS lamarck_sim_ros sim_server watch evaluate
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# The physics timestep study (README, "Physics timestep"): lamarck_sim/scripts/timestep_study.sh
+add_executable(timestep_study src/timestep_study.cpp)
+target_link_libraries(timestep_study ${catkin_LIBRARIES})
+install(TARGETS timestep_study RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

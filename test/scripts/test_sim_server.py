@@ -11,7 +11,9 @@ import unittest
 import rospy
 import rostest
 from lamarck_msgs.msg import CpgWeights, Module
-from lamarck_msgs.srv import Evaluate, EvaluateRequest
+from lamarck_msgs.srv import Evaluate, EvaluateRequest, Watch, WatchRequest
+from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import Marker, MarkerArray
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from lamarck_test_helpers import load_robot, load_task  # noqa: E402
@@ -23,6 +25,8 @@ class SimServerTest(unittest.TestCase):
         rospy.init_node("test_sim_server")
         rospy.wait_for_service("evaluate", timeout=60.0)
         cls.evaluate = rospy.ServiceProxy("evaluate", Evaluate)
+        rospy.wait_for_service("watch", timeout=60.0)
+        cls.watch = rospy.ServiceProxy("watch", Watch)
         cls.task = load_task(rospy.get_param("~config"))
         cls.robots = [load_robot(p) for p in sorted(glob.glob(os.path.join(rospy.get_param("~robots"), "*.yaml")))]
         cls.plus = next(r for r in cls.robots if r[0] == "plus")
@@ -92,6 +96,40 @@ class SimServerTest(unittest.TestCase):
     def test_empty_batch(self):
         _, body, _ = self.plus
         self.assert_rejected(self.request(body, []), "no weight vectors")
+
+    def test_watch_publishes_frames_and_markers(self):
+        frames, arrays = set(), []
+        tf_sub = rospy.Subscriber("/tf", TFMessage, lambda m: frames.update(t.child_frame_id for t in m.transforms))
+        marker_sub = rospy.Subscriber("robot_markers", MarkerArray, arrays.append)
+        rospy.sleep(1.0)
+        name, body, brain = self.plus
+        response = self.watch(WatchRequest(body=body, brain=brain, task=self.task, speed=4.0))
+        rospy.sleep(1.0)
+        tf_sub.unregister()
+        marker_sub.unregister()
+        self.assertTrue(response.success, response.message)
+        # The watched evaluation is the evaluation: same fitness as through Evaluate.
+        evaluated = self.evaluate(self.request(body, [brain]))
+        self.assertEqual(response.fitness, evaluated.fitness[0])
+        self.assertEqual(frames, {"module_%d" % i for i in range(len(body.modules))})
+        # A frame every 1/30 s of simulated time, at 4x real time.
+        self.assertGreater(len(arrays), self.task.duration * 30 * 0.5)
+        last = arrays[-1].markers
+        boxes = [m for m in last if m.ns == "modules" and m.type == Marker.CUBE]
+        self.assertEqual(len(boxes), 1 + 3 * 4 + 4)  # core, 3 boxes per hinge, 4 bricks
+        self.assertEqual(len([m for m in last if m.ns == "targets"]), len(self.task.targets))
+        path = [m for m in last if m.ns == "path"]
+        self.assertEqual(len(path), 1)
+        self.assertGreater(len(path[0].points), 10)
+
+    def test_watch_rejects_bad_request(self):
+        _, body, brain = self.plus
+        bad = CpgWeights(weights=list(brain.weights))
+        bad.weights[0] = float("inf")
+        response = self.watch(WatchRequest(body=body, brain=bad, task=self.task, speed=0.0))
+        self.assertFalse(response.success)
+        self.assertIn("not finite", response.message)
+        self.assert_good(self.plus)
 
 
 if __name__ == "__main__":
