@@ -1,9 +1,10 @@
-# A tiny evolution for the integration tests: 4 + 2 bodies, 40 evaluations of 2 s each.
+# A tiny evolution for the integration tests: 4 + 2 bodies, 16 evaluations of 2 s each.
 base: test.yaml
 task:
   duration: 2.0
 revde:
-  iterations: 2                # 10 + 30 = 40 evaluations
+  population: 4
+  iterations: 2                # 4 + 12 = 16 evaluations
 evolution:
   population: 4
   offspring: 2

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The main job (make run): a small Lamarckian-vs-Darwinian experiment (config/quick.yaml),
+# one run of each system through the real nodes, then the report of both bags.
+# Bags and report go to results/quick/ ; a run whose bag is already there is resumed (a
+# finished one ends at once), so an interrupted `make run` goes on where it stopped.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH=/usr/bin:/bin:$PATH
+set +u
+source devel/setup.bash
+set -u
+config="$PWD/config/quick.yaml"
+out="$PWD/results/quick"
+seed="${SEED:-1}"
+mkdir -p "$out"
+start=$(date +%s)
+for mode in lamarckian darwinian; do
+  bag="$out/${mode}_${seed}.bag"
+  echo "=== $mode run (seed $seed, config $config) -> $bag"
+  roslaunch --skip-log-check launch/$mode.launch config:="$config" seed:="$seed" bag:="$bag" \
+    2>&1 | grep --line-buffered -E "evolver: |ERROR|FATAL" || true
+  if ! /usr/bin/python3 - "$bag" <<'PY'
+import sys, yaml, rosbag
+with rosbag.Bag(sys.argv[1]) as bag:
+    info = next(m for _, m, _ in bag.read_messages(topics=["/lamarck/run_info"]))
+    done = sum(1 for _ in bag.read_messages(topics=["/lamarck/generations"]))
+want = yaml.safe_load(info.config_yaml)["evolution"]["generations"]
+sys.exit(0 if done == want else 1)
+PY
+  then
+    echo "the $mode run did not finish: see the log above; run 'make run' again to resume it" >&2
+    exit 1
+  fi
+done
+end=$(date +%s)
+lamarck_evolution/scripts/report.py "$out/lamarckian_${seed}.bag" "$out/darwinian_${seed}.bag" --out "$out/report"
+echo
+echo "wall time of both runs: $((end - start)) s"
+echo "bags:   $out/lamarckian_${seed}.bag $out/darwinian_${seed}.bag"
+echo "report: $out/report/index.html"

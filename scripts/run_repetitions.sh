@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Runs N repetitions of each system with seeds 1..N, one after another, then the report of all.
+#   scripts/run_repetitions.sh N [CONFIG] [OUT_DIR] [SYSTEMS...]
+# e.g. scripts/run_repetitions.sh 20 config/paper.yaml results/paper lamarckian darwinian fixed_body
+# A run whose bag exists is resumed, so the script can be restarted after a crash.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH=/usr/bin:/bin:$PATH
+n="${1:?usage: run_repetitions.sh N [CONFIG] [OUT_DIR] [SYSTEMS...]}"
+config="$(realpath "${2:-config/paper.yaml}")"
+out="$(realpath -m "${3:-results/repetitions}")"
+shift $(( $# < 3 ? $# : 3 ))
+systems=("$@")
+[ ${#systems[@]} -gt 0 ] || systems=(lamarckian darwinian)
+set +u
+source devel/setup.bash
+set -u
+mkdir -p "$out"
+bags=()
+for seed in $(seq 1 "$n"); do
+  for mode in "${systems[@]}"; do
+    bag="$out/${mode}_${seed}.bag"
+    echo "=== $mode seed $seed -> $bag"
+    roslaunch --skip-log-check launch/$mode.launch config:="$config" seed:="$seed" bag:="$bag" \
+      2>&1 | grep --line-buffered -E "evolver: |ERROR|FATAL" || true
+    bags+=("$bag")
+  done
+done
+lamarck_evolution/scripts/report.py "${bags[@]}" --out "$out/report"
+echo "report: $out/report/index.html"
