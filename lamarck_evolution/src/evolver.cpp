@@ -4,9 +4,9 @@
 #include <lamarck_msgs/Progress.h>
 
 #include <atomic>
-#include <fstream>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <thread>
 
@@ -85,8 +85,8 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
     recorder_->write(kRunInfoTopic, info);
   }
   ROS_INFO("evolver: %s run, seed %d, %d generations of %d offspring (population %d), %d in flight over %zu learner(s)",
-           mode.c_str(), seed, config_.evolution.generations, config_.evolution.offspring,
-           config_.evolution.population, max_in_flight_, learners_.size());
+           mode.c_str(), seed, config_.evolution.generations, config_.evolution.offspring, config_.evolution.population,
+           max_in_flight_, learners_.size());
 }
 
 bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
@@ -189,8 +189,8 @@ void Evolver::publishProgress(std::size_t done, std::size_t total) {
   // Individuals still to learn in the whole run, at this process's pace.
   const int g = evolution_->completedGenerations();
   const long remaining_generations = std::max(0, config_.evolution.generations - g - 1);
-  const double remaining = static_cast<double>(total - done) +
-                           static_cast<double>(remaining_generations) * config_.evolution.offspring;
+  const double remaining =
+      static_cast<double>(total - done) + static_cast<double>(remaining_generations) * config_.evolution.offspring;
   msg.eta_seconds = learned_here_ > 0 ? remaining * elapsed / static_cast<double>(learned_here_) : -1.0;
   progress_.publish(msg);
 }

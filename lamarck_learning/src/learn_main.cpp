@@ -3,11 +3,10 @@
 // Learns a robot file's brain with RevDE, simulating in this process (no ROS master), and
 // prints JSON: fitness before and after learning, evaluations, wall time.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "lamarck_core/learning.hpp"
 #include "lamarck_core/robot_file.hpp"

@@ -43,8 +43,7 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   for (const auto& s : servers_) {
     list += (list.empty() ? "" : ", ") + s;
   }
-  ROS_INFO("learner: RevDE %d x %d, sim servers: %s", config_.revde.population, config_.revde.iterations,
-           list.c_str());
+  ROS_INFO("learner: RevDE %d x %d, sim servers: %s", config_.revde.population, config_.revde.iterations, list.c_str());
 }
 
 std::vector<lamarck::EvaluationResult> Learner::evaluateBatch(const lamarck_msgs::RobotBody& body,
@@ -116,8 +115,9 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
     const lamarck_msgs::RobotBody body_msg = lamarck_sim::bodyToMsg(body);
     std::vector<long> counts(servers_.size(), 0);
     const lamarck::LearningOutcome outcome = lamarck::learnBrain(
-        body, req.inherited.weights, req.seed, config_,
-        [&](const std::vector<std::vector<double>>& batch) { return evaluateBatch(body_msg, req.task, batch, counts); });
+        body, req.inherited.weights, req.seed, config_, [&](const std::vector<std::vector<double>>& batch) {
+          return evaluateBatch(body_msg, req.task, batch, counts);
+        });
     res.success = true;
     res.learned = outcome.learned;
     res.weights = lamarck_sim::weightsToMsg(outcome.weights);

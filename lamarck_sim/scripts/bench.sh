@@ -14,7 +14,8 @@
 #
 # Each side runs twice, interleaved, and the minimum is kept to damp the noise of a shared
 # machine. testspeed runs with one thread and ctrlnoise 0 (all controls stay 0), so its robot
-# lies still while the evaluated one walks: contacts differ a little between the two.
+# lies still while the evaluated one walks: a robot that rests flat has several times the
+# contacts it has while walking, so its testspeed time is too high (the note printed at the end).
 # The MJCF that evaluate writes has the core at z = 0, half inside the ground (the simulator
 # lifts the robot only when an evaluation starts), so before testspeed runs it this script
 # adds the keyframe "test" (which testspeed starts from) holding the same start pose: the
@@ -33,7 +34,7 @@ if [[ ! -x "$evaluate" ]]; then
   exit 2
 fi
 if [[ -z "$testspeed" || ! -x "$testspeed" ]]; then
-  echo "bench.sh: mujoco-testspeed not found (Debian package libmujoco-dev / mujoco-tools, or set MUJOCO_TESTSPEED)" >&2
+  echo "bench.sh: mujoco-testspeed not found (Debian package libmujoco-samples, or set MUJOCO_TESTSPEED)" >&2
   exit 2
 fi
 if [[ ! "$repeat" =~ ^[1-9][0-9]*$ ]]; then
@@ -227,3 +228,7 @@ r = [float(a) for a in sys.argv[1:]]
 mean = sum(r) / len(r)
 print("mean ratio evaluate / testspeed: %.3f over %d robots (target <= 1.15: %s)" % (mean, len(r), "met" if mean <= 1.15 else "not met"))
 ' "${ratios[@]}"
+echo
+echo "note: testspeed steps the robot with all controls 0, lying still; a robot that rests flat on the"
+echo "ground has more contacts (see contacts/step) than while it walks, which makes testspeed slower"
+echo "and the ratio too low: only rows whose resting contacts match the walking ones compare like with like."

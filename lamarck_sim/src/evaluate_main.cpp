@@ -3,11 +3,10 @@
 // Simulates a robot file's body and brain on the point-navigation task, without a ROS master,
 // and prints one JSON object: fitness, targets reached, final position, evaluations per second.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/simulator.hpp"

@@ -89,8 +89,7 @@ bool SimServer::watch(lamarck_msgs::Watch::Request& req, lamarck_msgs::Watch::Re
         }
       }
     };
-    const lamarck::EvaluationResult r =
-        simulator.evaluateOne(req.brain.weights, task, on_frame, 1.0 / frame_rate_);
+    const lamarck::EvaluationResult r = simulator.evaluateOne(req.brain.weights, task, on_frame, 1.0 / frame_rate_);
     res.success = r.stable;
     res.fitness = r.fitness;
     res.targets_reached = static_cast<std::uint32_t>(r.targets_reached);

@@ -20,8 +20,11 @@
 //
 // Random robots are kept only when they end more than 0.1 m from the start at a screening
 // setting (default 0.0005 s Euler: cheap, and close to the reference; a coarse RK4 step is a
-// bad screen, because robots that blow up numerically look like robots that move). Every random draw comes from lamarck::Rng streams derived from --seed, so the robot
-// set (and so every fitness in the table) is the same on every rerun; only the timings vary.
+// bad screen, because robots that blow up numerically look like robots that move).
+//
+// Every random draw comes from lamarck::Rng streams derived from --seed, so with the same
+// configuration and robot files the robot set (and so every fitness in the table) is the
+// same on every rerun and for any --threads; only the timings vary.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -64,13 +67,13 @@ constexpr std::uint64_t kStreamBody = 101;
 constexpr std::uint64_t kStreamBrain = 102;
 constexpr std::uint64_t kStreamOrder = 103;
 
-constexpr int kBrainsPerBody = 3;           // brains tried on each random body while screening
-constexpr double kMovingDistance = 0.1;     // m: a robot "moves" when it ends farther than this
-constexpr double kMinSpearman = 0.95;       // criterion (a)
-constexpr double kNoiseFactor = 3.0;        // criterion (b): median |dF| <= min(3 noise, 0.05)
+constexpr int kBrainsPerBody = 3;        // brains tried on each random body while screening
+constexpr double kMovingDistance = 0.1;  // m: a robot "moves" when it ends farther than this
+constexpr double kMinSpearman = 0.95;    // criterion (a)
+constexpr double kNoiseFactor = 3.0;     // criterion (b): median |dF| <= min(3 noise, 0.05)
 constexpr double kMaxMedianDifference = 0.05;
 constexpr int kCandidateBodiesPerRobot = 200;  // give up after this many random bodies per robot
-constexpr double kFlownOff = 10.0;          // m: a core this far away after 40 s has blown up
+constexpr double kFlownOff = 10.0;             // m: a core this far from the start has blown up
 
 struct Setting {
   double timestep = 0.0005;
@@ -207,8 +210,7 @@ std::optional<lamarck::Body> randomBody(std::uint64_t seed, std::uint64_t index,
   }
 }
 
-std::vector<double> randomBrain(std::uint64_t seed, std::uint64_t body_index, std::uint64_t brain_index,
-                                int length) {
+std::vector<double> randomBrain(std::uint64_t seed, std::uint64_t body_index, std::uint64_t brain_index, int length) {
   lamarck::Rng rng(lamarck::deriveSeed(seed, {kStreamBrain, body_index, brain_index}));
   std::vector<double> brain(static_cast<std::size_t>(length));
   for (double& w : brain) {
@@ -243,7 +245,8 @@ std::vector<Robot> fileRobots(const std::string& dir, const lamarck::Config& con
       if (body.hinges().empty()) {
         throw std::runtime_error("the body has no hinge");
       }
-      robots.push_back(Robot{file.name.empty() ? path.stem().string() : file.name, "file", std::move(body), file.brain});
+      robots.push_back(
+          Robot{file.name.empty() ? path.stem().string() : file.name, "file", std::move(body), file.brain});
     } catch (const std::exception& e) {
       std::cerr << "timestep_study: skipping " << path.string() << ": " << e.what() << "\n";
     }
@@ -301,8 +304,8 @@ std::vector<Robot> movingRandomRobots(std::size_t wanted, std::uint64_t seed, co
         }
       }
     }
-    std::cerr << "screening: " << robots.size() << " of " << wanted << " moving random robots after "
-              << bodies_screened << " bodies\n";
+    std::cerr << "screening: " << robots.size() << " of " << wanted << " moving random robots after " << bodies_screened
+              << " bodies\n";
   }
   return robots;
 }
@@ -489,8 +492,9 @@ int main(int argc, char** argv) {
     // The robots.
     std::vector<Robot> robots = fileRobots(robot_dir, config);
     const std::size_t from_files = robots.size();
-    const std::size_t wanted_random =
-        robots.size() < static_cast<std::size_t>(robot_count) ? static_cast<std::size_t>(robot_count) - robots.size() : 0;
+    const std::size_t wanted_random = robots.size() < static_cast<std::size_t>(robot_count)
+                                          ? static_cast<std::size_t>(robot_count) - robots.size()
+                                          : 0;
     std::size_t bodies_screened = 0;
     std::vector<Robot> random =
         movingRandomRobots(wanted_random, seed, withSetting(config, screening), threads, bodies_screened);
@@ -569,22 +573,22 @@ int main(int argc, char** argv) {
               << (comparable.size() < n_robots ? " (robots with an unstable reference left out)" : "") << "\n"
               << "- reference: " << reference.label() << "; noise floor, median |F(" << fine.label()
               << ") - F(reference)|: " << fixed(noise_floor, 5) << "\n"
-              << "- pass: Spearman >= " << kMinSpearman << ", median |dF| <= min(" << kNoiseFactor
-              << " x noise floor, " << kMaxMedianDifference << ") = " << fixed(threshold, 5)
-              << ", no unstable robot\n"
+              << "- pass: Spearman >= " << kMinSpearman << ", median |dF| <= min(" << kNoiseFactor << " x noise floor, "
+              << kMaxMedianDifference << ") = " << fixed(threshold, 5) << ", no unstable robot\n"
               << "- cost: median wall time of one single-threaded evaluation (stable ones), " << threads
               << " evaluations in parallel; speed-up = reference cost / cost\n"
               << "- unstable: MuJoCo warning or NaN; \"> " << kFlownOff
               << " m\": stable by that test but the core ended farther than " << kFlownOff
               << " m away, a numerical blow-up (not a pass criterion)\n\n";
     const auto printTable = [](const std::vector<Row>& table, bool with_pass) {
-      std::cout << "| setting | cost per evaluation (s) | speed-up | Spearman | median abs dF | max abs dF | unstable | > "
-                << kFlownOff << " m |" << (with_pass ? " pass |" : "") << "\n"
-                << "|---|---:|---:|---:|---:|---:|---:|---:|" << (with_pass ? "---|" : "") << "\n";
+      std::cout
+          << "| setting | cost per evaluation (s) | speed-up | Spearman | median abs dF | max abs dF | unstable | > "
+          << kFlownOff << " m |" << (with_pass ? " pass |" : "") << "\n"
+          << "|---|---:|---:|---:|---:|---:|---:|---:|" << (with_pass ? "---|" : "") << "\n";
       for (const Row& row : table) {
         std::cout << "| " << row.setting.label() << " | " << fixed(row.cost, 3) << " | " << fixed(row.speedup, 2)
-                  << " | " << fixed(row.rho, 4) << " | " << fixed(row.median_diff, 4) << " | "
-                  << fixed(row.max_diff, 4) << " | " << row.unstable << " | " << row.flown_off << " |"
+                  << " | " << fixed(row.rho, 4) << " | " << fixed(row.median_diff, 4) << " | " << fixed(row.max_diff, 4)
+                  << " | " << row.unstable << " | " << row.flown_off << " |"
                   << (with_pass ? (row.pass ? " yes |" : " no |") : "") << "\n";
       }
     };

@@ -126,8 +126,7 @@ Body Body::fromSpecs(const std::vector<ModuleSpec>& specs, int max_modules) {
     const ModuleSpec& spec = specs[static_cast<std::size_t>(i)];
     if (spec.type < 0 || spec.type >= kModuleTypeCount) {
       std::ostringstream out;
-      out << "module " << i << " has unknown module type " << spec.type
-          << " (known: 0 core, 1 brick, 2 hinge)";
+      out << "module " << i << " has unknown module type " << spec.type << " (known: 0 core, 1 brick, 2 hinge)";
       reject(out.str());
     }
     if (spec.rotation != 0 && spec.rotation != 1) {
@@ -304,8 +303,8 @@ std::vector<ModuleSpec> Body::specs() const {
 }
 
 int Body::count(ModuleType type) const {
-  return static_cast<int>(std::count_if(modules_.begin(), modules_.end(),
-                                        [type](const Module& m) { return m.type == type; }));
+  return static_cast<int>(
+      std::count_if(modules_.begin(), modules_.end(), [type](const Module& m) { return m.type == type; }));
 }
 
 }  // namespace lamarck

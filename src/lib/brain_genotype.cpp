@@ -109,8 +109,8 @@ int BrainGenotype::rowOf(int x, int y) const {
 std::size_t BrainGenotype::flatIndex(const BrainSlotKey& key) const {
   if (key.slot < 0 || key.slot >= kSlotsPerCell) {
     std::ostringstream out;
-    out << "brain genotype: slot " << key.slot << " of cell (" << key.x << ", " << key.y << ") does not exist (slots 0.."
-        << kSlotsPerCell - 1 << ")";
+    out << "brain genotype: slot " << key.slot << " of cell (" << key.x << ", " << key.y
+        << ") does not exist (slots 0.." << kSlotsPerCell - 1 << ")";
     throw std::out_of_range(out.str());
   }
   return static_cast<std::size_t>(rowOf(key.x, key.y)) * kSlotsPerCell + static_cast<std::size_t>(key.slot);

@@ -72,9 +72,8 @@ CpgLayout CpgLayout::fromBody(const Body& body, int neighbour_distance) {
 std::string checkWeights(const CpgLayout& layout, const std::vector<double>& weights) {
   if (static_cast<int>(weights.size()) != layout.parameterCount()) {
     std::ostringstream out;
-    out << "weight vector has " << weights.size() << " values but this body's CPG needs "
-        << layout.parameterCount() << " (" << layout.oscillatorCount() << " oscillators, "
-        << layout.couplings().size() << " couplings)";
+    out << "weight vector has " << weights.size() << " values but this body's CPG needs " << layout.parameterCount()
+        << " (" << layout.oscillatorCount() << " oscillators, " << layout.couplings().size() << " couplings)";
     return out.str();
   }
   for (std::size_t i = 0; i < weights.size(); ++i) {
@@ -98,8 +97,7 @@ CpgNetwork::CpgNetwork(const CpgLayout& layout, const std::vector<double>& weigh
   }
   for (std::size_t c = 0; c < layout.couplings().size(); ++c) {
     const CpgCoupling& cp = layout.couplings()[c];
-    couplings_.push_back(
-        Coupling{cp.a, cp.b, weights[static_cast<std::size_t>(layout.couplingParameters()[c])]});
+    couplings_.push_back(Coupling{cp.a, cp.b, weights[static_cast<std::size_t>(layout.couplingParameters()[c])]});
   }
   const auto size = static_cast<std::size_t>(2 * n_);
   for (auto* v : {&state_, &k1_, &k2_, &k3_, &k4_, &tmp_}) {

@@ -10,9 +10,7 @@ namespace lamarck {
 
 namespace {
 
-[[noreturn]] void rejectGenome(const std::string& what) {
-  throw std::invalid_argument("invalid CPPN genome: " + what);
-}
+[[noreturn]] void rejectGenome(const std::string& what) { throw std::invalid_argument("invalid CPPN genome: " + what); }
 
 [[noreturn]] void rejectInnovations(const std::string& what) {
   throw std::invalid_argument("invalid innovation database: " + what);
@@ -366,8 +364,7 @@ int CppnGenome::hiddenCount() const {
 }
 
 int CppnGenome::enabledLinkCount() const {
-  return static_cast<int>(
-      std::count_if(links_.begin(), links_.end(), [](const CppnLinkGene& l) { return l.enabled; }));
+  return static_cast<int>(std::count_if(links_.begin(), links_.end(), [](const CppnLinkGene& l) { return l.enabled; }));
 }
 
 void CppnGenome::insertLink(const CppnLinkGene& link) {
@@ -551,8 +548,7 @@ bool CppnGenome::mutateAddNeuron(InnovationDatabase& innovations, Rng& rng) {
   const std::uint32_t from = split.from;
   const std::uint32_t to = split.to;
   const double weight = split.weight;  // copied: insertLink below invalidates `split`
-  const std::uint32_t node =
-      innovations.splitNode(from, to, [this](std::uint32_t id) { return hasNode(id); });
+  const std::uint32_t node = innovations.splitNode(from, to, [this](std::uint32_t id) { return hasNode(id); });
   insertNode(CppnNodeGene{node, CppnNodeKind::kHidden, randomActivation(rng)});
   const std::uint32_t in_innovation = innovations.linkInnovation(from, node);
   const std::uint32_t out_innovation = innovations.linkInnovation(node, to);
@@ -606,8 +602,8 @@ CppnGenome CppnGenome::crossover(const CppnGenome& a, const CppnGenome& b, bool 
   for (const CppnNodeGene& n : fit.nodes_) {
     const CppnNodeGene* m = other.findNode(n.id);
     if (m != nullptr && m->kind != n.kind) {
-      rejectGenome("crossover parents disagree on node " + std::to_string(n.id) + " (" + kindName(n.kind) +
-                   " and " + kindName(m->kind) + "): genomes of different runs?");
+      rejectGenome("crossover parents disagree on node " + std::to_string(n.id) + " (" + kindName(n.kind) + " and " +
+                   kindName(m->kind) + "): genomes of different runs?");
     }
     child.nodes_.push_back(m != nullptr && rng.bernoulli(0.5) ? *m : n);
   }
@@ -618,8 +614,8 @@ CppnGenome CppnGenome::crossover(const CppnGenome& a, const CppnGenome& b, bool 
     const CppnLinkGene* m = other.findLink(l.innovation);
     if (m != nullptr && (m->from != l.from || m->to != l.to)) {
       rejectGenome("crossover parents disagree on innovation " + std::to_string(l.innovation) + " (" +
-                   std::to_string(l.from) + " -> " + std::to_string(l.to) + " and " + std::to_string(m->from) +
-                   " -> " + std::to_string(m->to) + "): genomes of different runs?");
+                   std::to_string(l.from) + " -> " + std::to_string(l.to) + " and " + std::to_string(m->from) + " -> " +
+                   std::to_string(m->to) + "): genomes of different runs?");
     }
     child.links_.push_back(m != nullptr && rng.bernoulli(0.5) ? *m : l);
   }
@@ -697,8 +693,7 @@ CppnGenome CppnGenome::fromRecord(const CppnGenomeRecord& r) {
       rejectGenome("fixed node " + std::to_string(id) + " (" + kindName(expectedKind(id)) + ") is missing");
     }
   }
-  std::sort(g.nodes_.begin(), g.nodes_.end(),
-            [](const CppnNodeGene& x, const CppnNodeGene& y) { return x.id < y.id; });
+  std::sort(g.nodes_.begin(), g.nodes_.end(), [](const CppnNodeGene& x, const CppnNodeGene& y) { return x.id < y.id; });
 
   std::set<std::uint32_t> innovations;
   std::set<std::pair<std::uint32_t, std::uint32_t>> connections;
@@ -743,9 +738,7 @@ CppnGenome CppnGenome::fromRecord(const CppnGenomeRecord& r) {
 
   // Recurrence over all link genes (a disabled gene may be enabled again through crossover).
   std::vector<std::vector<std::size_t>> out(g.nodes_.size());
-  const auto indexOf = [&g](std::uint32_t id) {
-    return static_cast<std::size_t>(g.findNode(id) - g.nodes_.data());
-  };
+  const auto indexOf = [&g](std::uint32_t id) { return static_cast<std::size_t>(g.findNode(id) - g.nodes_.data()); };
   for (const CppnLinkGene& l : g.links_) {
     out[indexOf(l.from)].push_back(indexOf(l.to));
   }

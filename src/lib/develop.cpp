@@ -69,8 +69,8 @@ std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig
       }
       const int rotation = argmax(out, cppn::kOutputRotation0, kRotationChoices) - cppn::kOutputRotation0;
       specs.push_back(ModuleSpec{static_cast<int>(type), rotation, parent.index, s});
-      queue.push_back(Growing{static_cast<int>(specs.size()) - 1, type, depth, cell,
-                              multiply(slot_frame, rotationX(rotation))});
+      queue.push_back(
+          Growing{static_cast<int>(specs.size()) - 1, type, depth, cell, multiply(slot_frame, rotationX(rotation))});
     }
   }
   return specs;

@@ -81,8 +81,9 @@ Individual Evolution::makeIndividual(std::uint32_t generation, std::vector<std::
   Body body = developBody(body_genome, config_.robot);
   const CpgLayout layout = CpgLayout::fromBody(body, config_.cpg.neighbour_distance);
   std::vector<double> inherited = brain.read(layout);
-  return Individual{next_id_++, generation,      std::move(parents), std::move(body_genome), std::move(brain),
-                    std::move(body), std::move(inherited), false,  LearningResult{}};
+  return Individual{next_id_++,       generation,      std::move(parents),   std::move(body_genome),
+                    std::move(brain), std::move(body), std::move(inherited), false,
+                    LearningResult{}};
 }
 
 std::vector<std::uint32_t> Evolution::breed() {

@@ -14,8 +14,8 @@ LearningOutcome learnBrain(const Body& body, const std::vector<double>& inherite
   outcome.weights = inherited;
   if (body.hinges().empty()) {
     if (!inherited.empty()) {
-      throw std::invalid_argument("a body without hinges has no CPG weights, but " +
-                                  std::to_string(inherited.size()) + " were given");
+      throw std::invalid_argument("a body without hinges has no CPG weights, but " + std::to_string(inherited.size()) +
+                                  " were given");
     }
     return outcome;  // fitness 0, not learned, no evaluation
   }

@@ -53,8 +53,8 @@ std::string poseAttributes(const Pose& p) {
 std::string boxGeom(const std::string& name, const Pose& pose, const std::array<double, 3>& size, double mass,
                     const char* rgba) {
   return "<geom name=\"" + name + "\" type=\"box\" " + poseAttributes(pose) + " size=\"" +
-         numbers({size[0] / 2.0, size[1] / 2.0, size[2] / 2.0}) + "\" mass=\"" + numbers({mass}) + "\" rgba=\"" +
-         rgba + "\"/>\n";
+         numbers({size[0] / 2.0, size[1] / 2.0, size[2] / 2.0}) + "\" mass=\"" + numbers({mass}) + "\" rgba=\"" + rgba +
+         "\"/>\n";
 }
 
 class Builder {
@@ -72,8 +72,8 @@ class Builder {
         << "<compiler angle=\"radian\"/>\n"
         << "<option timestep=\"" << numbers({physics_.timestep}) << "\" integrator=\"" << physics_.integrator
         << "\" gravity=\"0 0 " << numbers({physics_.gravity}) << "\"/>\n"
-        << "<default><geom friction=\""
-        << numbers({physics_.friction[0], physics_.friction[1], physics_.friction[2]}) << "\"/></default>\n"
+        << "<default><geom friction=\"" << numbers({physics_.friction[0], physics_.friction[1], physics_.friction[2]})
+        << "\"/></default>\n"
         << "<worldbody>\n"
         << "<geom name=\"ground\" type=\"plane\" size=\""
         << numbers({physics_.ground_size / 2.0, physics_.ground_size / 2.0, 0.1}) << "\" rgba=\"0.8 0.9 0.8 1\"/>\n";
@@ -102,8 +102,8 @@ class Builder {
     const Module& module = body_.module(m);
     for (int c : module.children) {
       const Module& child = body_.module(c);
-      const IntRotation turned =
-          multiply(multiply(at.rotation, rotationZ(slotQuarterTurns(module.type, child.slot))), rotationX(child.rotation));
+      const IntRotation turned = multiply(multiply(at.rotation, rotationZ(slotQuarterTurns(module.type, child.slot))),
+                                          rotationX(child.rotation));
       switch (module.type) {
         case ModuleType::kCore:
           place(c, owner, Pose{at.position + turn(turned, {robot_.core_slot_offset, 0, 0}), turned});
@@ -181,7 +181,7 @@ class Builder {
   const Body& body_;
   const RobotConfig& robot_;
   const PhysicsConfig& physics_;
-  std::vector<int> owner_;       // MuJoCo body (0 core, else hinge module index) of each module
+  std::vector<int> owner_;        // MuJoCo body (0 core, else hinge module index) of each module
   std::vector<Pose> attachment_;  // where each module attaches, in its owner's frame
 };
 

@@ -31,9 +31,7 @@ double steeringAngle(const Vec2& position, const Vec2& previous_waypoint, const 
   return theta - M_PI;
 }
 
-double steeringFactor(double theta, double exponent) {
-  return std::pow((M_PI - std::fabs(theta)) / M_PI, exponent);
-}
+double steeringFactor(double theta, double exponent) { return std::pow((M_PI - std::fabs(theta)) / M_PI, exponent); }
 
 bool targetReached(const Vec2& position, const Vec2& target, double tolerance) {
   return std::fabs(position.x - target.x) < tolerance && std::fabs(position.y - target.y) < tolerance;
@@ -48,8 +46,9 @@ FitnessResult pointNavigationFitness(const std::vector<Vec2>& samples, const Tas
   FitnessResult result;
   std::size_t last = 0;  // sample index s at which the last reached target was reached
   for (std::size_t i = 0; i < samples.size() && result.targets_reached < n; ++i) {
-    while (result.targets_reached < n &&
-           targetReached(samples[i], targets[static_cast<std::size_t>(result.targets_reached)], task.target_tolerance)) {
+    while (
+        result.targets_reached < n &&
+        targetReached(samples[i], targets[static_cast<std::size_t>(result.targets_reached)], task.target_tolerance)) {
       result.reached_at.push_back(static_cast<int>(i));
       ++result.targets_reached;
       last = i;

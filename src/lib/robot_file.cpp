@@ -126,7 +126,8 @@ std::string robotFileToYaml(const RobotFile& robot) {
       out << YAML::Key << "parent" << YAML::Value << m.parent;
       const ModuleSpec& parent = robot.modules.at(static_cast<std::size_t>(m.parent));
       out << YAML::Key << "slot" << YAML::Value;
-      if (parent.type >= 0 && parent.type < 3 && m.slot >= 0 && m.slot < slotCount(static_cast<ModuleType>(parent.type))) {
+      if (parent.type >= 0 && parent.type < 3 && m.slot >= 0 &&
+          m.slot < slotCount(static_cast<ModuleType>(parent.type))) {
         out << slotName(static_cast<ModuleType>(parent.type), m.slot);
       } else {
         out << m.slot;

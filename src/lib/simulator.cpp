@@ -23,7 +23,7 @@ struct DataDeleter {
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 /// Warnings that mean the physics can no longer be trusted.
-constexpr std::array<int, 6> kFatalWarnings{mjWARN_BADQACC, mjWARN_BADQPOS, mjWARN_BADQVEL,
+constexpr std::array<int, 6> kFatalWarnings{mjWARN_BADQACC, mjWARN_BADQPOS,     mjWARN_BADQVEL,
                                             mjWARN_BADCTRL, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL};
 
 std::string fatalWarning(const mjData* d) {
@@ -127,8 +127,8 @@ std::string Simulator::checkBatch(const std::vector<std::vector<double>>& batch,
   return {};
 }
 
-std::vector<EvaluationResult> Simulator::evaluate(const std::vector<std::vector<double>>& batch,
-                                                  const TaskConfig& task, int threads) const {
+std::vector<EvaluationResult> Simulator::evaluate(const std::vector<std::vector<double>>& batch, const TaskConfig& task,
+                                                  int threads) const {
   const std::string problem = checkBatch(batch, task);
   if (!problem.empty()) {
     throw std::invalid_argument(problem);

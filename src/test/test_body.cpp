@@ -58,10 +58,8 @@ TEST(BodyValidation, RejectsSlotUsedTwice) {
 
 TEST(BodyValidation, RejectsSlotThatDoesNotExist) {
   // A hinge has one slot (0); a brick three (0..2); the core four (0..3).
-  EXPECT_NE(rejection({{kCore, 0, -1, 0}, {kHinge, 0, 0, 0}, {kBrick, 0, 1, 1}}).find("slots 0..0"),
-            std::string::npos);
-  EXPECT_NE(rejection({{kCore, 0, -1, 0}, {kBrick, 0, 0, 0}, {kBrick, 0, 1, 3}}).find("slots 0..2"),
-            std::string::npos);
+  EXPECT_NE(rejection({{kCore, 0, -1, 0}, {kHinge, 0, 0, 0}, {kBrick, 0, 1, 1}}).find("slots 0..0"), std::string::npos);
+  EXPECT_NE(rejection({{kCore, 0, -1, 0}, {kBrick, 0, 0, 0}, {kBrick, 0, 1, 3}}).find("slots 0..2"), std::string::npos);
   EXPECT_NE(rejection({{kCore, 0, -1, 0}, {kBrick, 0, 0, 4}}).find("slots 0..3"), std::string::npos);
 }
 
@@ -88,8 +86,7 @@ TEST(BodyValidation, RejectsTooManyModules) {
 
 TEST(BodyGrid, ReordersBreadthFirstAndPlacesModules) {
   // Given depth-first: core, hinge(front), brick(after hinge), brick(left of core).
-  const Body body =
-      Body::fromSpecs({{kCore, 0, -1, 0}, {kHinge, 0, 0, 0}, {kBrick, 0, 1, 0}, {kBrick, 0, 0, 3}}, 10);
+  const Body body = Body::fromSpecs({{kCore, 0, -1, 0}, {kHinge, 0, 0, 0}, {kBrick, 0, 1, 0}, {kBrick, 0, 0, 3}}, 10);
   ASSERT_EQ(body.size(), 4U);
   EXPECT_EQ(body.module(1).type, lamarck::ModuleType::kHinge);
   EXPECT_EQ(body.module(2).type, lamarck::ModuleType::kBrick);

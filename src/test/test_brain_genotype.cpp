@@ -86,8 +86,8 @@ Body randomBody(Rng& rng) {
   for (int attempt = 0; attempt < 200 && static_cast<int>(specs.size()) < target; ++attempt) {
     const auto parent = static_cast<int>(rng.below(specs.size()));
     const int parent_type = specs[static_cast<std::size_t>(parent)].type;
-    const auto slot =
-        static_cast<int>(rng.below(static_cast<std::uint64_t>(lamarck::slotCount(static_cast<ModuleType>(parent_type)))));
+    const auto slot = static_cast<int>(
+        rng.below(static_cast<std::uint64_t>(lamarck::slotCount(static_cast<ModuleType>(parent_type)))));
     bool taken = false;
     for (const ModuleSpec& s : specs) {
       taken = taken || (s.parent == parent && s.slot == slot);
@@ -222,17 +222,16 @@ TEST(BrainGenotype, PlusRobotMatchesTheHandDerivedTable) {
     int x, y, index, row, slot, dx, dy;
   };
   // weight index -> cell (x, y), cell index, array row, slot, relative offset (dx, dy)
-  const std::vector<Row> table{
-      {1, 0, 221, 220, 0, 0, 0},     // 0: w of hinge 0 at (1,0)
-      {0, -1, 199, 199, 0, 0, 0},    // 1: w of hinge 1 at (0,-1)
-      {-1, 0, 219, 219, 0, 0, 0},    // 2: w of hinge 2 at (-1,0)
-      {0, 1, 241, 240, 0, 0, 0},     // 3: w of hinge 3 at (0,1)
-      {1, 0, 221, 220, 5, -1, -1},   // 4: coupling hinges 0-1, at (1,0) to (0,-1)
-      {1, 0, 221, 220, 11, -2, 0},   // 5: coupling hinges 0-2, at (1,0) to (-1,0)
-      {0, 1, 241, 240, 8, 1, -1},    // 6: coupling hinges 0-3, at (0,1) to (1,0)
-      {-1, 0, 219, 219, 8, 1, -1},   // 7: coupling hinges 1-2, at (-1,0) to (0,-1)
-      {0, 1, 241, 240, 12, 0, -2},   // 8: coupling hinges 1-3, at (0,1) to (0,-1)
-      {0, 1, 241, 240, 5, -1, -1}};  // 9: coupling hinges 2-3, at (0,1) to (-1,0)
+  const std::vector<Row> table{{1, 0, 221, 220, 0, 0, 0},     // 0: w of hinge 0 at (1,0)
+                               {0, -1, 199, 199, 0, 0, 0},    // 1: w of hinge 1 at (0,-1)
+                               {-1, 0, 219, 219, 0, 0, 0},    // 2: w of hinge 2 at (-1,0)
+                               {0, 1, 241, 240, 0, 0, 0},     // 3: w of hinge 3 at (0,1)
+                               {1, 0, 221, 220, 5, -1, -1},   // 4: coupling hinges 0-1, at (1,0) to (0,-1)
+                               {1, 0, 221, 220, 11, -2, 0},   // 5: coupling hinges 0-2, at (1,0) to (-1,0)
+                               {0, 1, 241, 240, 8, 1, -1},    // 6: coupling hinges 0-3, at (0,1) to (1,0)
+                               {-1, 0, 219, 219, 8, 1, -1},   // 7: coupling hinges 1-2, at (-1,0) to (0,-1)
+                               {0, 1, 241, 240, 12, 0, -2},   // 8: coupling hinges 1-3, at (0,1) to (0,-1)
+                               {0, 1, 241, 240, 5, -1, -1}};  // 9: coupling hinges 2-3, at (0,1) to (-1,0)
   ASSERT_EQ(layout.parameterCount(), 10);
   ASSERT_EQ(layout.oscillatorCount(), 4);
   const BrainGenotype g(21);
@@ -375,8 +374,7 @@ TEST(BrainGenotype, WriteBackThenReadIsExactOverRandomBodies) {
     const std::vector<int>& hinges = body.hinges();
     for (std::size_t o = 0; o < hinges.size(); ++o) {
       const auto& cell = body.module(hinges[o]).grid;
-      const BrainSlotKey& key =
-          layout.parameterKeys()[static_cast<std::size_t>(layout.oscillatorParameters()[o])];
+      const BrainSlotKey& key = layout.parameterKeys()[static_cast<std::size_t>(layout.oscillatorParameters()[o])];
       EXPECT_EQ(key, (BrainSlotKey{cell[0], cell[1], 0}));
     }
     for (std::size_t c = 0; c < layout.couplings().size(); ++c) {

@@ -82,8 +82,9 @@ TEST(Cpg, CouplingPatternOfExamples) {
   const Body spider_body = exampleBody("spider");
   const CpgLayout spider = CpgLayout::fromBody(spider_body, 2);
   EXPECT_EQ(spider.oscillatorCount(), 8);
-  EXPECT_EQ(couplingPairs(spider), (std::set<std::pair<int, int>>{
-                                       {0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}));
+  EXPECT_EQ(
+      couplingPairs(spider),
+      (std::set<std::pair<int, int>>{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}));
   // Tee: three hinges on the core.
   const CpgLayout tee = CpgLayout::fromBody(exampleBody("tee"), 2);
   EXPECT_EQ(couplingPairs(tee), (std::set<std::pair<int, int>>{{0, 1}, {0, 2}, {1, 2}}));

@@ -2,8 +2,8 @@
 
 #include <iostream>
 #include <map>
-#include <tuple>
 #include <set>
+#include <tuple>
 
 #include "lamarck_core/cppn_genome.hpp"
 #include "lamarck_core/develop.hpp"
@@ -16,8 +16,8 @@ using lamarck::GridPosition;
 using lamarck::InnovationDatabase;
 using lamarck::ModuleSpec;
 using lamarck::ModuleType;
-using lamarck::RobotConfig;
 using lamarck::Rng;
+using lamarck::RobotConfig;
 namespace cppn = lamarck::cppn;
 
 namespace {
@@ -110,8 +110,8 @@ TEST(Develop, RespectsMaxModules) {
 }
 
 TEST(Develop, HingesAndRotationFollowTheHighestOutputs) {
-  const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputHinge, 1.0},
-                                 {cppn::kInputBias, cppn::kOutputRotation90, 1.0}});
+  const CppnGenome g =
+      handMade({{cppn::kInputBias, cppn::kOutputHinge, 1.0}, {cppn::kInputBias, cppn::kOutputRotation90, 1.0}});
   const Body body = lamarck::developBody(g, RobotConfig{});
   EXPECT_EQ(body.size(), 10U);
   EXPECT_EQ(body.count(ModuleType::kHinge), 9);
@@ -180,8 +180,8 @@ TEST(Develop, RandomGenomesGiveValidVariedBodies) {
     hinges += body.count(ModuleType::kHinge);
   }
   const double share = static_cast<double>(with_hinge) / kGenomes;
-  std::cout << "[ stats    ] " << kGenomes << " random genomes: " << 100.0 * share << "% with a hinge, "
-            << hinges << " hinges, " << out_of_plane << " modules out of the plane; modules:";
+  std::cout << "[ stats    ] " << kGenomes << " random genomes: " << 100.0 * share << "% with a hinge, " << hinges
+            << " hinges, " << out_of_plane << " modules out of the plane; modules:";
   for (const auto& [size, count] : sizes) {
     std::cout << " " << size << ":" << count;
   }

@@ -184,9 +184,8 @@ TEST(Evolution, FixedBodyModeNeverChangesABody) {
       const bool from_initial = std::any_of(initial.begin(), initial.end(),
                                             [&born](const lamarck::CppnGenome& g) { return g == born.body_genome; });
       EXPECT_TRUE(from_initial) << id;
-      EXPECT_TRUE(born.body_genome == lamarck::brainParent(run.individual(born.parents[0]),
-                                                           run.individual(born.parents[1]))
-                                          .body_genome);
+      EXPECT_TRUE(born.body_genome ==
+                  lamarck::brainParent(run.individual(born.parents[0]), run.individual(born.parents[1])).body_genome);
     }
   }
 }

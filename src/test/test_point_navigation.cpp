@@ -84,8 +84,8 @@ TEST(Fitness, RobotThatNeverMovesScoresZero) {
 TEST(Fitness, OnlyTheFirstTargetReached) {
   TaskConfig task;
   std::vector<Vec2> path{{0, 0}};
-  walk(path, {1, -1}, 20);           // reaches P1 exactly at sample 20
-  walk(path, {0.5, -1.5}, 10);       // then half way to P2
+  walk(path, {1, -1}, 20);      // reaches P1 exactly at sample 20
+  walk(path, {0.5, -1.5}, 10);  // then half way to P2
   const auto result = lamarck::pointNavigationFitness(path, task);
   ASSERT_EQ(result.targets_reached, 1);
   // P1 is reached at the first sample inside its 0.1 box, before sample 20.

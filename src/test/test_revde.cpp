@@ -289,9 +289,9 @@ TEST(RevDE, NonFiniteFitnessCountsAsMinusInfinity) {
     Vector out(batch.size());
     for (std::size_t i = 0; i < batch.size(); ++i) {
       const int kind = static_cast<int>((i + static_cast<std::size_t>(call)) % 3);
-      out[i] = kind == 0 ? std::numeric_limits<double>::quiet_NaN()
-                         : (kind == 1 ? std::numeric_limits<double>::infinity()
-                                      : -std::numeric_limits<double>::infinity());
+      out[i] = kind == 0
+                   ? std::numeric_limits<double>::quiet_NaN()
+                   : (kind == 1 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity());
     }
     if (call == 0) {
       out[0] = -5.0;
@@ -305,8 +305,8 @@ TEST(RevDE, NonFiniteFitnessCountsAsMinusInfinity) {
   EXPECT_EQ(r.fitness_before, -5.0);
   EXPECT_EQ(r.evaluations, 280);
   // A NaN for the inherited vector is reported as -inf.
-  const RevdeResult all_nan =
-      RevDE::run(config, inherited, [](const Batch& b) { return Vector(b.size(), std::nan("")); }, 3);
+  const RevdeResult all_nan = RevDE::run(
+      config, inherited, [](const Batch& b) { return Vector(b.size(), std::nan("")); }, 3);
   EXPECT_EQ(all_nan.fitness_before, -std::numeric_limits<double>::infinity());
   EXPECT_EQ(all_nan.best_fitness, -std::numeric_limits<double>::infinity());
 }
@@ -337,7 +337,8 @@ TEST(RevDE, RejectsBadInputs) {
   EXPECT_THROW(RevDE(c, Vector{1.0}, 1), std::invalid_argument);
 
   // Wrong batch answers, tell() after the end, result() before the start.
-  EXPECT_THROW(RevDE::run(config, Vector{1.0}, [](const Batch& b) { return Vector(b.size() - 1, 0.0); }, 1),
+  EXPECT_THROW(RevDE::run(
+                   config, Vector{1.0}, [](const Batch& b) { return Vector(b.size() - 1, 0.0); }, 1),
                std::invalid_argument);
   RevDE revde(config, Vector{1.0, 2.0}, 1);
   EXPECT_THROW(revde.result(), std::logic_error);

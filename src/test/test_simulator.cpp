@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-
 #include <mujoco/mujoco.h>
 
 #include <cmath>
@@ -63,8 +62,8 @@ TEST(Simulator, RobotStartsOnTheGround) {
     for (int g = 1; g < m->ngeom; ++g) {
       const mjtNum* r = d->geom_xmat + 9 * g;
       const mjtNum* s = m->geom_size + 3 * g;
-      lowest = std::min(lowest, d->geom_xpos[3 * g + 2] - (std::fabs(r[6]) * s[0] + std::fabs(r[7]) * s[1] +
-                                                              std::fabs(r[8]) * s[2]));
+      lowest = std::min(
+          lowest, d->geom_xpos[3 * g + 2] - (std::fabs(r[6]) * s[0] + std::fabs(r[7]) * s[1] + std::fabs(r[8]) * s[2]));
     }
   };
   sim.evaluateOne(robot.brain, config.task, on_frame, 0.1);

@@ -28,6 +28,7 @@ lamarck_msgs::Trajectory trajectoryToMsg(const lamarck::EvaluationResult& result
 }  // namespace lamarck_sim
 
 #include <ros/node_handle.h>
+
 #include <string>
 
 namespace lamarck_sim {

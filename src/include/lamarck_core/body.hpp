@@ -36,10 +36,10 @@ std::string slotName(ModuleType type, int slot);
 
 /// One module as given by a producer (a robot file, a message, development of a genome).
 struct ModuleSpec {
-  int type = 0;       ///< ModuleType as an integer, so that unknown values can be rejected.
-  int rotation = 0;   ///< 0 or 1, in quarter turns (90 degrees) about the attachment axis.
-  int parent = -1;    ///< Index of the parent module; -1 for the core.
-  int slot = 0;       ///< Slot of the parent this module is attached to.
+  int type = 0;      ///< ModuleType as an integer, so that unknown values can be rejected.
+  int rotation = 0;  ///< 0 or 1, in quarter turns (90 degrees) about the attachment axis.
+  int parent = -1;   ///< Index of the parent module; -1 for the core.
+  int slot = 0;      ///< Slot of the parent this module is attached to.
 };
 
 using GridPosition = std::array<int, 3>;

@@ -109,8 +109,8 @@ struct EvolutionConfig {
   int tournament_size = 2;
   double crossover_probability = 0.8;
   double mutation_probability = 0.8;
-  int max_in_flight = 25;              ///< Learn requests in flight at once
-  bool fixed_body_lamarckian = true;   ///< inheritance of the fixed-body control runs
+  int max_in_flight = 25;             ///< Learn requests in flight at once
+  bool fixed_body_lamarckian = true;  ///< inheritance of the fixed-body control runs
 };
 
 struct Config {

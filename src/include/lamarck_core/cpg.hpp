@@ -29,19 +29,8 @@ struct BrainSlotKey {
 };
 
 /// Relative (dx, dy) of slots 1..13 of a cell (index 0 here is slot 1).
-constexpr std::array<std::array<int, 2>, 13> kNeighbourOffsets{{{1, 0},
-                                                                 {1, 1},
-                                                                 {0, 1},
-                                                                 {-1, 0},
-                                                                 {-1, -1},
-                                                                 {0, -1},
-                                                                 {-1, 1},
-                                                                 {1, -1},
-                                                                 {2, 0},
-                                                                 {0, 2},
-                                                                 {-2, 0},
-                                                                 {0, -2},
-                                                                 {0, 0}}};
+constexpr std::array<std::array<int, 2>, 13> kNeighbourOffsets{
+    {{1, 0}, {1, 1}, {0, 1}, {-1, 0}, {-1, -1}, {0, -1}, {-1, 1}, {1, -1}, {2, 0}, {0, 2}, {-2, 0}, {0, -2}, {0, 0}}};
 
 /// Slot (1..13) of a relative offset, or -1 when it is not within L1 distance 2.
 int neighbourSlot(int dx, int dy);

@@ -66,7 +66,7 @@ enum class CppnActivation : std::uint8_t {
 };
 
 namespace cppn {
-constexpr int kNumInputs = 5;   ///< including the bias
+constexpr int kNumInputs = 5;  ///< including the bias
 constexpr int kNumOutputs = 5;
 constexpr int kNumActivations = 5;
 /// Input indices (= node ids).

@@ -53,7 +53,7 @@ struct Individual {
   std::uint32_t generation = 0;
   std::vector<std::uint32_t> parents;
   CppnGenome body_genome;
-  BrainGenotype brain;           ///< the genotype passed on (after write-back when Lamarckian)
+  BrainGenotype brain;  ///< the genotype passed on (after write-back when Lamarckian)
   Body body;
   std::vector<double> inherited;  ///< CPG weights read from the brain genotype at birth
   bool has_result = false;
@@ -78,7 +78,8 @@ std::size_t tournament(const std::vector<double>& fitness, int size, Rng& rng);
 
 /// Indices of the survivors: the best `keep` of `old_fitness` (ties: the lower index) followed
 /// by every offspring, as indices old.size() + j.
-std::vector<std::size_t> survivorIndices(const std::vector<double>& old_fitness, std::size_t offspring, std::size_t keep);
+std::vector<std::size_t> survivorIndices(const std::vector<double>& old_fitness, std::size_t offspring,
+                                         std::size_t keep);
 
 /// The parent whose brain is inherited: the better by fitness, ties to the first.
 const Individual& brainParent(const Individual& first, const Individual& second);

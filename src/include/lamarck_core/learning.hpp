@@ -17,13 +17,13 @@ namespace lamarck {
 using ResultEvaluator = std::function<std::vector<EvaluationResult>(const std::vector<std::vector<double>>&)>;
 
 struct LearningOutcome {
-  bool learned = false;             ///< false for a body without hinges: nothing to learn
-  std::vector<double> weights;      ///< the best vector found (the inherited one when not learned)
-  double fitness_before = 0.0;      ///< fitness of the unchanged inherited vector
-  double fitness_after = 0.0;       ///< fitness of the best vector
+  bool learned = false;         ///< false for a body without hinges: nothing to learn
+  std::vector<double> weights;  ///< the best vector found (the inherited one when not learned)
+  double fitness_before = 0.0;  ///< fitness of the unchanged inherited vector
+  double fitness_after = 0.0;   ///< fitness of the best vector
   int evaluations = 0;
   std::vector<double> best_fitness_history;  ///< best fitness after each RevDE iteration
-  EvaluationResult best;            ///< the best vector's evaluation (its trajectory)
+  EvaluationResult best;                     ///< the best vector's evaluation (its trajectory)
 };
 
 /// Learns a brain for `body` from the inherited weights. A body without hinges cannot move:

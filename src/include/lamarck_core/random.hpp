@@ -79,8 +79,8 @@ class Rng {
     if (n == 0) {
       throw std::invalid_argument("Rng::below: n must be positive");
     }
-    const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                                std::numeric_limits<std::uint64_t>::max() % n;
+    const std::uint64_t limit =
+        std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
     std::uint64_t r = next();
     while (r >= limit) {
       r = next();
