@@ -81,6 +81,18 @@ TEST(Simulator, PlusRobotMoves) {
   EXPECT_EQ(result.qpos.size(), result.times.size() * static_cast<std::size_t>(result.qpos_width));
 }
 
+// Every shipped example comes with a brain that moves it at the paper's physics.
+TEST(Simulator, EveryExampleMoves) {
+  const Config config = paperConfig();
+  for (const char* name : {"snake", "spider", "tee"}) {
+    const lamarck::RobotFile robot = example(name);
+    const Simulator sim(Body::fromSpecs(robot.modules, 10), config);
+    const auto result = sim.evaluate({robot.brain}, config.task, 1).front();
+    ASSERT_TRUE(result.stable) << name << ": " << result.problem;
+    EXPECT_GE(std::hypot(result.final_position[0], result.final_position[1]), 0.3) << name;
+  }
+}
+
 TEST(Simulator, DeterministicAcrossThreadsRunsAndBatches) {
   Config config = paperConfig();
   config.task.duration = 6.0;
