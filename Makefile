@@ -22,6 +22,7 @@ test: build
 
 bench: build
 	@bash lamarck_sim/scripts/bench.sh
+	@bash lamarck_learning/scripts/bench_learning.sh
 
 clean:
 	rm -rf build devel
