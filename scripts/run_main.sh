@@ -6,6 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
+# Show the evolver's progress lines as they come, through the pipe to grep below.
+export ROSCONSOLE_STDOUT_LINE_BUFFERED=1 PYTHONUNBUFFERED=1
 set +u
 source devel/setup.bash
 set -u

@@ -6,6 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
+# Show the evolver's progress lines as they come, through the pipe to grep below.
+export ROSCONSOLE_STDOUT_LINE_BUFFERED=1 PYTHONUNBUFFERED=1
 n="${1:?usage: run_repetitions.sh N [CONFIG] [OUT_DIR] [SYSTEMS...]}"
 config="$(realpath "${2:-config/paper.yaml}")"
 out="$(realpath -m "${3:-results/repetitions}")"

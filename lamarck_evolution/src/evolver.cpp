@@ -4,6 +4,7 @@
 #include <lamarck_msgs/Progress.h>
 
 #include <atomic>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -175,7 +176,7 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
   return !failed && ros::ok();
 }
 
-void Evolver::publishProgress(std::size_t done, std::size_t total) {
+lamarck_msgs::Progress Evolver::publishProgress(std::size_t done, std::size_t total) {
   lamarck_msgs::Progress msg;
   msg.mode = lamarck::evolutionModeName(mode_);
   msg.generation = static_cast<std::uint32_t>(evolution_->completedGenerations());
@@ -193,6 +194,7 @@ void Evolver::publishProgress(std::size_t done, std::size_t total) {
       static_cast<double>(total - done) + static_cast<double>(remaining_generations) * config_.evolution.offspring;
   msg.eta_seconds = learned_here_ > 0 ? remaining * elapsed / static_cast<double>(learned_here_) : -1.0;
   progress_.publish(msg);
+  return msg;
 }
 
 bool Evolver::run() {
@@ -208,11 +210,13 @@ bool Evolver::run() {
     if (previous_.generations.count(summary.index) == 0) {
       recorder_->write(kGenerationsTopic, generationToMsg(summary, evaluations_total_, wall));
     }
-    const double elapsed = (ros::WallTime::now() - started_).toSec();
-    ROS_INFO("evolver: generation %u/%d: best %.4f mean %.4f (newborns before learning %.4f), %.1f evaluations/s",
+    const lamarck_msgs::Progress progress = publishProgress(newborns.size(), newborns.size());
+    const std::string time_left = progress.eta_seconds < 0.0
+                                      ? std::string("time left unknown")
+                                      : "about " + std::to_string(std::lround(progress.eta_seconds)) + " s left";
+    ROS_INFO("evolver: generation %u/%d: best %.4f mean %.4f (newborns before learning %.4f), %.1f evaluations/s, %s",
              summary.index, config_.evolution.generations - 1, summary.best_fitness, summary.mean_fitness,
-             summary.mean_fitness_before, elapsed > 0 ? static_cast<double>(evaluations_here_) / elapsed : 0.0);
-    publishProgress(newborns.size(), newborns.size());
+             summary.mean_fitness_before, progress.evaluations_per_second, time_left.c_str());
   }
   if (evolution_->done()) {
     ROS_INFO("evolver: run complete: %s", recorder_->path().c_str());

@@ -3,6 +3,7 @@
 // run to a rosbag, publishes progress, and resumes from its bag after a crash.
 #pragma once
 
+#include <lamarck_msgs/Progress.h>
 #include <lamarck_msgs/Trajectory.h>
 #include <ros/ros.h>
 
@@ -30,7 +31,8 @@ class Evolver {
  private:
   /// Learns the newborns that the bag does not hold yet, writing each to the bag when done.
   bool learnNewborns(const std::vector<std::uint32_t>& ids);
-  void publishProgress(std::size_t done, std::size_t total);
+  /// Publishes the run's progress and returns what it published.
+  lamarck_msgs::Progress publishProgress(std::size_t done, std::size_t total);
 
   lamarck::Config config_;
   std::string config_yaml_;
