@@ -83,7 +83,7 @@ EOF
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-# evaluate ROBOT XML -> "seconds_per_evaluation timestep integrator stable"
+# evaluate ROBOT XML -> "seconds_per_evaluation timestep integrator stable stepping_seconds_per_evaluation"
 run_evaluate() {
   local status=0 json
   json="$("$evaluate" "$1" --config "$config" --threads 1 --repeat "$repeat" --mjcf "$2")" || status=$?
@@ -94,7 +94,8 @@ run_evaluate() {
   "$python" -c '
 import json, sys
 d = json.loads(sys.argv[1])
-print(d["seconds_per_evaluation"], repr(float(d["timestep"])), d["integrator"], "yes" if d["stable"] else "no")
+print(d["seconds_per_evaluation"], repr(float(d["timestep"])), d["integrator"], "yes" if d["stable"] else "no",
+      d["stepping_seconds_per_evaluation"])
 ' "$json"
 }
 
@@ -189,20 +190,25 @@ echo "# Evaluation cost vs raw MuJoCo stepping"
 echo
 echo "config: $config, duration ${duration} s, evaluate --threads 1 --repeat $repeat, testspeed 1 thread ctrlnoise 0, best of 2 interleaved runs"
 echo
-echo "| robot | timestep | integrator | steps per evaluation | evaluate (s/eval) | testspeed (s/eval) | ratio | testspeed contacts/step | stable |"
-echo "|---|---:|---|---:|---:|---:|---:|---:|---|"
+echo "| robot | timestep | integrator | steps per evaluation | evaluate (s/eval) | testspeed (s/eval) | ratio | testspeed contacts/step | its own mj_step (s/eval) | evaluate / own mj_step | stable |"
+echo "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|"
 
 ratios=()
+own_ratios=()
 for robot in "${robots[@]}"; do
   name="$(basename "$robot" .yaml)"
   xml="$tmp/$name.xml"
   posed="$tmp/$name.test.xml"
   eval_times=()
+  own_ratio_rounds=()
+  own_steps=()
   speed_times=()
   steps=""
   for round in 1 2; do
-    read -r seconds timestep integrator stable < <(run_evaluate "$robot" "$xml")
+    read -r seconds timestep integrator stable stepping < <(run_evaluate "$robot" "$xml")
     eval_times+=("$seconds")
+    own_steps+=("$stepping")
+    own_ratio_rounds+=("$("$python" -c 'import sys; print(float(sys.argv[1]) / float(sys.argv[2]))' "$seconds" "$stepping")")
     if [[ -z "$steps" ]]; then
       steps="$("$python" -c 'import sys; print(round(float(sys.argv[1]) / float(sys.argv[2])))' "$duration" "$timestep")"
     fi
@@ -217,8 +223,11 @@ for robot in "${robots[@]}"; do
   t="$(min "${speed_times[@]}")"
   ratio="$("$python" -c 'import sys; print("%.3f" % (float(sys.argv[1]) / float(sys.argv[2])))' "$e" "$t")"
   ratios+=("$ratio")
-  printf '| %s | %s | %s | %s | %.3f | %.3f | %s | %s | %s |\n' "$name" "$timestep" "$integrator" "$steps" "$e" "$t" \
-    "$ratio" "$contacts" "$stable"
+  own="$(min "${own_steps[@]}")"
+  own_ratio="$("$python" -c 'import sys; print("%.3f" % min(float(a) for a in sys.argv[1:]))' "${own_ratio_rounds[@]}")"
+  own_ratios+=("$own_ratio")
+  printf '| %s | %s | %s | %s | %.3f | %.3f | %s | %s | %.3f | %s | %s |\n' "$name" "$timestep" "$integrator" "$steps" "$e" "$t" \
+    "$ratio" "$contacts" "$own" "$own_ratio" "$stable"
 done
 
 echo
@@ -228,7 +237,15 @@ r = [float(a) for a in sys.argv[1:]]
 mean = sum(r) / len(r)
 print("mean ratio evaluate / testspeed: %.3f over %d robots (target <= 1.15: %s)" % (mean, len(r), "met" if mean <= 1.15 else "not met"))
 ' "${ratios[@]}"
+"$python" -c '
+import sys
+r = [float(a) for a in sys.argv[1:]]
+print("mean ratio evaluate / its own mj_step time: %.3f over %d robots (the same walk on both sides; target <= 1.15: %s)"
+      % (sum(r) / len(r), len(r), "met" if max(r) <= 1.15 else "not met"))
+' "${own_ratios[@]}"
 echo
 echo "note: testspeed steps the robot with all controls 0, lying still; a robot that rests flat on the"
 echo "ground has more contacts (see contacts/step) than while it walks, which makes testspeed slower"
 echo "and the ratio too low: only rows whose resting contacts match the walking ones compare like with like."
+echo "The last ratio compares each evaluation with the mj_step calls inside it (timed in the simulator),"
+echo "so the physics on both sides is the same walk: it is the overhead of everything but MuJoCo."

@@ -8,7 +8,7 @@
 #
 # Options are passed through: --seed S (1), --robots N (30), --threads T (2), --duration D (40),
 # --config FILE (config/paper.yaml of this workspace), --robot-dir DIR, --details FILE.csv.
-# The full study (40 s, 30 robots, 2 threads) takes about half an hour on two free cores.
+# The full study (40 s, 30 robots, 2 threads) takes about 11 minutes on two free cores.
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/../.." && pwd)"

@@ -60,6 +60,13 @@ int main(int argc, char** argv) {
     out["seconds"] = seconds;
     out["seconds_per_evaluation"] = seconds / repeat;
     out["evaluations_per_second"] = repeat / seconds;
+    // Time inside mj_step alone, per evaluation: with one thread, seconds_per_evaluation over
+    // this is what the controller, steering, sampling and setting up add to the physics.
+    double stepping = 0.0;
+    for (const lamarck::EvaluationResult& result : results) {
+      stepping += result.stepping_seconds;
+    }
+    out["stepping_seconds_per_evaluation"] = stepping / repeat;
     out["timestep"] = config.physics.timestep;
     out["integrator"] = config.physics.integrator;
     std::cout << out.dump() << std::endl;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -172,6 +173,9 @@ EvaluationResult Simulator::evaluateOne(const std::vector<double>& weights, cons
 
 EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, const TaskConfig& task,
                                 const FrameCallback& on_frame, double frame_period) const {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point started = Clock::now();
+  Clock::duration stepping{0};
   const mjModel* m = model_.get();
   const double dt = config_.physics.timestep;
   const int control_steps = stepsPer(1.0 / task.control_rate, dt, "control");
@@ -227,7 +231,9 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
         d->ctrl[2 * i + 1] = 0.0;
       }
     }
+    const Clock::time_point before_step = Clock::now();
     mj_step(m, d);
+    stepping += Clock::now() - before_step;
     if ((step + 1) % sample_steps == 0) {
       sample();
     }
@@ -235,6 +241,8 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
       on_frame(m, d);
     }
   }
+  result.stepping_seconds = std::chrono::duration<double>(stepping).count();
+  result.total_seconds = std::chrono::duration<double>(Clock::now() - started).count();
   if (result.problem.empty()) {
     result.problem = fatalWarning(d);
   }
