@@ -99,7 +99,7 @@ CpgNetwork::CpgNetwork(const CpgLayout& layout, const std::vector<double>& weigh
     const CpgCoupling& cp = layout.couplings()[c];
     couplings_.push_back(Coupling{cp.a, cp.b, weights[static_cast<std::size_t>(layout.couplingParameters()[c])]});
   }
-  const auto size = static_cast<std::size_t>(2 * n_);
+  const auto size = 2 * static_cast<std::size_t>(n_);
   for (auto* v : {&state_, &k1_, &k2_, &k3_, &k4_, &tmp_}) {
     v->assign(size, 0.0);
   }
@@ -111,7 +111,7 @@ void CpgNetwork::reset(double initial_state) { state_.assign(state_.size(), init
 void CpgNetwork::derivative(const std::vector<double>& s, std::vector<double>& ds) const {
   for (int i = 0; i < n_; ++i) {
     const auto xi = static_cast<std::size_t>(i);
-    const auto yi = static_cast<std::size_t>(n_ + i);
+    const auto yi = static_cast<std::size_t>(n_) + xi;
     ds[xi] = internal_[xi] * s[yi];
     ds[yi] = -internal_[xi] * s[xi];
   }

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -97,8 +98,8 @@ Simulator::Simulator(const Body& body, const Config& config)
     if (model_->geom_bodyid[g] == 0 || model_->geom_type[g] != mjGEOM_BOX) {
       continue;
     }
-    const mjtNum* axes = data->geom_xmat + 9 * g;
-    const mjtNum* half = model_->geom_size + 3 * g;
+    const mjtNum* axes = data->geom_xmat + 9 * static_cast<std::ptrdiff_t>(g);
+    const mjtNum* half = model_->geom_size + 3 * static_cast<std::ptrdiff_t>(g);
     const double reach = std::fabs(axes[6]) * half[0] + std::fabs(axes[7]) * half[1] + std::fabs(axes[8]) * half[2];
     lowest = std::min(lowest, data->geom_xpos[3 * g + 2] - reach);
   }
@@ -194,7 +195,7 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   // Side of each hinge, fixed at the first control step: +1 left (world anchor x > 0), -1 right.
   std::vector<int> side(hinges, 0);
   for (std::size_t i = 0; i < hinges; ++i) {
-    const double x = d->xanchor[3 * hinge_joint_[i]];
+    const double x = d->xanchor[3 * static_cast<std::ptrdiff_t>(hinge_joint_[i])];
     side[i] = x > 0.0 ? 1 : (x < 0.0 ? -1 : 0);
   }
 
