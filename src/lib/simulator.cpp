@@ -175,7 +175,6 @@ EvaluationResult Simulator::evaluateOne(const std::vector<double>& weights, cons
 EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, const TaskConfig& task,
                                 const FrameCallback& on_frame, double frame_period) const {
   using Clock = std::chrono::steady_clock;
-  const Clock::time_point started = Clock::now();
   Clock::duration stepping{0};
   const mjModel* m = model_.get();
   const double dt = config_.physics.timestep;
@@ -243,7 +242,6 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
     }
   }
   result.stepping_seconds = std::chrono::duration<double>(stepping).count();
-  result.total_seconds = std::chrono::duration<double>(Clock::now() - started).count();
   if (result.problem.empty()) {
     result.problem = fatalWarning(d);
   }

@@ -30,10 +30,9 @@ struct EvaluationResult {
   std::vector<std::array<double, 3>> core_positions;
   int qpos_width = 0;
   std::vector<double> qpos;  ///< qpos_width values per sample
-  /// Wall time spent inside mj_step, and in the whole evaluation: what the controller,
-  /// steering, sampling and bookkeeping add is the difference (the benchmark reports it).
+  /// Wall time spent inside mj_step: the benchmark sets it against the evaluation's wall time
+  /// to show what the controller, steering, sampling and bookkeeping add to the physics.
   double stepping_seconds = 0.0;
-  double total_seconds = 0.0;
 };
 
 /// Called during an evaluation with the model and the current state (for live viewing).
