@@ -22,7 +22,9 @@ def task_from_config(config_yaml):
         duration=task["duration"], control_rate=task["control_rate"], sample_rate=task["sample_rate"],
         targets=[Point(x=p[0], y=p[1], z=0.0) for p in task["targets"]],
         target_tolerance=task["target_tolerance"], path_penalty=task["path_penalty"],
-        steering_exponent=task["steering_exponent"], steering=task["steering"])
+        steering_exponent=task["steering_exponent"], steering=task["steering"],
+        # Bags recorded before the key existed controlled from t = 0.
+        control_timing=task.get("control_timing", "immediate"))
 
 
 def find(bag_path, wanted):

@@ -7,3 +7,4 @@ float64 target_tolerance        # half side of the box around a target (m)
 float64 path_penalty            # omega of the fitness
 float64 steering_exponent       # g = ((pi - |theta|) / pi) ^ exponent
 bool steering                   # steer toward the targets
+string control_timing          # "delayed" (first control after one period, steering by the previous sample) or "immediate"

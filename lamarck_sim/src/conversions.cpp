@@ -40,6 +40,7 @@ lamarck::TaskConfig taskFromMsg(const lamarck_msgs::TaskSettings& msg) {
   task.path_penalty = msg.path_penalty;
   task.steering_exponent = msg.steering_exponent;
   task.steering = msg.steering;
+  task.control_timing = msg.control_timing;
   return task;
 }
 
@@ -58,6 +59,7 @@ lamarck_msgs::TaskSettings taskToMsg(const lamarck::TaskConfig& task) {
   msg.path_penalty = task.path_penalty;
   msg.steering_exponent = task.steering_exponent;
   msg.steering = task.steering;
+  msg.control_timing = task.control_timing;
   return msg;
 }
 

@@ -104,6 +104,8 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("hinge_range", r.hinge_range);
     s.read("hinge_effort", r.hinge_effort);
     s.read("hinge_velocity", r.hinge_velocity);
+    s.read("root_body_mass", r.root_body_mass);
+    s.read("root_body_density", r.root_body_density);
     s.finish();
   }
   {
@@ -115,6 +117,8 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("kp", p.kp);
     s.read("kv", p.kv);
     s.read("friction", p.friction);
+    s.read("ground_friction", p.ground_friction);
+    s.read("actuator_force_limited", p.actuator_force_limited);
     s.read("gravity", p.gravity);
     s.read("ground_size", p.ground_size);
     s.finish();
@@ -123,6 +127,7 @@ void visitConfig(Config& c, Visitor&& section_of) {
     auto s = section_of("cpg");
     s.read("initial_state", c.cpg.initial_state);
     s.read("neighbour_distance", c.cpg.neighbour_distance);
+    s.read("output", c.cpg.output);
     s.read("output_limit", c.cpg.output_limit);
     s.finish();
   }
@@ -137,6 +142,7 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("path_penalty", t.path_penalty);
     s.read("steering_exponent", t.steering_exponent);
     s.read("steering", t.steering);
+    s.read("control_timing", t.control_timing);
     s.finish();
   }
   {
@@ -160,6 +166,9 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("weight_replacement_max_power", n.weight_replacement_max_power);
     s.read("mutate_activation_prob", n.mutate_activation_prob);
     s.read("initial_mutations", n.initial_mutations);
+    s.read("crossover", n.crossover);
+    s.read("output_choice", n.output_choice);
+    s.read("core_slot_order", n.core_slot_order);
     s.finish();
   }
   {
@@ -170,6 +179,8 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("scaling_factor", r.scaling_factor);
     s.read("crossover_rate", r.crossover_rate);
     s.read("iterations", r.iterations);
+    s.read("triples", r.triples);
+    s.read("force_one_dimension", r.force_one_dimension);
     s.finish();
   }
   {
@@ -179,10 +190,12 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("offspring", e.offspring);
     s.read("generations", e.generations);
     s.read("tournament_size", e.tournament_size);
+    s.read("distinct_parents", e.distinct_parents);
     s.read("crossover_probability", e.crossover_probability);
     s.read("mutation_probability", e.mutation_probability);
+    s.read("brain_parent", e.brain_parent);
+    s.read("darwinian_initial_write_back", e.darwinian_initial_write_back);
     s.read("max_in_flight", e.max_in_flight);
-    s.read("fixed_body_lamarckian", e.fixed_body_lamarckian);
     s.finish();
   }
 }
@@ -214,16 +227,45 @@ void validateTask(const TaskConfig& t) {
   require(std::isfinite(t.path_penalty) && t.path_penalty >= 0.0, "task.path_penalty must be non-negative");
   require(std::isfinite(t.steering_exponent) && t.steering_exponent >= 0.0,
           "task.steering_exponent must be non-negative");
+  require(t.control_timing == "delayed" || t.control_timing == "immediate",
+          "task.control_timing must be delayed or immediate");
 }
 
 void validateConfig(const Config& c) {
   require(c.robot.max_modules >= 1, "robot.max_modules must be at least 1");
+  require(c.robot.root_body_mass == "modules" || c.robot.root_body_mass == "density",
+          "robot.root_body_mass must be modules or density");
+  require(std::isfinite(c.robot.root_body_density) && c.robot.root_body_density > 0.0,
+          "robot.root_body_density must be positive");
   require(c.physics.timestep > 0.0 && c.physics.timestep <= 0.05, "physics.timestep must be in (0, 0.05] s");
   require(c.physics.integrator == "Euler" || c.physics.integrator == "RK4" || c.physics.integrator == "implicit",
           "physics.integrator must be Euler, RK4 or implicit");
   require(c.physics.armature >= 0.0, "physics.armature must be non-negative");
+  for (int k = 0; k < 3; ++k) {
+    require(std::isfinite(c.physics.friction[k]) && c.physics.friction[k] >= 0.0 &&
+                std::isfinite(c.physics.ground_friction[k]) && c.physics.ground_friction[k] >= 0.0,
+            "physics.friction and physics.ground_friction must be finite and non-negative");
+  }
+  require(!c.physics.actuator_force_limited || c.robot.hinge_effort > 0.0,
+          "robot.hinge_effort must be positive when physics.actuator_force_limited is true");
   require(c.cpg.neighbour_distance >= 0, "cpg.neighbour_distance must be non-negative");
   require(c.cpg.output_limit > 0.0, "cpg.output_limit must be positive");
+  require(c.cpg.output == "tanh" || c.cpg.output == "clip", "cpg.output must be tanh or clip");
+  require(c.cppn.crossover == "neat" || c.cppn.crossover == "first_parent", "cppn.crossover must be neat or first_parent");
+  require(c.cppn.output_choice == "highest" || c.cppn.output_choice == "lowest",
+          "cppn.output_choice must be highest or lowest");
+  {
+    std::set<std::string> slots(c.cppn.core_slot_order.begin(), c.cppn.core_slot_order.end());
+    require(c.cppn.core_slot_order.size() == 4 && slots == std::set<std::string>{"front", "right", "back", "left"},
+            "cppn.core_slot_order must list front, right, back and left once each");
+  }
+  require(c.revde.triples == "permutations" || c.revde.triples == "distinct",
+          "revde.triples must be permutations or distinct");
+  require(c.evolution.brain_parent == "before_learning" || c.evolution.brain_parent == "after_learning",
+          "evolution.brain_parent must be before_learning or after_learning");
+  require(c.evolution.crossover_probability >= 0.0 && c.evolution.crossover_probability <= 1.0 &&
+              c.evolution.mutation_probability >= 0.0 && c.evolution.mutation_probability <= 1.0,
+          "evolution.crossover_probability and evolution.mutation_probability must be in [0, 1]");
   validateTask(c.task);
   require(c.brain.grid_size >= 3 && c.brain.grid_size % 2 == 1, "brain.grid_size must be odd and at least 3");
   require(c.revde.population >= 3, "revde.population must be at least 3");

@@ -17,15 +17,42 @@ struct Growing {
   IntRotation orientation{};
 };
 
-/// Index (into values) of the largest of values[first..first+count), the first one on ties.
-int argmax(const CppnOutputs& values, int first, int count) {
+/// Index (into values) of the largest (or, with `lowest`, the smallest) of
+/// values[first..first+count), the first one on ties.
+int choose(const CppnOutputs& values, int first, int count, bool lowest) {
   int best = first;
   for (int i = first + 1; i < first + count; ++i) {
-    if (values[static_cast<std::size_t>(i)] > values[static_cast<std::size_t>(best)]) {
+    const double v = values[static_cast<std::size_t>(i)];
+    const double b = values[static_cast<std::size_t>(best)];
+    if (lowest ? v < b : v > b) {
       best = i;
     }
   }
   return best;
+}
+
+/// The slots of a module in the order development visits them.
+std::vector<int> visitOrder(ModuleType type, const CppnConfig& cppn) {
+  std::vector<int> order;
+  if (type != ModuleType::kCore) {
+    for (int s = 0; s < slotCount(type); ++s) {
+      order.push_back(s);
+    }
+    return order;
+  }
+  std::vector<bool> seen(static_cast<std::size_t>(slotCount(type)), false);
+  for (const std::string& name : cppn.core_slot_order) {
+    for (int s = 0; s < slotCount(type); ++s) {
+      if (slotName(type, s) == name && !seen[static_cast<std::size_t>(s)]) {
+        seen[static_cast<std::size_t>(s)] = true;
+        order.push_back(s);
+      }
+    }
+  }
+  if (static_cast<int>(order.size()) != slotCount(type) || cppn.core_slot_order.size() != order.size()) {
+    throw std::invalid_argument("developBody: cppn.core_slot_order must name each of the core's 4 slots once");
+  }
+  return order;
 }
 
 constexpr int kTypeChoices = 3;      // empty, brick, hinge
@@ -33,7 +60,7 @@ constexpr int kRotationChoices = 2;  // 0, 90 degrees
 
 }  // namespace
 
-std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig& robot) {
+std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig& robot, const CppnConfig& cppn) {
   if (robot.max_modules < 1) {
     throw std::invalid_argument("developBody: max_modules is " + std::to_string(robot.max_modules) +
                                 " (a body needs at least the core)");
@@ -43,10 +70,14 @@ std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig
   std::set<GridPosition> claimed{GridPosition{0, 0, 0}};
   std::deque<Growing> queue{Growing{0, ModuleType::kCore, 0, GridPosition{0, 0, 0}, rotationZ(0)}};
   const auto full = [&specs, &robot] { return static_cast<int>(specs.size()) >= robot.max_modules; };
+  const bool lowest = cppn.output_choice == "lowest";
+  const std::vector<int> core_order = visitOrder(ModuleType::kCore, cppn);
   while (!queue.empty() && !full()) {
     const Growing parent = queue.front();
     queue.pop_front();
-    for (int s = 0; s < slotCount(parent.type) && !full(); ++s) {
+    const std::vector<int> order = parent.type == ModuleType::kCore ? core_order : visitOrder(parent.type, cppn);
+    for (std::size_t k = 0; k < order.size() && !full(); ++k) {
+      const int s = order[k];
       // The child's cell depends only on the parent's orientation and the slot: its own roll
       // (rotationX) leaves its x axis, the direction it grows in, unchanged.
       const IntRotation slot_frame = multiply(parent.orientation, rotationZ(slotQuarterTurns(parent.type, s)));
@@ -57,7 +88,7 @@ std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig
       }
       const int depth = parent.depth + 1;
       const CppnOutputs out = network.evaluate(cppnInputs(cell[0], cell[1], cell[2], depth));
-      const int type_output = argmax(out, cppn::kOutputEmpty, kTypeChoices);
+      const int type_output = choose(out, cppn::kOutputEmpty, kTypeChoices, lowest);
       if (type_output == cppn::kOutputEmpty) {
         continue;  // empty: the cell stays claimed
       }
@@ -67,17 +98,19 @@ std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig
         // (its 2D projection is the core's cell), so the slot stays empty, as if the CPPN said so.
         continue;
       }
-      const int rotation = argmax(out, cppn::kOutputRotation0, kRotationChoices) - cppn::kOutputRotation0;
+      const int rotation = choose(out, cppn::kOutputRotation0, kRotationChoices, lowest) - cppn::kOutputRotation0;
       specs.push_back(ModuleSpec{static_cast<int>(type), rotation, parent.index, s});
       queue.push_back(
           Growing{static_cast<int>(specs.size()) - 1, type, depth, cell, multiply(slot_frame, rotationX(rotation))});
     }
   }
-  return specs;
+  // The visiting order decides which module claims a cell first; the result is given in the
+  // body's own order (breadth-first by slot index).
+  return Body::fromSpecs(specs, robot.max_modules).specs();
 }
 
-Body developBody(const CppnGenome& genome, const RobotConfig& robot) {
-  return Body::fromSpecs(developSpecs(genome, robot), robot.max_modules);
+Body developBody(const CppnGenome& genome, const RobotConfig& robot, const CppnConfig& cppn) {
+  return Body::fromSpecs(developSpecs(genome, robot, cppn), robot.max_modules);
 }
 
 }  // namespace lamarck

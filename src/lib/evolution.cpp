@@ -16,10 +16,27 @@ EvolutionMode parseEvolutionMode(const std::string& name) {
   if (name == "darwinian") {
     return EvolutionMode::kDarwinian;
   }
-  if (name == "fixed_body") {
-    return EvolutionMode::kFixedBody;
+  if (name == "fixed_body_lamarckian") {
+    return EvolutionMode::kFixedBodyLamarckian;
   }
-  throw std::invalid_argument("unknown evolution mode '" + name + "' (lamarckian, darwinian or fixed_body)");
+  if (name == "fixed_body_darwinian") {
+    return EvolutionMode::kFixedBodyDarwinian;
+  }
+  if (name == "fixed_body") {
+    throw std::invalid_argument(
+        "the evolution mode 'fixed_body' has become two controls, one per system: fixed_body_lamarckian and "
+        "fixed_body_darwinian");
+  }
+  throw std::invalid_argument("unknown evolution mode '" + name +
+                              "' (lamarckian, darwinian, fixed_body_lamarckian or fixed_body_darwinian)");
+}
+
+bool isFixedBody(EvolutionMode mode) {
+  return mode == EvolutionMode::kFixedBodyLamarckian || mode == EvolutionMode::kFixedBodyDarwinian;
+}
+
+bool isLamarckian(EvolutionMode mode) {
+  return mode == EvolutionMode::kLamarckian || mode == EvolutionMode::kFixedBodyLamarckian;
 }
 
 std::string evolutionModeName(EvolutionMode mode) {
@@ -28,8 +45,10 @@ std::string evolutionModeName(EvolutionMode mode) {
       return "lamarckian";
     case EvolutionMode::kDarwinian:
       return "darwinian";
-    case EvolutionMode::kFixedBody:
-      return "fixed_body";
+    case EvolutionMode::kFixedBodyLamarckian:
+      return "fixed_body_lamarckian";
+    case EvolutionMode::kFixedBodyDarwinian:
+      return "fixed_body_darwinian";
   }
   return "unknown";
 }
@@ -61,8 +80,45 @@ std::vector<std::size_t> survivorIndices(const std::vector<double>& old_fitness,
   return order;
 }
 
-const Individual& brainParent(const Individual& first, const Individual& second) {
-  return second.fitness() > first.fitness() ? second : first;
+std::pair<std::size_t, std::size_t> selectParents(const std::vector<double>& fitness, int size, bool distinct,
+                                                  Rng& rng) {
+  const std::size_t first = tournament(fitness, size, rng);
+  std::size_t second = tournament(fitness, size, rng);
+  if (distinct) {
+    if (fitness.size() < 2) {
+      throw std::invalid_argument("selectParents: two distinct parents need a population of at least 2");
+    }
+    // Every member wins a tournament with positive probability, so this ends.
+    while (second == first) {
+      second = tournament(fitness, size, rng);
+    }
+  }
+  return {first, second};
+}
+
+const Individual& brainParent(const Individual& first, const Individual& second, const std::string& rule) {
+  if (rule == "before_learning") {
+    return second.result.fitness_before > first.result.fitness_before ? second : first;
+  }
+  if (rule == "after_learning") {
+    return second.fitness() > first.fitness() ? second : first;
+  }
+  throw std::invalid_argument("brainParent: unknown rule '" + rule + "' (before_learning or after_learning)");
+}
+
+std::vector<std::size_t> nonSurvivors(const std::vector<double>& fitness, std::size_t keep) {
+  const std::vector<std::size_t> kept = survivorIndices(fitness, 0, keep);
+  std::vector<bool> survives(fitness.size(), false);
+  for (std::size_t k : kept) {
+    survives[k] = true;
+  }
+  std::vector<std::size_t> losers;
+  for (std::size_t k = 0; k < fitness.size(); ++k) {
+    if (!survives[k]) {
+      losers.push_back(k);
+    }
+  }
+  return losers;
 }
 
 Evolution::Evolution(const Config& config, EvolutionMode mode, std::uint64_t seed)
@@ -78,12 +134,33 @@ std::uint64_t Evolution::learningSeed(std::uint32_t id) const {
 
 Individual Evolution::makeIndividual(std::uint32_t generation, std::vector<std::uint32_t> parents,
                                      CppnGenome body_genome, BrainGenotype brain) {
-  Body body = developBody(body_genome, config_.robot);
+  Body body = developBody(body_genome, config_.robot, config_.cppn);
   const CpgLayout layout = CpgLayout::fromBody(body, config_.cpg.neighbour_distance);
   std::vector<double> inherited = brain.read(layout);
   return Individual{next_id_++,       generation,      std::move(parents),   std::move(body_genome),
                     std::move(brain), std::move(body), std::move(inherited), false,
                     LearningResult{}};
+}
+
+CppnGenome Evolution::breedBody(const Individual& first, const Individual& second, std::uint64_t generation,
+                               std::uint64_t newborn) {
+  const EvolutionConfig& e = config_.evolution;
+  // NEAT crossover takes the disjoint and excess genes of the fitter parent (by the fitness that
+  // selection uses); without crossover the fitter parent's genome is copied.
+  const bool first_fitter = first.fitness() >= second.fitness();
+  const bool from_first = config_.cppn.crossover == "first_parent" || first_fitter;
+  CppnGenome genome = from_first ? first.body_genome : second.body_genome;
+  if (config_.cppn.crossover == "neat") {
+    Rng crossover = stream(generation, newborn, RandomPurpose::kCrossover);
+    if (crossover.bernoulli(e.crossover_probability)) {
+      genome = CppnGenome::crossover(first.body_genome, second.body_genome, first_fitter, crossover);
+    }
+  }
+  Rng mutation = stream(generation, newborn, RandomPurpose::kBodyMutation);
+  if (mutation.bernoulli(e.mutation_probability)) {
+    genome.mutate(innovations_, mutation, config_.cppn);
+  }
+  return genome;
 }
 
 std::vector<std::uint32_t> Evolution::breed() {
@@ -112,24 +189,21 @@ std::vector<std::uint32_t> Evolution::breed() {
   for (std::uint32_t id : population_) {
     fitness.push_back(individual(id).fitness());
   }
+  // Fixed bodies: newborn i takes the body of the i-th old individual (in population order)
+  // that survivor selection will drop, so every body stays in the population exactly once.
+  std::vector<std::size_t> losers;
+  if (isFixedBody(mode_)) {
+    losers = nonSurvivors(fitness, static_cast<std::size_t>(e.population - e.offspring));
+  }
   for (int i = 0; i < e.offspring; ++i) {
     const auto n = static_cast<std::uint64_t>(i);
     Rng selection = stream(generation, n, RandomPurpose::kSelection);
-    const Individual& first = individual(population_[tournament(fitness, e.tournament_size, selection)]);
-    const Individual& second = individual(population_[tournament(fitness, e.tournament_size, selection)]);
-    const Individual& better = brainParent(first, second);
-    CppnGenome genome = better.body_genome;
-    if (mode_ != EvolutionMode::kFixedBody) {
-      Rng crossover = stream(generation, n, RandomPurpose::kCrossover);
-      if (crossover.bernoulli(e.crossover_probability)) {
-        genome = CppnGenome::crossover(first.body_genome, second.body_genome, &better == &first, crossover);
-      }
-      Rng mutation = stream(generation, n, RandomPurpose::kBodyMutation);
-      if (mutation.bernoulli(e.mutation_probability)) {
-        genome.mutate(innovations_, mutation, config_.cppn);
-      }
-    }
-    BrainGenotype brain = better.brain;
+    const auto [a, b] = selectParents(fitness, e.tournament_size, e.distinct_parents, selection);
+    const Individual& first = individual(population_[a]);
+    const Individual& second = individual(population_[b]);
+    CppnGenome genome = isFixedBody(mode_) ? individual(population_[losers[static_cast<std::size_t>(i)]]).body_genome
+                                           : breedBody(first, second, generation, n);
+    BrainGenotype brain = brainParent(first, second, e.brain_parent).brain;
     Rng brain_mutation = stream(generation, n, RandomPurpose::kBrainMutation);
     brain.mutate(config_.brain, brain_mutation);
     Individual born = makeIndividual(generation, {first.id, second.id}, std::move(genome), std::move(brain));
@@ -152,8 +226,9 @@ void Evolution::setLearned(std::uint32_t id, const LearningResult& result) {
                                 std::to_string(born.inherited.size()) + " CPG weights, the result " +
                                 std::to_string(result.weights.size()));
   }
-  const bool write_back = mode_ == EvolutionMode::kLamarckian ||
-                          (mode_ == EvolutionMode::kFixedBody && config_.evolution.fixed_body_lamarckian);
+  // Darwinian runs may, as the original code did, keep the learned brains of the initial population.
+  const bool write_back =
+      isLamarckian(mode_) || (born.generation == 0 && config_.evolution.darwinian_initial_write_back);
   if (write_back && result.learned) {
     born.brain.writeBack(CpgLayout::fromBody(born.body, config_.cpg.neighbour_distance), result.weights);
   }

@@ -50,11 +50,12 @@ std::string poseAttributes(const Pose& p) {
          "\"";
 }
 
+/// A box geom of the given mass, or, for a negative `mass`, of density `-mass` (kg/m^3).
 std::string boxGeom(const std::string& name, const Pose& pose, const std::array<double, 3>& size, double mass,
                     const char* rgba) {
+  const std::string weight = mass >= 0.0 ? "\" mass=\"" + numbers({mass}) : "\" density=\"" + numbers({-mass});
   return "<geom name=\"" + name + "\" type=\"box\" " + poseAttributes(pose) + " size=\"" +
-         numbers({size[0] / 2.0, size[1] / 2.0, size[2] / 2.0}) + "\" mass=\"" + numbers({mass}) + "\" rgba=\"" + rgba +
-         "\"/>\n";
+         numbers({size[0] / 2.0, size[1] / 2.0, size[2] / 2.0}) + weight + "\" rgba=\"" + rgba + "\"/>\n";
 }
 
 class Builder {
@@ -68,6 +69,8 @@ class Builder {
 
   std::string build() const {
     std::ostringstream xml;
+    // The <default> friction applies to the robot's geoms; the ground carries its own. MuJoCo
+    // takes the larger of the two geoms' values in each component for a contact.
     xml << "<mujoco model=\"lamarck_robot\">\n"
         << "<compiler angle=\"radian\"/>\n"
         << "<option timestep=\"" << numbers({physics_.timestep}) << "\" integrator=\"" << physics_.integrator
@@ -76,25 +79,33 @@ class Builder {
         << "\"/></default>\n"
         << "<worldbody>\n"
         << "<geom name=\"ground\" type=\"plane\" size=\""
-        << numbers({physics_.ground_size / 2.0, physics_.ground_size / 2.0, 0.1}) << "\" rgba=\"0.8 0.9 0.8 1\"/>\n";
+        << numbers({physics_.ground_size / 2.0, physics_.ground_size / 2.0, 0.1}) << "\" friction=\""
+        << numbers({physics_.ground_friction[0], physics_.ground_friction[1], physics_.ground_friction[2]})
+        << "\" rgba=\"0.8 0.9 0.8 1\"/>\n";
     emitBody(xml, 0);
     xml << "</worldbody>\n<actuator>\n";
     for (int h : body_.hinges()) {
       const std::string joint = "hinge_" + std::to_string(h);
       xml << "<position name=\"" << joint << "_position\" joint=\"" << joint << "\" kp=\"" << numbers({physics_.kp})
           << "\" ctrllimited=\"true\" ctrlrange=\"" << numbers({-robot_.hinge_range, robot_.hinge_range})
-          << "\" forcelimited=\"true\" forcerange=\"" << numbers({-robot_.hinge_effort, robot_.hinge_effort})
-          << "\"/>\n";
+          << "\"" << forceLimit() << "/>\n";
       xml << "<velocity name=\"" << joint << "_velocity\" joint=\"" << joint << "\" kv=\"" << numbers({physics_.kv})
           << "\" ctrllimited=\"true\" ctrlrange=\"" << numbers({-robot_.hinge_velocity, robot_.hinge_velocity})
-          << "\" forcelimited=\"true\" forcerange=\"" << numbers({-robot_.hinge_effort, robot_.hinge_effort})
-          << "\"/>\n";
+          << "\"" << forceLimit() << "/>\n";
     }
     xml << "</actuator>\n</mujoco>\n";
     return xml.str();
   }
 
  private:
+  /// The actuators' force limit attributes, or nothing when they are not limited.
+  std::string forceLimit() const {
+    if (!physics_.actuator_force_limited) {
+      return " forcelimited=\"false\"";
+    }
+    return " forcelimited=\"true\" forcerange=\"" + numbers({-robot_.hinge_effort, robot_.hinge_effort}) + "\"";
+  }
+
   /// Records module m as attached at `at` (in the frame of MuJoCo body `owner`), then its children.
   void place(int m, int owner, const Pose& at) {
     owner_[static_cast<std::size_t>(m)] = owner;
@@ -150,6 +161,10 @@ class Builder {
                      robot_.hinge_servo2_size, robot_.hinge_servo2_mass, "0.2 0.7 0.2 1");
       xml << "<site name=\"module_" << owner << "\" pos=\"0 0 0\" size=\"0.005\"/>\n";
     }
+    // The original code's URDF import dropped the masses of the core's rigid body and gave its
+    // geoms MuJoCo's default density instead (robot.root_body_mass "density").
+    const bool by_density = owner == 0 && robot_.root_body_mass == "density";
+    const auto mass = [&](double module_mass) { return by_density ? -robot_.root_body_density : module_mass; };
     for (std::size_t m = 0; m < body_.size(); ++m) {
       if (owner_[m] != owner || (static_cast<int>(m) == owner && owner != 0)) {
         continue;
@@ -158,18 +173,18 @@ class Builder {
       const std::string name = "m" + std::to_string(m);
       switch (body_.module(static_cast<int>(m)).type) {
         case ModuleType::kCore:
-          xml << boxGeom(name + "_core", at, robot_.core_size, robot_.core_mass, "1 0.85 0.1 1");
+          xml << boxGeom(name + "_core", at, robot_.core_size, mass(robot_.core_mass), "1 0.85 0.1 1");
           xml << "<site name=\"module_" << m << "\" " << poseAttributes(at) << " size=\"0.005\"/>\n";
           break;
         case ModuleType::kBrick: {
           const Pose centre{brickCentre(at), at.rotation};
-          xml << boxGeom(name + "_brick", centre, robot_.brick_size, robot_.brick_mass, "0.85 0.2 0.2 1");
+          xml << boxGeom(name + "_brick", centre, robot_.brick_size, mass(robot_.brick_mass), "0.85 0.2 0.2 1");
           xml << "<site name=\"module_" << m << "\" " << poseAttributes(centre) << " size=\"0.005\"/>\n";
           break;
         }
         case ModuleType::kHinge: {
           const Pose frame{at.position + turn(at.rotation, {robot_.hinge_frame_size[0] / 2.0, 0, 0}), at.rotation};
-          xml << boxGeom(name + "_frame", frame, robot_.hinge_frame_size, robot_.hinge_frame_mass, "0.2 0.7 0.2 1");
+          xml << boxGeom(name + "_frame", frame, robot_.hinge_frame_size, mass(robot_.hinge_frame_mass), "0.2 0.7 0.2 1");
           emitBody(xml, static_cast<int>(m));
           break;
         }

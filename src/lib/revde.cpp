@@ -38,6 +38,8 @@ void validateRevdeConfig(const RevdeConfig& config) {
     out << "RevDE: scaling_factor F is " << config.scaling_factor << " (must be finite and positive)";
   } else if (!(config.crossover_rate >= 0.0 && config.crossover_rate <= 1.0)) {
     out << "RevDE: crossover_rate CR is " << config.crossover_rate << " (must be in [0, 1])";
+  } else if (config.triples != "permutations" && config.triples != "distinct") {
+    out << "RevDE: triples is '" << config.triples << "' (permutations or distinct)";
   } else {
     return;
   }
@@ -128,20 +130,27 @@ void RevDE::makeOffspring() {
   const auto mu = population_.size();
   const std::size_t dim = inherited_.size();
   const auto r = revdeMatrix(config_.scaling_factor);
+  // The triples: member t with the t-th entries of two independent random permutations (the
+  // original code; a triple may repeat a member), or consecutive members of one permutation.
+  const bool independent = config_.triples == "permutations";
   const std::vector<int> perm = rng_.permutation(static_cast<int>(mu));
+  const std::vector<int> perm_k = independent ? rng_.permutation(static_cast<int>(mu)) : std::vector<int>{};
   candidates_.clear();
   candidates_.reserve(3 * mu);
   for (std::size_t t = 0; t < mu; ++t) {
-    const std::array<std::size_t, 3> members{static_cast<std::size_t>(perm[t]),
-                                             static_cast<std::size_t>(perm[(t + 1) % mu]),
-                                             static_cast<std::size_t>(perm[(t + 2) % mu])};
+    const std::array<std::size_t, 3> members =
+        independent ? std::array<std::size_t, 3>{t, static_cast<std::size_t>(perm[t]), static_cast<std::size_t>(perm_k[t])}
+                    : std::array<std::size_t, 3>{static_cast<std::size_t>(perm[t]),
+                                                 static_cast<std::size_t>(perm[(t + 1) % mu]),
+                                                 static_cast<std::size_t>(perm[(t + 2) % mu])};
     const std::vector<double>& wi = population_[members[0]];
     const std::vector<double>& wj = population_[members[1]];
     const std::vector<double>& wk = population_[members[2]];
     for (std::size_t row = 0; row < 3; ++row) {
       const std::vector<double>& parent = population_[members[row]];
-      // Mutant v_row = R[row] (w_i, w_j, w_k) (eq. de3), crossed with its parent (eq. de2).
-      const auto forced = static_cast<std::size_t>(rng_.below(dim));
+      // Mutant v_row = R[row] (w_i, w_j, w_k) (eq. de3), crossed with its parent (eq. de2); with
+      // force_one_dimension, one random dimension always comes from the mutant (classic DE).
+      const std::size_t forced = config_.force_one_dimension ? static_cast<std::size_t>(rng_.below(dim)) : dim;
       std::vector<double> child(dim);
       for (std::size_t d = 0; d < dim; ++d) {
         const bool from_mutant = d == forced || rng_.bernoulli(config_.crossover_rate);

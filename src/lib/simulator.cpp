@@ -191,12 +191,19 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   CpgNetwork cpg(layout_, weights, config_.cpg.initial_state);
   Steering steering(task);
   const std::size_t hinges = hinge_qpos_.size();
+  // The original code's timing ("delayed"): the first control step comes one control period
+  // into the simulation, and each steers by the core position sampled one period before.
+  const bool delayed = task.control_timing == "delayed";
   // Side of each hinge, fixed at the first control step: +1 left (world anchor x > 0), -1 right.
   std::vector<int> side(hinges, 0);
-  for (std::size_t i = 0; i < hinges; ++i) {
-    const double x = d->xanchor[3 * static_cast<std::ptrdiff_t>(hinge_joint_[i])];
-    side[i] = x > 0.0 ? 1 : (x < 0.0 ? -1 : 0);
-  }
+  bool sides_known = false;
+  const auto fixSides = [&]() {
+    for (std::size_t i = 0; i < hinges; ++i) {
+      const double x = d->xanchor[3 * static_cast<std::ptrdiff_t>(hinge_joint_[i])];
+      side[i] = x > 0.0 ? 1 : (x < 0.0 ? -1 : 0);
+    }
+    sides_known = true;
+  };
 
   EvaluationResult result;
   result.qpos_width = m->nq;
@@ -213,19 +220,34 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   if (on_frame) {
     on_frame(m, d);
   }
+  const bool use_tanh = config_.cpg.output == "tanh";
   const double limit = config_.cpg.output_limit;
+  // The core position the steering sees: the current one, or (delayed) the last sample taken
+  // before this instant; the original code sampled after controlling in the same step.
+  const auto steeringPosition = [&]() {
+    std::size_t k = result.core_positions.size() - 1;
+    if (delayed && k > 0 && result.times[k] >= d->time - 0.5 * dt) {
+      --k;
+    }
+    return delayed ? Vec2{result.core_positions[k][0], result.core_positions[k][1]} : Vec2{d->qpos[0], d->qpos[1]};
+  };
   for (long step = 0; step < total_steps; ++step) {
-    if (step % control_steps == 0) {
+    if (step % control_steps == 0 && !(delayed && step == 0)) {
       result.problem = fatalWarning(d);
       if (!result.problem.empty()) {
         break;
       }
+      if (!sides_known) {
+        fixSides();
+      }
       cpg.step(control_period);
       double left = 1.0;
       double right = 1.0;
-      steering.update(Vec2{d->qpos[0], d->qpos[1]}, left, right);
+      steering.update(steeringPosition(), left, right);
       for (std::size_t i = 0; i < hinges; ++i) {
-        double target = std::clamp(cpg.x(static_cast<int>(i)), -limit, limit);
+        const double x = cpg.x(static_cast<int>(i));
+        // eq. 2 of the paper (tanh), or the original code's clip.
+        double target = use_tanh ? limit * std::tanh(x / limit) : std::clamp(x, -limit, limit);
         target *= side[i] > 0 ? left : (side[i] < 0 ? right : 1.0);
         d->ctrl[2 * i] = target;
         d->ctrl[2 * i + 1] = 0.0;

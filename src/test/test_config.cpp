@@ -49,3 +49,44 @@ TEST(Config, RoundTripsThroughYaml) {
   EXPECT_EQ(back.threads, 3);
   EXPECT_EQ(back.physics.integrator, c.physics.integrator);
 }
+
+TEST(Config, TheTwoProfilesDifferWhereThePaperAndItsCodeDo) {
+  const lamarck::Config paper = lamarck::loadConfig(std::string(LAMARCK_CONFIG_DIR) + "/paper.yaml");
+  const lamarck::Config code = lamarck::loadConfig(std::string(LAMARCK_CONFIG_DIR) + "/paper_code.yaml");
+  // Both: the original's physics and timing where the paper is silent.
+  for (const lamarck::Config* c : {&paper, &code}) {
+    EXPECT_DOUBLE_EQ(c->physics.ground_friction[0], 1.0);
+    EXPECT_FALSE(c->physics.actuator_force_limited);
+    EXPECT_EQ(c->robot.root_body_mass, "density");
+    EXPECT_EQ(c->task.control_timing, "delayed");
+    EXPECT_EQ(c->evolution.brain_parent, "before_learning");
+    EXPECT_TRUE(c->evolution.distinct_parents);
+    EXPECT_EQ(c->revde.triples, "permutations");
+    EXPECT_FALSE(c->revde.force_one_dimension);
+    EXPECT_EQ(c->cppn.core_slot_order, (std::vector<std::string>{"front", "left", "back", "right"}));
+  }
+  EXPECT_EQ(paper.cpg.output, "tanh");
+  EXPECT_EQ(code.cpg.output, "clip");
+  EXPECT_NEAR(paper.cpg.initial_state, 0.7071067811865475, 1e-15);
+  EXPECT_NEAR(code.cpg.initial_state, 0.7853981633974483, 1e-15);
+  EXPECT_EQ(paper.cppn.crossover, "neat");
+  EXPECT_EQ(code.cppn.crossover, "first_parent");
+  EXPECT_EQ(paper.cppn.output_choice, "highest");
+  EXPECT_EQ(code.cppn.output_choice, "lowest");
+  EXPECT_DOUBLE_EQ(paper.evolution.mutation_probability, 0.8);
+  EXPECT_DOUBLE_EQ(code.evolution.mutation_probability, 1.0);
+  EXPECT_FALSE(paper.evolution.darwinian_initial_write_back);
+  EXPECT_TRUE(code.evolution.darwinian_initial_write_back);
+}
+
+TEST(Config, NewKeysRejectUnknownValues) {
+  EXPECT_THROW(lamarck::parseConfig("cpg: {output: sigmoid}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("cppn: {crossover: uniform}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("cppn: {core_slot_order: [front, left]}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("evolution: {brain_parent: mean}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("task: {control_timing: late}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("revde: {triples: random}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("robot: {root_body_mass: heavy}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("physics: {ground_friction: [-1, 0, 0]}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("evolution: {fixed_body_lamarckian: true}"), std::runtime_error);
+}

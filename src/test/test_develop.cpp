@@ -74,14 +74,21 @@ const lamarck::Module* moduleAt(const Body& body, const GridPosition& cell) {
 TEST(Develop, ZeroGenomeIsTheCoreAlone) {
   // All outputs tie at tanh(0) = 0; ties go to "empty".
   InnovationDatabase db;
-  const Body body = lamarck::developBody(CppnGenome::minimal(db), RobotConfig{});
+  const Body body = lamarck::developBody(CppnGenome::minimal(db), RobotConfig{}, CppnConfig{});
   EXPECT_EQ(body.size(), 1U);
+}
+
+/// Development that visits the core's slots in slot-index order (front, right, back, left).
+CppnConfig indexOrder() {
+  CppnConfig c;
+  c.core_slot_order = {"front", "right", "back", "left"};
+  return c;
 }
 
 TEST(Develop, AllBricksFillTheGridBreadthFirstAndStopAtTheLimit) {
   // Brick always wins; rotation ties go to 0.
   const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputBrick, 1.0}});
-  const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, RobotConfig{});
+  const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, RobotConfig{}, indexOrder());
   // Worked by hand: the core's four bricks, the front brick's three children, then the right
   // brick (facing -y): front (0,-2), left would be (1,-1), already taken by the front brick's
   // right child, so that branch ends; right (-1,-1). That is ten modules.
@@ -90,10 +97,43 @@ TEST(Develop, AllBricksFillTheGridBreadthFirstAndStopAtTheLimit) {
       {kBrick, 0, 1, 0}, {kBrick, 0, 1, 1}, {kBrick, 0, 1, 2}, {kBrick, 0, 2, 0}, {kBrick, 0, 2, 2},
   };
   EXPECT_TRUE(sameSpecs(specs, expected));
-  const Body body = lamarck::developBody(g, RobotConfig{});
+  const Body body = lamarck::developBody(g, RobotConfig{}, indexOrder());
   EXPECT_TRUE(sameSpecs(body.specs(), specs));
   EXPECT_EQ(body.module(9).grid, (GridPosition{-1, -1, 0}));
   EXPECT_EQ(body.module(7).grid, (GridPosition{1, -1, 0}));
+}
+
+TEST(Develop, TheOriginalCoreSlotOrderGrowsTheLeftBranchFirst) {
+  // The default visits the core's slots front, left, back, right. By hand: four bricks on the
+  // core, the front brick's three children, then the left brick (facing +y): front (0, 2), left
+  // (-1, 1), and its right (1, 1) is taken; ten modules. Results come in slot-index order.
+  const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputBrick, 1.0}});
+  ASSERT_EQ(CppnConfig{}.core_slot_order, (std::vector<std::string>{"front", "left", "back", "right"}));
+  const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, RobotConfig{}, CppnConfig{});
+  const std::vector<ModuleSpec> expected{
+      {kCore, 0, -1, 0}, {kBrick, 0, 0, 0}, {kBrick, 0, 0, 1}, {kBrick, 0, 0, 2}, {kBrick, 0, 0, 3},
+      {kBrick, 0, 1, 0}, {kBrick, 0, 1, 1}, {kBrick, 0, 1, 2}, {kBrick, 0, 4, 0}, {kBrick, 0, 4, 1},
+  };
+  EXPECT_TRUE(sameSpecs(specs, expected));
+  const Body body = lamarck::developBody(g, RobotConfig{}, CppnConfig{});
+  EXPECT_NE(moduleAt(body, GridPosition{0, 2, 0}), nullptr);
+  EXPECT_NE(moduleAt(body, GridPosition{-1, 1, 0}), nullptr);
+  EXPECT_EQ(moduleAt(body, GridPosition{0, -2, 0}), nullptr);
+  CppnConfig bad;
+  bad.core_slot_order = {"front", "front", "back", "right"};
+  EXPECT_THROW(lamarck::developSpecs(g, RobotConfig{}, bad), std::invalid_argument);
+}
+
+TEST(Develop, LowestOutputChoiceIsTheOriginalsArgmin) {
+  // Brick is the highest output and empty ties hinge for the lowest: the first, empty, wins.
+  const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputBrick, 1.0}});
+  CppnConfig lowest;
+  lowest.output_choice = "lowest";
+  EXPECT_EQ(lamarck::developBody(g, RobotConfig{}, lowest).size(), 1U);
+  // A negative brick output is the lowest: every slot becomes a brick.
+  const CppnGenome negative = handMade({{cppn::kInputBias, cppn::kOutputBrick, -1.0}});
+  EXPECT_EQ(lamarck::developBody(negative, RobotConfig{}, lowest).size(), 10U);
+  EXPECT_EQ(lamarck::developBody(negative, RobotConfig{}, CppnConfig{}).size(), 1U);
 }
 
 TEST(Develop, RespectsMaxModules) {
@@ -101,18 +141,18 @@ TEST(Develop, RespectsMaxModules) {
   for (int limit = 1; limit <= 25; ++limit) {
     RobotConfig robot;
     robot.max_modules = limit;
-    const Body body = lamarck::developBody(g, robot);
+    const Body body = lamarck::developBody(g, robot, CppnConfig{});
     EXPECT_EQ(static_cast<int>(body.size()), limit);
   }
   RobotConfig robot;
   robot.max_modules = 0;
-  EXPECT_THROW(lamarck::developSpecs(g, robot), std::invalid_argument);
+  EXPECT_THROW(lamarck::developSpecs(g, robot, CppnConfig{}), std::invalid_argument);
 }
 
 TEST(Develop, HingesAndRotationFollowTheHighestOutputs) {
   const CppnGenome g =
       handMade({{cppn::kInputBias, cppn::kOutputHinge, 1.0}, {cppn::kInputBias, cppn::kOutputRotation90, 1.0}});
-  const Body body = lamarck::developBody(g, RobotConfig{});
+  const Body body = lamarck::developBody(g, RobotConfig{}, CppnConfig{});
   EXPECT_EQ(body.size(), 10U);
   EXPECT_EQ(body.count(ModuleType::kHinge), 9);
   for (std::size_t i = 1; i < body.size(); ++i) {
@@ -142,7 +182,7 @@ TEST(Develop, AnEmptyCellStaysClaimed) {
             g.evaluate(lamarck::cppnInputs(1, 0, 0, 3))[cppn::kOutputBrick]);
   RobotConfig robot;
   robot.max_modules = 20;
-  const Body body = lamarck::developBody(g, robot);
+  const Body body = lamarck::developBody(g, robot, CppnConfig{});
   EXPECT_EQ(moduleAt(body, GridPosition{1, 0, 0}), nullptr);
   const auto* brick = moduleAt(body, GridPosition{1, -1, 0});
   ASSERT_NE(brick, nullptr);
@@ -165,7 +205,7 @@ TEST(Develop, RandomGenomesGiveValidVariedBodies) {
     InnovationDatabase db;
     Rng rng(lamarck::deriveSeed(seed, {static_cast<std::uint64_t>(lamarck::RandomPurpose::kTest)}));
     const CppnGenome g = CppnGenome::random(db, rng, config);
-    const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, robot);
+    const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, robot, CppnConfig{});
     Body body = Body::fromSpecs(specs, robot.max_modules);  // throws if invalid
     ASSERT_TRUE(sameSpecs(body.specs(), specs)) << "development order is not breadth-first by slot";
     ASSERT_GE(body.size(), 1U);
@@ -201,10 +241,10 @@ TEST(Develop, IsDeterministicForAGenome) {
     for (int k = 0; k < 20; ++k) {
       g.mutate(db, rng, config);
     }
-    const std::vector<ModuleSpec> first = lamarck::developSpecs(g, robot);
-    EXPECT_TRUE(sameSpecs(lamarck::developSpecs(g, robot), first));
+    const std::vector<ModuleSpec> first = lamarck::developSpecs(g, robot, CppnConfig{});
+    EXPECT_TRUE(sameSpecs(lamarck::developSpecs(g, robot, CppnConfig{}), first));
     // The same genome after a trip through its record develops the same body.
     const CppnGenome copy = CppnGenome::fromRecord(g.toRecord());
-    EXPECT_TRUE(sameSpecs(lamarck::developBody(copy, robot).specs(), first));
+    EXPECT_TRUE(sameSpecs(lamarck::developBody(copy, robot, CppnConfig{}).specs(), first));
   }
 }

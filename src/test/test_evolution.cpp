@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
+#include <string>
 
 #include "lamarck_core/cpg.hpp"
 #include "lamarck_core/evolution.hpp"
@@ -40,15 +42,18 @@ LearningResult fakeLearning(const lamarck::Individual& born) {
 }
 
 /// Runs a whole evolution, giving results to each generation's newborns in the given order.
-Evolution runAll(EvolutionMode mode, std::uint64_t seed, bool reverse_order) {
-  Evolution evolution(smallConfig(), mode, seed);
+using Learning = LearningResult (*)(const lamarck::Individual&);
+
+Evolution runAll(EvolutionMode mode, std::uint64_t seed, bool reverse_order, const Config& config = smallConfig(),
+                 Learning learn = fakeLearning) {
+  Evolution evolution(config, mode, seed);
   while (!evolution.done()) {
     std::vector<std::uint32_t> ids = evolution.breed();
     if (reverse_order) {
       std::reverse(ids.begin(), ids.end());
     }
     for (std::uint32_t id : ids) {
-      evolution.setLearned(id, fakeLearning(evolution.individual(id)));
+      evolution.setLearned(id, learn(evolution.individual(id)));
     }
     evolution.select();
   }
@@ -111,8 +116,8 @@ TEST(Inheritance, BrainComesFromTheFitterParent) {
     }
     const lamarck::Individual& first = run.individual(born.parents[0]);
     const lamarck::Individual& second = run.individual(born.parents[1]);
-    const lamarck::Individual& expected = lamarck::brainParent(first, second);
-    EXPECT_GE(expected.fitness(), std::min(first.fitness(), second.fitness()));
+    const lamarck::Individual& expected = lamarck::brainParent(first, second, "before_learning");
+    EXPECT_GE(expected.result.fitness_before, std::min(first.result.fitness_before, second.result.fitness_before));
     // Darwinian: the newborn's genotype is the parent's, mutated: most genes differ (p = 0.8),
     // and every gene is within a few sigma of the parent's.
     const auto& child_genes = born.brain.values();
@@ -127,7 +132,141 @@ TEST(Inheritance, BrainComesFromTheFitterParent) {
   }
   EXPECT_EQ(checked, 12);  // 3 generations of 4 newborns
   // Ties go to the first parent.
-  EXPECT_EQ(&lamarck::brainParent(run.individual(0), run.individual(0)), &run.individual(0));
+  EXPECT_EQ(&lamarck::brainParent(run.individual(0), run.individual(0), "before_learning"), &run.individual(0));
+}
+
+TEST(Inheritance, BrainParentRuleDecidesWhenTheTwoFitnessesDisagree) {
+  Evolution evolution(smallConfig(), EvolutionMode::kDarwinian, 1);
+  const std::vector<std::uint32_t> ids = evolution.breed();
+  lamarck::Individual first = evolution.individual(ids[0]);
+  lamarck::Individual second = evolution.individual(ids[1]);
+  first.result.fitness_before = 0.9;  // the better newborn ...
+  first.result.fitness_after = 1.0;
+  second.result.fitness_before = 0.1;  // ... the better learner
+  second.result.fitness_after = 2.0;
+  EXPECT_EQ(&lamarck::brainParent(first, second, "before_learning"), &first);
+  EXPECT_EQ(&lamarck::brainParent(first, second, "after_learning"), &second);
+  EXPECT_EQ(&lamarck::brainParent(second, first, "before_learning"), &first);
+  EXPECT_EQ(&lamarck::brainParent(second, first, "after_learning"), &second);
+  second.result.fitness_before = first.result.fitness_before;
+  EXPECT_EQ(&lamarck::brainParent(first, second, "before_learning"), &first);  // ties: the first
+  EXPECT_THROW(lamarck::brainParent(first, second, "average"), std::invalid_argument);
+}
+
+TEST(Inheritance, EachRuleHoldsInAWholeRun) {
+  for (const char* rule : {"before_learning", "after_learning"}) {
+    Config config = smallConfig();
+    config.evolution.brain_parent = rule;
+    config.brain.mutation_probability = 0.0;  // the newborn's brain is its parent's, unchanged
+    // Learning that helps some newborns much more than others, so that the two fitnesses rank
+    // parents differently.
+    const Learning uneven = [](const lamarck::Individual& born) {
+      LearningResult r = fakeLearning(born);
+      if (r.learned) {
+        r.fitness_after = r.fitness_before + 1.0 + 2.0 * std::cos(7.0 * r.weights.front());
+      }
+      return r;
+    };
+    const Evolution run = runAll(EvolutionMode::kDarwinian, 21, false, config, uneven);
+    int disagreeing = 0;
+    for (const auto& [id, born] : run.individuals()) {
+      if (born.parents.empty()) {
+        continue;
+      }
+      const lamarck::Individual& first = run.individual(born.parents[0]);
+      const lamarck::Individual& second = run.individual(born.parents[1]);
+      EXPECT_TRUE(born.brain == lamarck::brainParent(first, second, rule).brain) << rule << " " << id;
+      const bool before_says_first = first.result.fitness_before >= second.result.fitness_before;
+      const bool after_says_first = first.fitness() >= second.fitness();
+      disagreeing += before_says_first != after_says_first ? 1 : 0;
+    }
+    EXPECT_GT(disagreeing, 0) << "the run never tested a disagreement";
+  }
+}
+
+TEST(Selection, DistinctParentsNeverRepeatAnIndividual) {
+  lamarck::Rng rng(9);
+  const std::vector<double> fitness{3.0, 1.0, 2.0};
+  int same_without = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const auto [a, b] = lamarck::selectParents(fitness, 2, true, rng);
+    EXPECT_NE(a, b);
+    const auto [c, d] = lamarck::selectParents(fitness, 2, false, rng);
+    same_without += c == d ? 1 : 0;
+  }
+  // Without the rule the fittest wins both tournaments with probability (5/9)^2 alone.
+  EXPECT_GT(same_without, 500);
+  EXPECT_THROW(lamarck::selectParents({1.0}, 2, true, rng), std::invalid_argument);
+  Config config = smallConfig();
+  const Evolution run = runAll(EvolutionMode::kLamarckian, 4, false, config);
+  for (const auto& [id, born] : run.individuals()) {
+    if (!born.parents.empty()) {
+      EXPECT_NE(born.parents[0], born.parents[1]) << id;
+    }
+  }
+}
+
+TEST(BodyInheritance, FirstParentCrossoverCopiesTheFirstWinner) {
+  Config config = smallConfig();
+  config.cppn.crossover = "first_parent";
+  config.evolution.mutation_probability = 0.0;
+  const Evolution run = runAll(EvolutionMode::kLamarckian, 8, false, config);
+  int checked = 0;
+  for (const auto& [id, born] : run.individuals()) {
+    if (born.parents.empty()) {
+      continue;
+    }
+    EXPECT_TRUE(born.body_genome == run.individual(born.parents[0]).body_genome) << id;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 12);
+  // NEAT crossover, always on and without mutation, recombines: some newborn is neither parent.
+  config.cppn.crossover = "neat";
+  config.evolution.crossover_probability = 1.0;
+  const Evolution mixed = runAll(EvolutionMode::kLamarckian, 8, false, config);
+  int recombined = 0;
+  for (const auto& [id, born] : mixed.individuals()) {
+    if (!born.parents.empty() && !(born.body_genome == mixed.individual(born.parents[0]).body_genome) &&
+        !(born.body_genome == mixed.individual(born.parents[1]).body_genome)) {
+      ++recombined;
+    }
+  }
+  EXPECT_GT(recombined, 0);
+}
+
+TEST(BodyInheritance, MutationProbabilityOneMutatesEveryNewborn) {
+  Config config = smallConfig();
+  config.cppn.crossover = "first_parent";
+  config.evolution.mutation_probability = 1.0;
+  const Evolution run = runAll(EvolutionMode::kLamarckian, 8, false, config);
+  for (const auto& [id, born] : run.individuals()) {
+    if (!born.parents.empty()) {
+      EXPECT_FALSE(born.body_genome == run.individual(born.parents[0]).body_genome) << id;
+    }
+  }
+}
+
+TEST(Inheritance, DarwinianInitialWriteBackIsTheOriginalsLeak) {
+  for (bool leak : {false, true}) {
+    Config config = smallConfig();
+    config.evolution.darwinian_initial_write_back = leak;
+    const Evolution run = runAll(EvolutionMode::kDarwinian, 13, false, config);
+    int learned = 0;
+    for (const auto& [id, born] : run.individuals()) {
+      if (!born.result.learned) {
+        continue;
+      }
+      ++learned;
+      const lamarck::CpgLayout layout = lamarck::CpgLayout::fromBody(born.body, config.cpg.neighbour_distance);
+      const std::vector<double> genotype = born.brain.read(layout);
+      const bool written_back = genotype == born.result.weights;
+      EXPECT_EQ(written_back, leak && born.generation == 0) << "leak " << leak << ", individual " << id;
+      if (!written_back) {
+        EXPECT_EQ(genotype, born.inherited) << id;
+      }
+    }
+    EXPECT_GT(learned, 8);
+  }
 }
 
 TEST(Inheritance, LamarckianWritesBackExactlyTheLearnedCells) {
@@ -163,7 +302,8 @@ TEST(Inheritance, LamarckianWritesBackExactlyTheLearnedCells) {
 }
 
 TEST(Evolution, SameSeedSameRunInAnyResultOrder) {
-  for (EvolutionMode mode : {EvolutionMode::kLamarckian, EvolutionMode::kDarwinian, EvolutionMode::kFixedBody}) {
+  for (EvolutionMode mode : {EvolutionMode::kLamarckian, EvolutionMode::kDarwinian, EvolutionMode::kFixedBodyLamarckian,
+                            EvolutionMode::kFixedBodyDarwinian}) {
     const Evolution a = runAll(mode, 42, false);
     const Evolution b = runAll(mode, 42, true);
     expectSameRun(a, b);
@@ -174,20 +314,75 @@ TEST(Evolution, SameSeedSameRunInAnyResultOrder) {
   EXPECT_FALSE(a.individual(0).body_genome == c.individual(0).body_genome);
 }
 
-TEST(Evolution, FixedBodyModeNeverChangesABody) {
-  const Evolution run = runAll(EvolutionMode::kFixedBody, 5, false);
-  std::vector<lamarck::CppnGenome> initial;
-  for (const auto& [id, born] : run.individuals()) {
-    if (born.generation == 0) {
-      initial.push_back(born.body_genome);
+TEST(Evolution, FixedBodyControlsKeepEveryInitialBodyOnce) {
+  const Evolution main_run = runAll(EvolutionMode::kLamarckian, 5, false);
+  for (EvolutionMode mode : {EvolutionMode::kFixedBodyLamarckian, EvolutionMode::kFixedBodyDarwinian}) {
+    const Evolution run = runAll(mode, 5, false);
+    // The initial population is the main run's with the same seed: bodies and brains.
+    std::vector<lamarck::CppnGenome> initial;
+    for (const auto& [id, born] : run.individuals()) {
+      if (born.generation == 0) {
+        EXPECT_TRUE(born.body_genome == main_run.individual(id).body_genome) << id;
+        EXPECT_TRUE(born.inherited == main_run.individual(id).inherited) << id;
+        initial.push_back(born.body_genome);
+      }
+    }
+    ASSERT_EQ(initial.size(), 8U);
+    // Replay the generations: after each, the population holds every initial body exactly once.
+    std::map<std::uint32_t, std::vector<std::uint32_t>> by_generation;
+    for (const auto& [id, born] : run.individuals()) {
+      by_generation[born.generation].push_back(id);
+    }
+    ASSERT_EQ(by_generation.size(), 4U);
+    for (const auto& [generation, ids] : by_generation) {
+      for (std::uint32_t id : ids) {
+        const auto& genome = run.individual(id).body_genome;
+        EXPECT_TRUE(std::any_of(initial.begin(), initial.end(),
+                                [&genome](const lamarck::CppnGenome& g) { return g == genome; }))
+            << "generation " << generation << ", individual " << id;
+      }
+    }
+    std::vector<bool> seen(initial.size(), false);
+    for (std::uint32_t id : run.population()) {
+      const auto& genome = run.individual(id).body_genome;
+      for (std::size_t k = 0; k < initial.size(); ++k) {
+        if (!seen[k] && initial[k] == genome) {
+          seen[k] = true;
+          break;
+        }
+      }
+    }
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), true), 8) << "the final population lost an initial body";
+  }
+}
+
+TEST(Evolution, FixedBodyPopulationIsAPermutationOfTheInitialBodiesEveryGeneration) {
+  Evolution evolution(smallConfig(), EvolutionMode::kFixedBodyDarwinian, 3);
+  std::multiset<std::string> initial;
+  const auto bodies = [&evolution]() {
+    std::multiset<std::string> keys;
+    for (std::uint32_t id : evolution.population()) {
+      std::string key;
+      for (const auto& spec : evolution.individual(id).body.specs()) {
+        key += std::to_string(spec.type) + "," + std::to_string(spec.rotation) + "," + std::to_string(spec.parent) +
+               "," + std::to_string(spec.slot) + ";";
+      }
+      keys.insert(key);
+    }
+    return keys;
+  };
+  while (!evolution.done()) {
+    for (std::uint32_t id : evolution.breed()) {
+      evolution.setLearned(id, fakeLearning(evolution.individual(id)));
+    }
+    evolution.select();
+    if (initial.empty()) {
+      initial = bodies();
     } else {
-      const bool from_initial = std::any_of(initial.begin(), initial.end(),
-                                            [&born](const lamarck::CppnGenome& g) { return g == born.body_genome; });
-      EXPECT_TRUE(from_initial) << id;
-      EXPECT_TRUE(born.body_genome ==
-                  lamarck::brainParent(run.individual(born.parents[0]), run.individual(born.parents[1])).body_genome);
+      EXPECT_EQ(bodies(), initial) << "generation " << evolution.completedGenerations() - 1;
     }
   }
+  EXPECT_EQ(lamarck::nonSurvivors({0.5, 2.0, -1.0, 2.0}, 2), (std::vector<std::size_t>{0, 2}));
 }
 
 TEST(Evolution, PopulationIsTheBestOldPlusOffspring) {
@@ -225,4 +420,6 @@ TEST(Evolution, RejectsMisuse) {
   wrong.weights.push_back(1.0);
   EXPECT_THROW(evolution.setLearned(ids[0], wrong), std::invalid_argument);
   EXPECT_THROW(lamarck::parseEvolutionMode("baldwinian"), std::invalid_argument);
+  EXPECT_THROW(lamarck::parseEvolutionMode("fixed_body"), std::invalid_argument);
+  EXPECT_EQ(lamarck::parseEvolutionMode("fixed_body_darwinian"), EvolutionMode::kFixedBodyDarwinian);
 }

@@ -2,6 +2,8 @@
 // seeding, robustness, and that it beats random search on two benchmark functions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -136,6 +138,7 @@ TEST(RevDE, MatrixEqualsTheSequentialFormOfEqDe3) {
 TEST(RevDE, CandidatesAreTheReversibleMapOfCyclicPermutationTriples) {
   RevdeConfig config;
   config.crossover_rate = 1.0;
+  config.triples = "distinct";
   RevDE revde(config, Vector{0.3, -1.0, 2.0, 0.5}, 99);
   revde.tell(negated(sphere)(revde.candidates()));
   const Batch& pop = revde.population();
@@ -191,6 +194,8 @@ TEST(RevDE, BinomialCrossoverTakesAtLeastOneDimensionFromTheMutant) {
   for (double cr : {0.0, 0.9}) {
     RevdeConfig config;
     config.crossover_rate = cr;
+    config.force_one_dimension = true;
+    config.triples = "distinct";  // a triple that repeats a member can give a mutant equal to its parent
     const std::size_t dim = 50;
     Rng start_rng(5);
     RevDE revde(config, randomVector(start_rng, dim, -1.0, 1.0), 1234);
@@ -218,6 +223,71 @@ TEST(RevDE, BinomialCrossoverTakesAtLeastOneDimensionFromTheMutant) {
       const double from_mutant = 1.0 - static_cast<double>(from_parent_total) / dims_total;
       EXPECT_NEAR(from_mutant, 0.9 + 0.1 / dim, 0.03);  // 1500 dimensions: sd 0.008
     }
+  }
+}
+
+// The original code's triples: member t, then the t-th entries of two independent permutations.
+// With CR = 1 each candidate three is R (w_t, w_p[t], w_q[t]); p and q are permutations, and
+// over many seeds some triple repeats a member.
+TEST(RevDE, PermutationTriplesHeadEveryMemberInTurn) {
+  RevdeConfig config;
+  config.crossover_rate = 1.0;
+  ASSERT_EQ(config.triples, "permutations");
+  const auto r = lamarck::revdeMatrix(config.scaling_factor);
+  int repeats = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    RevDE revde(config, Vector{0.3, -1.0, 2.0, 0.5, 1.5}, seed);
+    revde.tell(negated(sphere)(revde.candidates()));
+    const Batch& pop = revde.population();
+    const Batch& cand = revde.candidates();
+    const auto mu = pop.size();
+    ASSERT_EQ(cand.size(), 3 * mu);
+    auto matches = [&](const Vector& c, std::size_t row, std::size_t i, std::size_t j, std::size_t k) {
+      for (std::size_t d = 0; d < c.size(); ++d) {
+        const double v = r[row][0] * pop[i][d] + r[row][1] * pop[j][d] + r[row][2] * pop[k][d];
+        if (std::abs(v - c[d]) > 1e-12 * (1.0 + std::abs(v))) {
+          return false;
+        }
+      }
+      return true;
+    };
+    std::vector<int> uses_j(mu, 0);
+    std::vector<int> uses_k(mu, 0);
+    for (std::size_t t = 0; t < mu; ++t) {
+      bool found = false;
+      for (std::size_t j = 0; j < mu && !found; ++j) {
+        for (std::size_t k = 0; k < mu && !found; ++k) {
+          if (matches(cand[3 * t], 0, t, j, k) && matches(cand[3 * t + 1], 1, t, j, k) &&
+              matches(cand[3 * t + 2], 2, t, j, k)) {
+            found = true;
+            ++uses_j[j];
+            ++uses_k[k];
+            repeats += (j == t || k == t || j == k) ? 1 : 0;
+          }
+        }
+      }
+      ASSERT_TRUE(found) << "seed " << seed << ", triple " << t << " is not headed by member " << t;
+    }
+    for (std::size_t m = 0; m < mu; ++m) {
+      EXPECT_EQ(uses_j[m], 1) << "seed " << seed;
+      EXPECT_EQ(uses_k[m], 1) << "seed " << seed;
+    }
+  }
+  EXPECT_GT(repeats, 0);
+}
+
+// Without the forced dimension (the paper's eq. de2), CR = 0 gives copies of the parents.
+TEST(RevDE, CrossoverWithoutForcedDimensionCanCopyTheParent) {
+  RevdeConfig config;
+  config.crossover_rate = 0.0;
+  ASSERT_FALSE(config.force_one_dimension);
+  Rng start_rng(5);
+  RevDE revde(config, randomVector(start_rng, 8, -1.0, 1.0), 77);
+  revde.tell(negated(sphere)(revde.candidates()));
+  for (const Vector& c : revde.candidates()) {
+    const bool is_member = std::any_of(revde.population().begin(), revde.population().end(),
+                                       [&c](const Vector& p) { return p == c; });
+    EXPECT_TRUE(is_member);
   }
 }
 

@@ -142,3 +142,90 @@ TEST(Simulator, ReportsUnstableSimulation) {
   EXPECT_TRUE(std::isnan(result.fitness));
   EXPECT_FALSE(result.problem.empty());
 }
+
+TEST(Simulator, GroundContactsSlideAtTheLargerFrictionOfTheTwoGeoms) {
+  const Config config = paperConfig();
+  const lamarck::RobotFile robot = example("spider");
+  const Simulator sim(Body::fromSpecs(robot.modules, config.robot.max_modules), config);
+  const mjModel* m = sim.model();
+  const int ground = mj_name2id(m, mjOBJ_GEOM, "ground");
+  ASSERT_GE(ground, 0);
+  // The ground keeps MuJoCo's default friction, the robot's geoms have their own.
+  EXPECT_DOUBLE_EQ(m->geom_friction[3 * ground], 1.0);
+  EXPECT_DOUBLE_EQ(m->geom_friction[3 * ground + 1], 0.005);
+  EXPECT_DOUBLE_EQ(m->geom_friction[3 * ground + 2], 0.0001);
+  // Let the robot settle on the ground, then read every contact.
+  mjData* d = mj_makeData(m);
+  d->qpos[2] = 0.05;
+  for (int step = 0; step < 400; ++step) {
+    mj_step(m, d);
+  }
+  int ground_contacts = 0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& contact = d->contact[c];
+    const int other = contact.geom1 == ground ? contact.geom2 : (contact.geom2 == ground ? contact.geom1 : -1);
+    if (other < 0) {
+      continue;
+    }
+    ++ground_contacts;
+    EXPECT_DOUBLE_EQ(m->geom_friction[3 * other], 0.7) << "robot geom " << other;
+    EXPECT_DOUBLE_EQ(m->geom_friction[3 * other + 1], 0.1) << "robot geom " << other;
+    EXPECT_DOUBLE_EQ(contact.friction[0], 1.0) << "sliding friction of contact " << c;
+    EXPECT_DOUBLE_EQ(contact.friction[2], 0.1) << "torsional friction of contact " << c;
+  }
+  mj_deleteData(d);
+  EXPECT_GT(ground_contacts, 0);
+}
+
+TEST(Simulator, ActuatorForceLimitIsAKey) {
+  Config config = paperConfig();
+  const lamarck::RobotFile robot = example("plus");
+  const Body body = Body::fromSpecs(robot.modules, config.robot.max_modules);
+  {
+    const Simulator sim(body, config);
+    ASSERT_GT(sim.model()->nu, 0);
+    for (int a = 0; a < sim.model()->nu; ++a) {
+      EXPECT_EQ(sim.model()->actuator_forcelimited[a], 0) << "actuator " << a;
+    }
+  }
+  config.physics.actuator_force_limited = true;
+  const Simulator sim(body, config);
+  for (int a = 0; a < sim.model()->nu; ++a) {
+    EXPECT_EQ(sim.model()->actuator_forcelimited[a], 1) << "actuator " << a;
+    EXPECT_DOUBLE_EQ(sim.model()->actuator_forcerange[2 * a + 1], config.robot.hinge_effort) << "actuator " << a;
+  }
+}
+
+TEST(Simulator, RootBodyMassFollowsTheKey) {
+  Config config = paperConfig();
+  const lamarck::RobotFile robot = example("tee");
+  const Body body = Body::fromSpecs(robot.modules, config.robot.max_modules);
+  const auto& r = config.robot;
+  double volume = r.core_size[0] * r.core_size[1] * r.core_size[2];
+  double modules = r.core_mass;
+  for (std::size_t m = 1; m < body.size(); ++m) {
+    const lamarck::Module& module = body.module(static_cast<int>(m));
+    // The tee: the core and the frames of its three hinges make the core's rigid body; the
+    // brick sits on a hinge's servo.
+    if (module.parent != 0) {
+      continue;
+    }
+    if (module.type == lamarck::ModuleType::kBrick) {
+      volume += r.brick_size[0] * r.brick_size[1] * r.brick_size[2];
+      modules += r.brick_mass;
+    } else if (module.type == lamarck::ModuleType::kHinge) {
+      volume += r.hinge_frame_size[0] * r.hinge_frame_size[1] * r.hinge_frame_size[2];
+      modules += r.hinge_frame_mass;
+    }
+  }
+  ASSERT_EQ(config.robot.root_body_mass, "density");
+  {
+    const Simulator sim(body, config);
+    const int core = mj_name2id(sim.model(), mjOBJ_BODY, "core");
+    EXPECT_NEAR(sim.model()->body_mass[core], r.root_body_density * volume, 1e-9);
+  }
+  config.robot.root_body_mass = "modules";
+  const Simulator sim(body, config);
+  const int core = mj_name2id(sim.model(), mjOBJ_BODY, "core");
+  EXPECT_NEAR(sim.model()->body_mass[core], modules, 1e-12);
+}

@@ -54,4 +54,5 @@ def load_task(config_path):
     task.path_penalty = merged["path_penalty"]
     task.steering_exponent = merged["steering_exponent"]
     task.steering = merged["steering"]
+    task.control_timing = merged["control_timing"]
     return task

@@ -41,6 +41,12 @@ struct RobotConfig {
   double hinge_range = 1.047197551;
   double hinge_effort = 0.948013269;
   double hinge_velocity = 6.338968228;
+  /// Masses of the core's rigid body (the core, the bricks and hinge frames joined to it without
+  /// a hinge in between): "modules" (the masses above) or "density" (every geom of that body at
+  /// root_body_density, as the original code's robots had: its URDF import dropped the root
+  /// link's mass, so MuJoCo computed it from the geoms' volume).
+  std::string root_body_mass = "density";
+  double root_body_density = 1000.0;  ///< kg/m^3, MuJoCo's default geom density
 };
 
 struct PhysicsConfig {
@@ -49,7 +55,14 @@ struct PhysicsConfig {
   double armature = 0.0;           ///< hinge joint armature (kg m^2)
   double kp = 1.0;                 ///< position actuator gain
   double kv = 0.05;                ///< velocity actuator gain (target velocity 0)
+  /// Sliding, torsional and rolling friction of the robot's geoms.
   std::array<double, 3> friction{0.7, 0.1, 0.1};
+  /// Friction of the ground plane (MuJoCo's default). A contact takes the larger value of its
+  /// two geoms in each component, so robot-ground contacts slide at max(0.7, 1.0) = 1.0.
+  std::array<double, 3> ground_friction{1.0, 0.005, 0.0001};
+  /// Limit both actuators of a hinge to +-robot.hinge_effort. The original code's actuators
+  /// had no force limit (the URDF's effort was lost before they were added).
+  bool actuator_force_limited = false;
   double gravity = -9.81;
   double ground_size = 20.0;  ///< side of the square ground plane (m)
 };
@@ -57,7 +70,10 @@ struct PhysicsConfig {
 struct CpgConfig {
   double initial_state = 0.70710678118654752;  ///< x and y of every oscillator at t = 0
   int neighbour_distance = 2;                  ///< couple hinges within this tree distance
-  double output_limit = 1.0;                   ///< joint target = clip(x_i, -limit, limit) (rad)
+  /// Joint target from the oscillator's x: "tanh" (limit * tanh(x / limit); eq. 2 of the paper
+  /// for limit 1) or "clip" (clip(x, -limit, limit), the original code).
+  std::string output = "tanh";
+  double output_limit = 1.0;  ///< the targets' bound (rad)
 };
 
 /// The point-navigation task (REFERENCE.md, simulation and fitness).
@@ -70,6 +86,10 @@ struct TaskConfig {
   double path_penalty = 0.1;      ///< omega of the fitness
   double steering_exponent = 7.0;
   bool steering = true;
+  /// "delayed" (the original code): the first control step comes at t = 1 / control_rate (the
+  /// joints hold 0 until then), and each control step steers by the core position sampled one
+  /// control period earlier. "immediate": control from t = 0 with the current position.
+  std::string control_timing = "delayed";
 };
 
 /// Brain genotype: a G x G grid of cells (all but the centre), 14 weights each.
@@ -92,6 +112,15 @@ struct CppnConfig {
   double weight_replacement_max_power = 1.0;
   double mutate_activation_prob = 0.03;
   int initial_mutations = 10;
+  /// Body recombination of two parents: "neat" (NEAT crossover, genes aligned by innovation
+  /// number) or "first_parent" (a copy of the first tournament winner's genome: what the
+  /// original code did, since MultiNEAT mates two genomes of equal ID into the mother).
+  std::string crossover = "neat";
+  /// Which CPPN output wins a choice (module type, rotation): "highest" (the paper) or "lowest"
+  /// (the original code's argmin).
+  std::string output_choice = "highest";
+  /// The order in which development visits the core's four slots (the original code's order).
+  std::vector<std::string> core_slot_order{"front", "left", "back", "right"};
 };
 
 struct RevdeConfig {
@@ -100,6 +129,14 @@ struct RevdeConfig {
   double scaling_factor = 0.5;  ///< F
   double crossover_rate = 0.9;  ///< CR
   int iterations = 10;
+  /// How each iteration forms its triples (w_i, w_j, w_k): "permutations" (the original code:
+  /// w_i is every member in turn, w_j and w_k the members at the same place of two independent
+  /// random permutations, so a triple may repeat a member) or "distinct" (consecutive members
+  /// of one random permutation, never repeating).
+  std::string triples = "permutations";
+  /// Binomial crossover always takes at least one dimension from the mutant (classic DE's
+  /// j_rand). The paper's eq. de2 and the original code have no such forced dimension.
+  bool force_one_dimension = false;
 };
 
 struct EvolutionConfig {
@@ -107,10 +144,18 @@ struct EvolutionConfig {
   int offspring = 25;
   int generations = 30;  ///< including the initial population: 50 + 29 x 25 = 775 bodies
   int tournament_size = 2;
-  double crossover_probability = 0.8;
-  double mutation_probability = 0.8;
-  int max_in_flight = 25;             ///< Learn requests in flight at once
-  bool fixed_body_lamarckian = true;  ///< inheritance of the fixed-body control runs
+  /// The two parents of a newborn are two different individuals (the original code draws the
+  /// second tournament again until it picks another individual).
+  bool distinct_parents = true;
+  double crossover_probability = 0.8;  ///< of the body genomes, with cppn.crossover "neat"
+  double mutation_probability = 0.8;   ///< of the newborn's body genome
+  /// The fitness that decides which parent gives the brain: "before_learning" (the fitness of
+  /// the parent's inherited brain, as the original code) or "after_learning".
+  std::string brain_parent = "before_learning";
+  /// Darwinian runs: write the learned weights of the initial population back into its brain
+  /// genotypes, as the original code did by accident (later generations are not written back).
+  bool darwinian_initial_write_back = false;
+  int max_in_flight = 25;  ///< Learn requests in flight at once
 };
 
 struct Config {

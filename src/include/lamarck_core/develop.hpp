@@ -1,12 +1,13 @@
-// Development of a body from its CPPN genome (REFERENCE.md, "Body genotype").
+// Development of a body from its CPPN genome (docs/reference.md, "Body genotype").
 //
 // Breadth-first from the core at the origin. Each module, in the order it was added, has its
-// open slots queried in slot order (core front, right, back, left; brick front, left, right;
-// hinge attachment). A slot's grid cell is the parent's cell plus the slot's direction; if the
+// open slots queried in turn (the core's in cppn.core_slot_order, by default the original
+// code's front, left, back, right; brick front, left, right; hinge attachment). A slot's grid cell is the parent's cell plus the slot's direction; if the
 // cell is taken, that branch ends. Otherwise the cell is claimed (it stays claimed even if the
 // CPPN then says "empty") and the CPPN is asked with (bias 1, x, y, z, chain length = tree depth
-// of the new module): the module type is the highest of (empty, brick, hinge) and the rotation
-// the highest of (rotation 0, rotation 90), ties going to the first. Development stops once
+// of the new module): the module type is the highest (cppn.output_choice "highest", the paper) or
+// the lowest ("lowest", the original code) of (empty, brick, hinge), the rotation likewise of
+// (rotation 0, rotation 90), ties going to the first. Development stops once
 // RobotConfig::max_modules modules exist. A hinge is never placed in the core's column
 // (2D cell (0, 0)): the brain genotype has no cell for it, so that slot stays empty.
 // The same genome always develops the same body.
@@ -20,11 +21,11 @@
 
 namespace lamarck {
 
-/// The modules in the order development adds them (breadth-first by slot, the core first), the
-/// same order Body::fromSpecs gives them. Throws std::invalid_argument if max_modules < 1.
-std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig& robot);
+/// The developed modules in the order Body::fromSpecs gives them (breadth-first by slot index,
+/// the core first). Throws std::invalid_argument if max_modules < 1.
+std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig& robot, const CppnConfig& cppn);
 
 /// The developed body (its specs: Body::specs(), equal to developSpecs()).
-Body developBody(const CppnGenome& genome, const RobotConfig& robot);
+Body developBody(const CppnGenome& genome, const RobotConfig& robot, const CppnConfig& cppn);
 
 }  // namespace lamarck

@@ -2,17 +2,20 @@
 // inheritance, selection. Learning happens outside (through the Learn service, many at once);
 // its results come back through setLearned in any order.
 //
-// Generation 0 is the initial population of random genotypes; every later generation breeds
-// `offspring` newborns from the current population:
-//   - two binary tournaments (with replacement) on fitness after learning pick two parents;
-//   - body: CPPN crossover of the parents (with crossover_probability, else a copy of the
-//     better parent's), then a CPPN mutation (with mutation_probability); in fixed_body mode
-//     the better parent's body genome unchanged;
-//   - brain: the better parent's brain genotype (fitness after learning; ties: the first
-//     parent), mutated;
+// Generation 0 is the initial population of random genotypes (the same for every mode with one
+// seed); every later generation breeds `offspring` newborns from the current population:
+//   - two binary tournaments (with replacement) on fitness after learning pick two parents,
+//     distinct individuals with evolution.distinct_parents;
+//   - body: with cppn.crossover "neat", NEAT crossover of the parents (with
+//     crossover_probability, else a copy of the fitter parent's genome); with "first_parent",
+//     the first winner's genome; then a CPPN mutation (with mutation_probability). In the
+//     fixed-body controls, the body of an old individual that survivor selection drops;
+//   - brain: the genotype of the parent with the better fitness before or after learning
+//     (evolution.brain_parent; ties: the first parent), mutated;
 // and survivor selection keeps the best (population - offspring) of the old population plus
 // every newborn. Lamarckian: the learned weights are written back into the newborn's brain
-// genotype; Darwinian: the genotype stays as it was born.
+// genotype; Darwinian: the genotype stays as it was born (but for the initial population with
+// evolution.darwinian_initial_write_back).
 //
 // Every random draw comes from a stream seeded by (run seed, generation, newborn, purpose), and
 // breeding happens in id order, so a run with the same seed gives the same individuals whatever
@@ -22,6 +25,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lamarck_core/body.hpp"
@@ -32,11 +36,17 @@
 
 namespace lamarck {
 
-enum class EvolutionMode { kLamarckian, kDarwinian, kFixedBody };
+/// The two systems, and the paper's fixed-body control of each: brains evolve (with the same
+/// inheritance) on the initial bodies of the main runs, each body kept once in every generation.
+enum class EvolutionMode { kLamarckian, kDarwinian, kFixedBodyLamarckian, kFixedBodyDarwinian };
 
-/// "lamarckian", "darwinian" or "fixed_body"; throws std::invalid_argument otherwise.
+/// "lamarckian", "darwinian", "fixed_body_lamarckian" or "fixed_body_darwinian"; throws
+/// std::invalid_argument otherwise.
 EvolutionMode parseEvolutionMode(const std::string& name);
 std::string evolutionModeName(EvolutionMode mode);
+bool isFixedBody(EvolutionMode mode);
+/// True when learned weights are written back into the genotype (Lamarckian inheritance).
+bool isLamarckian(EvolutionMode mode);
 
 /// What learning made of a newborn.
 struct LearningResult {
@@ -81,8 +91,18 @@ std::size_t tournament(const std::vector<double>& fitness, int size, Rng& rng);
 std::vector<std::size_t> survivorIndices(const std::vector<double>& old_fitness, std::size_t offspring,
                                          std::size_t keep);
 
-/// The parent whose brain is inherited: the better by fitness, ties to the first.
-const Individual& brainParent(const Individual& first, const Individual& second);
+/// Two tournaments; with `distinct`, the second is drawn again until it picks another member
+/// than the first. Returns indices into `fitness`.
+std::pair<std::size_t, std::size_t> selectParents(const std::vector<double>& fitness, int size, bool distinct,
+                                                  Rng& rng);
+
+/// The parent whose brain is inherited: the better by the fitness that `rule` names
+/// ("before_learning" or "after_learning"), ties to the first.
+const Individual& brainParent(const Individual& first, const Individual& second, const std::string& rule);
+
+/// Indices of the members that survivor selection with `keep` old survivors drops, in
+/// population order (the fixed-body control hands their bodies to the newborns).
+std::vector<std::size_t> nonSurvivors(const std::vector<double>& fitness, std::size_t keep);
 
 class Evolution {
  public:
@@ -116,6 +136,9 @@ class Evolution {
   Individual makeIndividual(std::uint32_t generation, std::vector<std::uint32_t> parents, CppnGenome body_genome,
                             BrainGenotype brain);
   Rng stream(std::uint64_t generation, std::uint64_t newborn, RandomPurpose purpose) const;
+  /// The body genome of a newborn of two parents: crossover (cppn.crossover), then mutation.
+  CppnGenome breedBody(const Individual& first, const Individual& second, std::uint64_t generation,
+                       std::uint64_t newborn);
 
   Config config_;
   EvolutionMode mode_;

@@ -7,10 +7,11 @@
 //     N(0, initial_sigma) noise added to every entry; all mu are evaluated. The inherited vector's
 //     fitness is the "fitness before learning".
 //   Iterations 2..T (T = iterations), each:
-//     1. Triples. A random permutation p of 0..mu-1 is drawn and member i of the triples is
-//        (p[i], p[(i+1) % mu], p[(i+2) % mu]), i = 0..mu-1: mu triples, and every member appears
-//        in exactly three of them, once in each position (so none is left out). mu >= 3 keeps the
-//        three members of a triple distinct.
+//     1. Triples, by RevdeConfig::triples. "permutations" (the original code): two independent
+//        random permutations p, q of 0..mu-1 are drawn and triple t is (t, p[t], q[t]), so
+//        every member heads one triple and a triple may repeat a member. "distinct": one random
+//        permutation p, triple t is (p[t], p[(t+1) % mu], p[(t+2) % mu]); every member appears
+//        in exactly three triples, once in each position, and mu >= 3 keeps them distinct.
 //     2. Reversible differential mutation (eq. de3 of the paper), applied to (w_i, w_j, w_k):
 //          v1 = w_i + F (w_j - w_k),  v2 = w_j + F (w_k - v1),  v3 = w_k + F (v1 - v2),
 //        i.e. the linear map (v1, v2, v3) = R (w_i, w_j, w_k) with
@@ -20,8 +21,9 @@
 //     3. Binomial crossover (eq. de2; the paper's formula has w_n on both sides, the intended
 //        operator is classical DE's): candidate v_t of a triple takes its parent p_t = the t-th
 //        member of the triple (v1 <- w_i, v2 <- w_j, v3 <- w_k); each dimension comes from v_t
-//        with probability CR and from p_t otherwise, and one dimension d* drawn uniformly always
-//        comes from v_t, so that no candidate is a copy of its parent (as in Storn and Price).
+//        with probability CR and from p_t otherwise. With force_one_dimension, one dimension d*
+//        drawn uniformly always comes from v_t (classic DE, Storn and Price); the paper's eq. de2
+//        and the original code have no forced dimension.
 //     4. The 3 mu candidates are evaluated in one batch, and the best mu of the mu + 3 mu
 //        (old population first, then the candidates in generation order) survive. The sort is
 //        stable: of equal fitness the older, then the earlier, one wins.
