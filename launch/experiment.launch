@@ -1,6 +1,6 @@
 <launch>
   <!-- One evolution run: a sim server, a learner and the evolver, in a namespace of their own.
-       The mode files (lamarckian.launch, darwinian.launch, fixed_body.launch) include this one. -->
+       The mode files (lamarckian, darwinian, fixed_body_lamarckian, fixed_body_darwinian) include this one. -->
   <arg name="mode"/>
   <arg name="config" default="$(dirname)/../config/paper.yaml"/>
   <arg name="seed" default="1"/>

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs N repetitions of each system with seeds 1..N, one after another, then the report of all.
 #   scripts/run_repetitions.sh N [CONFIG] [OUT_DIR] [SYSTEMS...]
-# e.g. scripts/run_repetitions.sh 20 config/paper.yaml results/paper lamarckian darwinian fixed_body
+# e.g. scripts/run_repetitions.sh 20 config/paper.yaml results/paper lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian
 # A run whose bag exists is resumed, so the script can be restarted after a crash.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -3,7 +3,7 @@
 testing report.py without running a simulation.
 
     make_test_bags.py --out DIR [--runs 2] [--population 8] [--offspring 4]
-                      [--generations 5] [--seed 1] [--systems lamarckian darwinian fixed_body]
+                      [--generations 5] [--seed 1] [--systems lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian]
 
 Writes DIR/<mode>_<run>.bag. The numbers come from a small seeded model, not from physics:
 each body has a learning potential (the fitness that learning adds) and a number of hinges
@@ -28,7 +28,7 @@ from geometry_msgs.msg import Point
 from lamarck_msgs.msg import (CpgWeights, Generation, Individual, Module, RobotBody, RunInfo,
                               Trajectory)
 
-MODES = ("lamarckian", "darwinian", "fixed_body")
+MODES = ("lamarckian", "darwinian", "fixed_body_lamarckian", "fixed_body_darwinian")
 TARGETS = [[1.0, -1.0], [0.0, -2.0]]
 SAMPLE_RATE = 5.0
 GRID_SIZE = 3
@@ -101,12 +101,12 @@ def random_robot(rng, robot_id):
 
 def child_robot(rng, mode, robot_id, generation, first, second):
     """A newborn of two parents, before learning."""
-    if mode == "fixed_body":
+    if mode.startswith("fixed_body"):
         hinges, potential = first.hinges, first.potential
     else:
         hinges = max(0, min(4, first.hinges + rng.choice((-1, 0, 0, 1))))
         potential = max(0.05, (first.potential + second.potential) / 2 + rng.gauss(0.0, 0.1))
-    if mode == "lamarckian":
+    if mode in ("lamarckian", "fixed_body_lamarckian"):
         start = 0.6 * (first.fitness_after + second.fitness_after) / 2
     else:
         start = 0.9 * (first.fitness_before + second.fitness_before) / 2
@@ -120,7 +120,7 @@ def learn(rng, robot, mode, settings):
     if robot.hinges == 0:
         robot.fitness_before = robot.fitness_after = 0.0
         return
-    scale = 0.15 if mode == "fixed_body" else 1.0
+    scale = 0.15 if mode.startswith("fixed_body") else 1.0
     robot.fitness_after = robot.fitness_before + scale * robot.potential * rng.uniform(0.5, 1.0)
     robot.evaluations = settings.evaluations_per_learning
     robot.heading = rng.gauss(-0.8, 0.4)

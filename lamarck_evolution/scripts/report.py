@@ -42,8 +42,11 @@ TOPIC_INDIVIDUALS = "/lamarck/individuals"
 TOPIC_GENERATIONS = "/lamarck/generations"
 TOPICS = (TOPIC_RUN_INFO, TOPIC_INDIVIDUALS, TOPIC_GENERATIONS)
 
-SYSTEM_ORDER = ("lamarckian", "darwinian", "fixed_body")
-COLORS = {"lamarckian": "tab:orange", "darwinian": "tab:blue", "fixed_body": "tab:gray"}
+SYSTEM_ORDER = ("lamarckian", "darwinian", "fixed_body_lamarckian", "fixed_body_darwinian")
+COLORS = {"lamarckian": "tab:orange", "darwinian": "tab:blue",
+          "fixed_body_lamarckian": "tab:brown", "fixed_body_darwinian": "tab:gray"}
+# Each system's fixed-body control: the same inheritance, on the initial bodies only.
+CONTROL_OF = {"lamarckian": "fixed_body_lamarckian", "darwinian": "fixed_body_darwinian"}
 EXTRA_COLORS = ("tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan")
 CONFIDENCE = 0.95
 TOP_TRAJECTORIES = 20
@@ -189,8 +192,9 @@ def collect_run(path, messages, notes):
     if run_info is None:
         raise ReportError(f"bag {path} has no {TOPIC_RUN_INFO} message; "
                           "is it a record of an evolution run?")
-    run = Run(bag=str(path), mode=run_info.mode or "unknown", seed=int(run_info.seed),
-              started=run_info.started, config=parse_config(run_info.config_yaml, path, notes),
+    config = parse_config(run_info.config_yaml, path, notes)
+    run = Run(bag=str(path), mode=system_of(run_info.mode, config), seed=int(run_info.seed),
+              started=run_info.started, config=config,
               robots=robots, generations=[generations[i] for i in sorted(generations)],
               duplicates=duplicates)
     keep_final_paths(run)
@@ -408,16 +412,30 @@ def efficiency(systems):
     return result
 
 
+def system_of(mode, config):
+    """The system a run belongs to. Bags of the single fixed-body mode of earlier versions
+    name their inheritance in evolution.fixed_body_lamarckian (default true)."""
+    if not mode:
+        return "unknown"
+    if mode == "fixed_body":
+        evolution = (config or {}).get("evolution", {}) if isinstance(config, dict) else {}
+        lamarckian = evolution.get("fixed_body_lamarckian", True)
+        return "fixed_body_lamarckian" if lamarckian else "fixed_body_darwinian"
+    return mode
+
+
 def learning_delta_summary(systems):
-    """Mean learning delta per system and, with fixed-body runs, how much higher the evolved
-    bodies' is (the paper's morphological intelligence, in percent of the fixed body's)."""
+    """Mean learning delta per system and, for each system whose fixed-body control is
+    present, how much higher its delta is than the control's (the paper's morphological
+    intelligence, in percent of the control's)."""
     means = {s.name: mean_or_nan([r.learning_delta for r in s.newborns()]) for s in systems}
-    result = {"mean_learning_delta": means, "percent_above_fixed_body": {}}
-    fixed = means.get("fixed_body", math.nan)
-    if np.isfinite(fixed) and fixed != 0:
-        for name, value in means.items():
-            if name != "fixed_body":
-                result["percent_above_fixed_body"][name] = (value - fixed) / abs(fixed) * 100
+    result = {"mean_learning_delta": means, "percent_above_own_control": {}, "control_of": {}}
+    for name, value in means.items():
+        control = CONTROL_OF.get(name)
+        fixed = means.get(control, math.nan) if control else math.nan
+        if np.isfinite(fixed) and fixed != 0:
+            result["percent_above_own_control"][name] = (value - fixed) / abs(fixed) * 100
+            result["control_of"][name] = control
     return result
 
 
@@ -553,9 +571,9 @@ def plot_learning_delta(systems, out, tests):
     if not drawn:
         return None
     named = {s.name: s for s in drawn}
-    fixed = named.get("fixed_body")
-    evolved = [s for s in drawn if s is not fixed]
-    panels = 2 if fixed and evolved else 1
+    pairs = [(named[name], named[control]) for name, control in CONTROL_OF.items()
+             if name in named and control in named]
+    panels = 2 if pairs else 1
     fig, axes = plt.subplots(1, panels, figsize=(6.5 * panels, 4.5), squeeze=False)
     ax = axes[0][0]
     for system in drawn:
@@ -569,25 +587,26 @@ def plot_learning_delta(systems, out, tests):
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     if panels == 2:
-        plot_delta_of_delta(axes[0][1], evolved, fixed)
+        plot_delta_of_delta(axes[0][1], pairs)
     save(fig, out, "learning_delta.png")
     caption = ("Learning delta (fitness after minus before learning) of the newborns, mean per "
                "run then averaged over runs; bands: 95% confidence intervals.")
     if text:
         caption += " The p-value compares all newborns' deltas with a " + TEST_METHOD + "."
     if panels == 2:
-        caption += (" Right: the delta of the learning delta, an evolved-body system's mean "
-                    "minus the fixed-body mean per generation (morphological intelligence).")
+        caption += (" Right: the delta of the learning delta, each evolved-body system's mean "
+                    "minus the mean of its own fixed-body control (same inheritance) per "
+                    "generation (morphological intelligence).")
     return Figure("learning_delta.png", "Learning delta (morphological intelligence)", caption)
 
 
-def plot_delta_of_delta(ax, evolved, fixed):
-    fx, fmean, _, _ = fixed.series("delta")
-    base = dict(zip(fx, fmean))
-    for system in evolved:
+def plot_delta_of_delta(ax, pairs):
+    for system, control in pairs:
+        fx, fmean, _, _ = control.series("delta")
+        base = dict(zip(fx, fmean))
         x, mean, _, _ = system.series("delta")
         diff = np.array([m - base.get(g, np.nan) for g, m in zip(x, mean)])
-        ax.plot(x, diff, color=system.color, label=f"{system.name} - fixed_body")
+        ax.plot(x, diff, color=system.color, label=f"{system.name} - {control.name}")
     ax.axhline(0, color="black", lw=0.8)
     ax.set_title("Delta of learning delta (evolved - fixed body)", fontsize=10)
     ax.set_xlabel("generation")
@@ -790,10 +809,11 @@ def findings(summary):
                 f"{eff['darwinian_final_generation']}) at generation {gen}, after "
                 f"{eff['lamarckian_evaluations_by_then']:,.0f} evaluations per run against "
                 f"{eff['darwinian_final_evaluations']:,.0f}.")
-    for name, percent in summary["learning_delta"]["percent_above_fixed_body"].items():
+    for name, percent in summary["learning_delta"]["percent_above_own_control"].items():
         if percent is not None and math.isfinite(percent):
-            lines.append(f"Mean learning delta of {name} is {percent:.0f}% higher than with "
-                         "fixed bodies.")
+            control = summary["learning_delta"]["control_of"][name]
+            lines.append(f"Mean learning delta of {name} is {percent:.0f}% higher than that of "
+                         f"its fixed-body control ({control}).")
     return lines
 
 

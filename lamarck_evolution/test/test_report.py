@@ -143,9 +143,15 @@ class ReportOnThreeSystems(unittest.TestCase):
             expected = np.mean([r.fitness_after - r.fitness_before
                                 for t in truths for r in t.newborns()])
             self.assertAlmostEqual(means[mode], expected, places=12)
-        percent = self.summary["learning_delta"]["percent_above_fixed_body"]["lamarckian"]
-        fixed = means["fixed_body"]
-        self.assertAlmostEqual(percent, (means["lamarckian"] - fixed) / abs(fixed) * 100)
+        # Each system against its own control, never the other system's.
+        for system, control in (("lamarckian", "fixed_body_lamarckian"),
+                                ("darwinian", "fixed_body_darwinian")):
+            percent = self.summary["learning_delta"]["percent_above_own_control"][system]
+            fixed = means[control]
+            self.assertAlmostEqual(percent, (means[system] - fixed) / abs(fixed) * 100)
+            self.assertEqual(self.summary["learning_delta"]["control_of"][system], control)
+        self.assertNotIn("fixed_body_lamarckian",
+                         self.summary["learning_delta"]["percent_above_own_control"])
 
 
 class ReportOnOneSystem(unittest.TestCase):

@@ -251,7 +251,8 @@ void validateConfig(const Config& c) {
   require(c.cpg.neighbour_distance >= 0, "cpg.neighbour_distance must be non-negative");
   require(c.cpg.output_limit > 0.0, "cpg.output_limit must be positive");
   require(c.cpg.output == "tanh" || c.cpg.output == "clip", "cpg.output must be tanh or clip");
-  require(c.cppn.crossover == "neat" || c.cppn.crossover == "first_parent", "cppn.crossover must be neat or first_parent");
+  require(c.cppn.crossover == "neat" || c.cppn.crossover == "first_parent",
+          "cppn.crossover must be neat or first_parent");
   require(c.cppn.output_choice == "highest" || c.cppn.output_choice == "lowest",
           "cppn.output_choice must be highest or lowest");
   {

@@ -143,7 +143,7 @@ Individual Evolution::makeIndividual(std::uint32_t generation, std::vector<std::
 }
 
 CppnGenome Evolution::breedBody(const Individual& first, const Individual& second, std::uint64_t generation,
-                               std::uint64_t newborn) {
+                                std::uint64_t newborn) {
   const EvolutionConfig& e = config_.evolution;
   // NEAT crossover takes the disjoint and excess genes of the fitter parent (by the fitness that
   // selection uses); without crossover the fitter parent's genome is copied.

@@ -87,11 +87,11 @@ class Builder {
     for (int h : body_.hinges()) {
       const std::string joint = "hinge_" + std::to_string(h);
       xml << "<position name=\"" << joint << "_position\" joint=\"" << joint << "\" kp=\"" << numbers({physics_.kp})
-          << "\" ctrllimited=\"true\" ctrlrange=\"" << numbers({-robot_.hinge_range, robot_.hinge_range})
-          << "\"" << forceLimit() << "/>\n";
+          << "\" ctrllimited=\"true\" ctrlrange=\"" << numbers({-robot_.hinge_range, robot_.hinge_range}) << "\""
+          << forceLimit() << "/>\n";
       xml << "<velocity name=\"" << joint << "_velocity\" joint=\"" << joint << "\" kv=\"" << numbers({physics_.kv})
-          << "\" ctrllimited=\"true\" ctrlrange=\"" << numbers({-robot_.hinge_velocity, robot_.hinge_velocity})
-          << "\"" << forceLimit() << "/>\n";
+          << "\" ctrllimited=\"true\" ctrlrange=\"" << numbers({-robot_.hinge_velocity, robot_.hinge_velocity}) << "\""
+          << forceLimit() << "/>\n";
     }
     xml << "</actuator>\n</mujoco>\n";
     return xml.str();
@@ -184,7 +184,8 @@ class Builder {
         }
         case ModuleType::kHinge: {
           const Pose frame{at.position + turn(at.rotation, {robot_.hinge_frame_size[0] / 2.0, 0, 0}), at.rotation};
-          xml << boxGeom(name + "_frame", frame, robot_.hinge_frame_size, mass(robot_.hinge_frame_mass), "0.2 0.7 0.2 1");
+          xml << boxGeom(name + "_frame", frame, robot_.hinge_frame_size, mass(robot_.hinge_frame_mass),
+                         "0.2 0.7 0.2 1");
           emitBody(xml, static_cast<int>(m));
           break;
         }

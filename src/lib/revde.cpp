@@ -139,10 +139,11 @@ void RevDE::makeOffspring() {
   candidates_.reserve(3 * mu);
   for (std::size_t t = 0; t < mu; ++t) {
     const std::array<std::size_t, 3> members =
-        independent ? std::array<std::size_t, 3>{t, static_cast<std::size_t>(perm[t]), static_cast<std::size_t>(perm_k[t])}
-                    : std::array<std::size_t, 3>{static_cast<std::size_t>(perm[t]),
-                                                 static_cast<std::size_t>(perm[(t + 1) % mu]),
-                                                 static_cast<std::size_t>(perm[(t + 2) % mu])};
+        independent
+            ? std::array<std::size_t, 3>{t, static_cast<std::size_t>(perm[t]), static_cast<std::size_t>(perm_k[t])}
+            : std::array<std::size_t, 3>{static_cast<std::size_t>(perm[t]),
+                                         static_cast<std::size_t>(perm[(t + 1) % mu]),
+                                         static_cast<std::size_t>(perm[(t + 2) % mu])};
     const std::vector<double>& wi = population_[members[0]];
     const std::vector<double>& wj = population_[members[1]];
     const std::vector<double>& wk = population_[members[2]];

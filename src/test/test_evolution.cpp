@@ -303,7 +303,7 @@ TEST(Inheritance, LamarckianWritesBackExactlyTheLearnedCells) {
 
 TEST(Evolution, SameSeedSameRunInAnyResultOrder) {
   for (EvolutionMode mode : {EvolutionMode::kLamarckian, EvolutionMode::kDarwinian, EvolutionMode::kFixedBodyLamarckian,
-                            EvolutionMode::kFixedBodyDarwinian}) {
+                             EvolutionMode::kFixedBodyDarwinian}) {
     const Evolution a = runAll(mode, 42, false);
     const Evolution b = runAll(mode, 42, true);
     expectSameRun(a, b);

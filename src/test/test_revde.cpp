@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -285,8 +284,8 @@ TEST(RevDE, CrossoverWithoutForcedDimensionCanCopyTheParent) {
   RevDE revde(config, randomVector(start_rng, 8, -1.0, 1.0), 77);
   revde.tell(negated(sphere)(revde.candidates()));
   for (const Vector& c : revde.candidates()) {
-    const bool is_member = std::any_of(revde.population().begin(), revde.population().end(),
-                                       [&c](const Vector& p) { return p == c; });
+    const bool is_member =
+        std::any_of(revde.population().begin(), revde.population().end(), [&c](const Vector& p) { return p == c; });
     EXPECT_TRUE(is_member);
   }
 }

@@ -125,8 +125,27 @@ class EvolutionTest(unittest.TestCase):
                 self.assertLess(individuals[parent].generation, individual.generation)
 
     def test_systems_end_to_end(self):
-        for mode in ("lamarckian", "darwinian", "fixed_body"):
+        for mode in ("lamarckian", "darwinian", "fixed_body_lamarckian", "fixed_body_darwinian"):
             self.check_complete(mode, self.run_to_end(mode, 1))
+
+    def test_fixed_body_controls_keep_the_main_runs_initial_bodies(self):
+        def body(individual):
+            return tuple((m.type, m.rotation, m.parent, m.slot) for m in individual.body.modules)
+
+        _, main, main_generations = self.run_to_end("lamarckian", 1)
+        initial = sorted(body(main[i]) for i in main_generations[0].population)
+        for mode in ("fixed_body_lamarckian", "fixed_body_darwinian"):
+            _, individuals, generations = self.run_to_end(mode, 1)
+            # The same initial population as the Lamarckian run with this seed ...
+            self.assertEqual(sorted(body(individuals[i]) for i in generations[0].population), initial)
+            for i in generations[0].population:
+                # Same body, brain and learning seed: the same learning as the main run's.
+                self.assertEqual(tuple(individuals[i].inherited.weights), tuple(main[i].inherited.weights))
+                self.assertEqual(individuals[i].fitness_after, main[i].fitness_after)
+            # ... and in every generation exactly those bodies, once each.
+            for index, generation in generations.items():
+                self.assertEqual(sorted(body(individuals[i]) for i in generation.population), initial,
+                                 "%s generation %d" % (mode, index))
 
     def test_same_seed_same_run_with_other_thread_count(self):
         _, a, ga = self.run_to_end("lamarckian", 1, "/a/learn")

@@ -20,9 +20,9 @@ namespace lamarck_evolution {
 
 class Evolver {
  public:
-  /// Reads ~config, ~mode (lamarckian | darwinian | fixed_body), ~seed, ~bag, ~learners (Learn
-  /// service names, default ["learn"]) and ~max_in_flight (default: the config's).
-  /// An existing bag is resumed: it must hold a run of the same mode, seed and configuration.
+  /// Reads ~config, ~mode (lamarckian | darwinian | fixed_body_lamarckian | fixed_body_darwinian), ~seed, ~bag,
+  /// ~learners (Learn service names, default ["learn"]) and ~max_in_flight (default: the config's). An existing bag is
+  /// resumed: it must hold a run of the same mode, seed and configuration.
   Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
 
   /// Runs to the end (or until ROS shuts down); returns false when the run could not finish.

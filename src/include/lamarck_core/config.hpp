@@ -1,7 +1,7 @@
 // Every parameter of the suite, read once from one YAML file (config/paper.yaml and friends).
 //
 // A file may leave out any key: the value then comes from the defaults below, which are the
-// paper's protocol (REFERENCE.md). A key that is present but malformed is an error, as is an
+// paper's experiment (docs/reference.md). A key that is present but malformed is an error, as is an
 // unknown key, so that a typo never silently falls back to a default.
 #pragma once
 
@@ -20,7 +20,7 @@ struct Vec2 {
   double y = 0.0;
 };
 
-/// RoboGen "v1" modules (REFERENCE.md, robot modules).
+/// RoboGen "v1" modules (docs/reference.md, "robot").
 struct RobotConfig {
   int max_modules = 10;
   std::array<double, 3> core_size{0.089, 0.089, 0.0603};
@@ -76,7 +76,7 @@ struct CpgConfig {
   double output_limit = 1.0;  ///< the targets' bound (rad)
 };
 
-/// The point-navigation task (REFERENCE.md, simulation and fitness).
+/// The point-navigation task (docs/reference.md, "task").
 struct TaskConfig {
   double duration = 40.0;
   double control_rate = 5.0;
@@ -100,7 +100,7 @@ struct BrainConfig {
   double mutation_sigma = 0.5;
 };
 
-/// NEAT settings of the CPPN body genome (MultiNEAT names in REFERENCE.md).
+/// NEAT settings of the CPPN body genome (the MultiNEAT settings of the original code; docs/reference.md).
 struct CppnConfig {
   double overall_mutation_rate = 0.15;
   double add_link_prob = 0.08;

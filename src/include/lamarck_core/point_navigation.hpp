@@ -1,5 +1,5 @@
 // The point-navigation task of the paper: steering toward a sequence of targets, and the
-// fitness computed from the core's sampled path (REFERENCE.md, "Fitness").
+// fitness computed from the core's sampled path (docs/reference.md, "Fitness").
 #pragma once
 
 #include <vector>

@@ -1,11 +1,11 @@
 <launch>
-  <!-- A fixed_body run: roslaunch launch/fixed_body.launch seed:=3 config:=$(pwd)/config/quick.yaml -->
+  <!-- The fixed-body control of the Darwinian system (brains evolve on the initial bodies of the main runs with the same seed): roslaunch launch/fixed_body_darwinian.launch seed:=3 config:=$(pwd)/config/quick.yaml -->
   <arg name="config" default="$(dirname)/../config/paper.yaml"/>
   <arg name="seed" default="1"/>
-  <arg name="bag" default="$(env PWD)/results/fixed_body_$(arg seed).bag"/>
+  <arg name="bag" default="$(env PWD)/results/fixed_body_darwinian_$(arg seed).bag"/>
   <arg name="threads" default="0"/>
   <include file="$(dirname)/experiment.launch">
-    <arg name="mode" value="fixed_body"/>
+    <arg name="mode" value="fixed_body_darwinian"/>
     <arg name="config" value="$(arg config)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="bag" value="$(arg bag)"/>

@@ -1,0 +1,14 @@
+<launch>
+  <!-- The fixed-body control of the Lamarckian system (brains evolve on the initial bodies of the main runs with the same seed): roslaunch launch/fixed_body_lamarckian.launch seed:=3 config:=$(pwd)/config/quick.yaml -->
+  <arg name="config" default="$(dirname)/../config/paper.yaml"/>
+  <arg name="seed" default="1"/>
+  <arg name="bag" default="$(env PWD)/results/fixed_body_lamarckian_$(arg seed).bag"/>
+  <arg name="threads" default="0"/>
+  <include file="$(dirname)/experiment.launch">
+    <arg name="mode" value="fixed_body_lamarckian"/>
+    <arg name="config" value="$(arg config)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="bag" value="$(arg bag)"/>
+    <arg name="threads" value="$(arg threads)"/>
+  </include>
+</launch>
