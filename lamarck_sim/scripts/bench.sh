@@ -4,7 +4,7 @@
 # Compares the cost of one evaluation through the `evaluate` command (controller, steering,
 # sampling and bookkeeping included) with MuJoCo's raw stepping of the same model
 # (`mujoco-testspeed` on the MJCF that the simulator builds), for each example robot in
-# config/robots/*.yaml or the robot files given. Target (DESIGN.md): ratio <= 1.15.
+# config/robots/*.yaml or the robot files given. Target: ratio <= 1.15.
 #
 # Environment:
 #   BENCH_REPEAT      evaluations per evaluate call (default 3); testspeed steps as many

@@ -2,7 +2,7 @@
 //                [--robot-dir DIR] [--details FILE.csv] [--screen-timestep DT]
 //                [--screen-integrator NAME]
 //
-// Chooses the physics timestep and integrator by measurement (DESIGN.md, "Simulation").
+// Chooses the physics timestep and integrator by measurement (README, "Physics timestep").
 //
 // A fixed set of robots (the example robot files plus random bodies with random N(0, 1) CPG
 // brains that are seen to move) is simulated at the paper's setting, 0.0005 s RK4, which is

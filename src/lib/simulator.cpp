@@ -194,7 +194,8 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   // The original code's timing ("delayed"): the first control step comes one control period
   // into the simulation, and each steers by the core position sampled one period before.
   const bool delayed = task.control_timing == "delayed";
-  // Side of each hinge, fixed at the first control step: +1 left (world anchor x > 0), -1 right.
+  // Side of each hinge, fixed at the first control step as the original code did: +1 "left"
+  // (world anchor x > 0, i.e. ahead of the core), -1 "right" (x < 0), 0 neither (never steered).
   std::vector<int> side(hinges, 0);
   bool sides_known = false;
   const auto fixSides = [&]() {

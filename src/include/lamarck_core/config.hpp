@@ -88,7 +88,8 @@ struct TaskConfig {
   bool steering = true;
   /// "delayed" (the original code): the first control step comes at t = 1 / control_rate (the
   /// joints hold 0 until then), and each control step steers by the core position sampled one
-  /// control period earlier. "immediate": control from t = 0 with the current position.
+  /// control period earlier (the last sample taken before that instant). "immediate": control
+  /// from t = 0 with the current position.
   std::string control_timing = "delayed";
 };
 

@@ -1,10 +1,13 @@
 // MJCF (MuJoCo XML) of a body built from RoboGen "v1" modules, and loading it from memory.
 //
-// The robot is one free-floating tree: the core (and every brick attached to it without a
-// hinge in between) is one rigid body; each hinge starts a new rigid body, its servo, joined to
-// its parent by a hinge joint about the servo's local y axis. Each hinge has a position
-// actuator (kp) and a velocity actuator with target 0 (kv), in hinge order: actuator 2i is
-// the position actuator of hinge i, 2i+1 its velocity actuator. Every module has a site named
+// The robot is one free-floating tree: the core (with every brick attached to it without a
+// hinge in between, and the frames of the hinges attached to those) is one rigid body, whose
+// mass follows robot.root_body_mass; each hinge's servo starts a new rigid body, joined to its
+// parent by a hinge joint about the servo's local y axis. Each hinge has a position actuator
+// (kp) and a velocity actuator with target 0 (kv), force-limited only with
+// physics.actuator_force_limited, in hinge order: actuator 2i is the position actuator of hinge
+// i, 2i+1 its velocity actuator. Robot geoms carry physics.friction, the ground
+// physics.ground_friction. Every module has a site named
 // "module_<index>" that marks its frame, which replay publishes as a tf frame.
 #pragma once
 

@@ -9,7 +9,8 @@
 namespace lamarck {
 
 /// theta = atan2(p - w_prev) - atan2(target - w_prev), wrapped to [-pi, pi): the angle between
-/// the direction travelled from the last waypoint and the direction to the target.
+/// the direction travelled from the last waypoint and the direction from that waypoint to the
+/// target.
 double steeringAngle(const Vec2& position, const Vec2& previous_waypoint, const Vec2& target);
 
 /// g = ((pi - |theta|) / pi) ^ exponent: 1 when heading straight at the target, 0 when away.
@@ -25,7 +26,7 @@ struct FitnessResult {
   double path_length = 0.0;     ///< length of the whole sampled path
 };
 
-/// Fitness of a sampled path (eq. 3 of the paper as the paper's code computes it):
+/// Fitness of a sampled path (eq. 5 of the paper, as the paper's code computes it):
 /// F = sum_{i<=k} d_i - w L_reached, plus (d_{k+1} - |P_{k+1} - p_T|) - w L_rest when k < N.
 /// samples[0] is the start; throws std::invalid_argument when there are no samples.
 FitnessResult pointNavigationFitness(const std::vector<Vec2>& samples, const TaskConfig& task);

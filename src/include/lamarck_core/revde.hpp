@@ -32,8 +32,8 @@
 // Fitness values that are not finite (NaN, +-inf: e.g. an unstable simulation) count as -inf:
 // such a vector is never selected over one with a finite fitness, and is reported as -inf.
 // Every random draw comes from one Rng seeded by the constructor's seed, in a fixed order
-// (initial noise member by member, then per iteration: the permutation, and for every candidate
-// d* and the crossover mask). The same seed and the same fitness values give the same result
+// (initial noise member by member, then per iteration: the permutation or two, and for every
+// candidate d* when it is forced, and the crossover mask). The same seed and the same fitness values give the same result
 // bit for bit, whatever the evaluator's parallelism.
 //
 // A zero-dimensional vector (a body without hinges) is rejected with std::invalid_argument:
