@@ -25,15 +25,19 @@ add_dependencies(lamarck_evolution_ros ${catkin_EXPORTED_TARGETS})
 add_executable(evolver src/evolver_node.cpp)
 target_link_libraries(evolver lamarck_evolution_ros ${catkin_LIBRARIES})
 
+add_executable(ted src/ted_main.cpp)
+target_link_libraries(ted ${catkin_LIBRARIES})
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
   catkin_install_python(PROGRAMS scripts/report.py scripts/replay.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report.py)
   catkin_add_nosetests(test/test_report.py)
+  catkin_add_nosetests(test/test_ted_command.py)
 endif()
 
-install(TARGETS lamarck_evolution_ros evolver
+install(TARGETS lamarck_evolution_ros evolver ted
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
