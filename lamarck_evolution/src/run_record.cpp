@@ -99,6 +99,19 @@ lamarck::CppnGenome genomeFromMsg(const lamarck_msgs::CppnGenome& msg) {
   return lamarck::CppnGenome::fromRecord(r);
 }
 
+lamarck_msgs::MorphologicalTraits traitsToMsg(const lamarck::MorphologicalTraits& traits) {
+  lamarck_msgs::MorphologicalTraits msg;
+  msg.branching = traits.branching;
+  msg.limbs = traits.limbs;
+  msg.length_of_limbs = traits.length_of_limbs;
+  msg.coverage = traits.coverage;
+  msg.joints = traits.joints;
+  msg.proportion = traits.proportion;
+  msg.size = traits.size;
+  msg.symmetry = traits.symmetry;
+  return msg;
+}
+
 lamarck_msgs::Individual individualToMsg(const lamarck::Individual& individual,
                                          const lamarck_msgs::Trajectory& trajectory) {
   lamarck_msgs::Individual msg;
@@ -118,6 +131,8 @@ lamarck_msgs::Individual individualToMsg(const lamarck::Individual& individual,
   msg.evaluations = static_cast<std::uint32_t>(r.evaluations);
   msg.learning_curve = r.learning_curve;
   msg.trajectory = trajectory;
+  msg.traits = traitsToMsg(individual.traits);
+  msg.tree_distance_to_parent = individual.tree_distance_to_parent;
   return msg;
 }
 
@@ -145,6 +160,9 @@ lamarck_msgs::Generation generationToMsg(const lamarck::GenerationSummary& summa
   msg.mean_learning_delta = summary.mean_learning_delta;
   msg.evaluations = evaluations;
   msg.wall_seconds = wall_seconds;
+  msg.diversity = summary.diversity;
+  msg.mean_traits = traitsToMsg(summary.mean_traits);
+  msg.mean_tree_distance_to_parent = summary.mean_tree_distance_to_parent;
   return msg;
 }
 

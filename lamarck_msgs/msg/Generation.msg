@@ -9,3 +9,6 @@ float64 mean_fitness_before     # of the offspring, before learning
 float64 mean_learning_delta     # of the offspring: after minus before
 uint64 evaluations              # simulations spent in the run so far
 float64 wall_seconds            # wall time spent in the run so far (this process and earlier ones)
+float64 diversity               # mean tree edit distance over all pairs of the population
+MorphologicalTraits mean_traits # the population's mean traits
+float64 mean_tree_distance_to_parent  # of the offspring (NaN in generation 0)

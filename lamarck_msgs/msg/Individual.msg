@@ -15,3 +15,5 @@ float64 fitness_after           # fitness of the learned weights: the individual
 uint32 evaluations              # simulations spent on learning
 float64[] learning_curve        # best fitness after each RevDE iteration
 Trajectory trajectory           # the path of the learned brain
+MorphologicalTraits traits      # of the body
+int32 tree_distance_to_parent   # tree edit distance to the fitter parent's body; -1 in generation 0

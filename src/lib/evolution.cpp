@@ -1,11 +1,14 @@
 #include "lamarck_core/evolution.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
 #include "lamarck_core/cpg.hpp"
 #include "lamarck_core/develop.hpp"
+#include "lamarck_core/tree_edit_distance.hpp"
 
 namespace lamarck {
 
@@ -121,6 +124,45 @@ std::vector<std::size_t> nonSurvivors(const std::vector<double>& fitness, std::s
   return losers;
 }
 
+double morphologicalDiversity(const std::vector<const Body*>& bodies) {
+  std::vector<LabelledTree> trees;
+  trees.reserve(bodies.size());
+  for (const Body* body : bodies) {
+    trees.push_back(bodyTree(*body));
+  }
+  double total = 0.0;
+  std::size_t pairs = 0;
+  for (std::size_t a = 0; a < trees.size(); ++a) {
+    for (std::size_t b = a + 1; b < trees.size(); ++b) {
+      total += treeEditDistance(trees[a], trees[b]);
+      ++pairs;
+    }
+  }
+  return pairs == 0 ? 0.0 : total / static_cast<double>(pairs);
+}
+
+MorphologicalTraits meanTraits(const std::vector<const MorphologicalTraits*>& traits) {
+  MorphologicalTraits mean;
+  if (traits.empty()) {
+    return mean;
+  }
+  const auto n = static_cast<double>(traits.size());
+  for (const MorphologicalTraits* t : traits) {
+    mean.branching += t->branching / n;
+    mean.limbs += t->limbs / n;
+    mean.length_of_limbs += t->length_of_limbs / n;
+    mean.coverage += t->coverage / n;
+    mean.joints += t->joints / n;
+    mean.proportion += t->proportion / n;
+    mean.size += t->size / n;
+    mean.symmetry += t->symmetry / n;
+    mean.xy_symmetry += t->xy_symmetry / n;
+    mean.xz_symmetry += t->xz_symmetry / n;
+    mean.yz_symmetry += t->yz_symmetry / n;
+  }
+  return mean;
+}
+
 Evolution::Evolution(const Config& config, EvolutionMode mode, std::uint64_t seed)
     : config_(config), mode_(mode), seed_(seed) {}
 
@@ -137,9 +179,17 @@ Individual Evolution::makeIndividual(std::uint32_t generation, std::vector<std::
   Body body = developBody(body_genome, config_.robot, config_.cppn);
   const CpgLayout layout = CpgLayout::fromBody(body, config_.cpg.neighbour_distance);
   std::vector<double> inherited = brain.read(layout);
-  return Individual{next_id_++,       generation,      std::move(parents),   std::move(body_genome),
-                    std::move(brain), std::move(body), std::move(inherited), false,
-                    LearningResult{}};
+  Individual born{next_id_++,       generation,      std::move(parents),   std::move(body_genome),
+                  std::move(brain), std::move(body), std::move(inherited), MorphologicalTraits{},
+                  -1,               false,           LearningResult{}};
+  born.traits = morphologicalTraits(born.body);
+  if (born.parents.size() == 2) {
+    const Individual& first = individual(born.parents[0]);
+    const Individual& second = individual(born.parents[1]);
+    const Individual& fitter = second.fitness() > first.fitness() ? second : first;
+    born.tree_distance_to_parent = bodyTreeEditDistance(born.body, fitter.body);
+  }
+  return born;
 }
 
 CppnGenome Evolution::breedBody(const Individual& first, const Individual& second, std::uint64_t generation,
@@ -281,6 +331,20 @@ GenerationSummary Evolution::select() {
   }
   summary.mean_fitness_before = before / static_cast<double>(newborns_.size());
   summary.mean_learning_delta = delta / static_cast<double>(newborns_.size());
+  std::vector<const Body*> bodies;
+  std::vector<const MorphologicalTraits*> traits;
+  for (std::uint32_t id : population_) {
+    bodies.push_back(&individual(id).body);
+    traits.push_back(&individual(id).traits);
+  }
+  summary.diversity = morphologicalDiversity(bodies);
+  summary.mean_traits = meanTraits(traits);
+  double distance = 0.0;
+  for (std::uint32_t id : newborns_) {
+    distance += individual(id).tree_distance_to_parent;
+  }
+  summary.mean_tree_distance_to_parent = completed_ == 0 ? std::numeric_limits<double>::quiet_NaN()
+                                                         : distance / static_cast<double>(newborns_.size());
   newborns_.clear();
   ++completed_;
   return summary;

@@ -8,6 +8,7 @@
 
 #include "lamarck_core/cpg.hpp"
 #include "lamarck_core/evolution.hpp"
+#include "lamarck_core/tree_edit_distance.hpp"
 
 using lamarck::Config;
 using lamarck::Evolution;
@@ -422,4 +423,59 @@ TEST(Evolution, RejectsMisuse) {
   EXPECT_THROW(lamarck::parseEvolutionMode("baldwinian"), std::invalid_argument);
   EXPECT_THROW(lamarck::parseEvolutionMode("fixed_body"), std::invalid_argument);
   EXPECT_EQ(lamarck::parseEvolutionMode("fixed_body_darwinian"), EvolutionMode::kFixedBodyDarwinian);
+}
+
+TEST(Morphology, RecordedMeasuresFollowTheBodies) {
+  Evolution evolution(smallConfig(), EvolutionMode::kLamarckian, 17);
+  std::vector<lamarck::GenerationSummary> summaries;
+  while (!evolution.done()) {
+    for (std::uint32_t id : evolution.breed()) {
+      evolution.setLearned(id, fakeLearning(evolution.individual(id)));
+    }
+    summaries.push_back(evolution.select());
+  }
+  for (const auto& [id, born] : evolution.individuals()) {
+    EXPECT_EQ(born.traits.module_count, static_cast<int>(born.body.size())) << id;
+    EXPECT_DOUBLE_EQ(born.traits.symmetry, lamarck::morphologicalTraits(born.body).symmetry) << id;
+    if (born.parents.empty()) {
+      EXPECT_EQ(born.tree_distance_to_parent, -1);
+      continue;
+    }
+    const lamarck::Individual& first = evolution.individual(born.parents[0]);
+    const lamarck::Individual& second = evolution.individual(born.parents[1]);
+    const lamarck::Individual& fitter = second.fitness() > first.fitness() ? second : first;
+    EXPECT_EQ(born.tree_distance_to_parent, lamarck::bodyTreeEditDistance(born.body, fitter.body)) << id;
+  }
+  EXPECT_TRUE(std::isnan(summaries[0].mean_tree_distance_to_parent));
+  for (const auto& summary : summaries) {
+    std::vector<const lamarck::Body*> bodies;
+    double size = 0.0;
+    for (std::uint32_t id : summary.population) {
+      bodies.push_back(&evolution.individual(id).body);
+      size += static_cast<double>(evolution.individual(id).body.size());
+    }
+    EXPECT_DOUBLE_EQ(summary.diversity, lamarck::morphologicalDiversity(bodies));
+    EXPECT_NEAR(summary.mean_traits.size, size / static_cast<double>(bodies.size()), 1e-12);
+  }
+  EXPECT_GT(summaries.back().diversity, 0.0);
+}
+
+TEST(Morphology, DiversityOfTheFixedBodyControlNeverChanges) {
+  Evolution evolution(smallConfig(), EvolutionMode::kFixedBodyLamarckian, 17);
+  std::vector<double> diversity;
+  while (!evolution.done()) {
+    for (std::uint32_t id : evolution.breed()) {
+      evolution.setLearned(id, fakeLearning(evolution.individual(id)));
+    }
+    diversity.push_back(evolution.select().diversity);
+  }
+  for (double d : diversity) {
+    EXPECT_NEAR(d, diversity.front(), 1e-12);
+  }
+  // Hand-made: a lone core and a core with one brick are 1 apart; the mean over three bodies
+  // {core, core, core+brick} is (0 + 1 + 1) / 3.
+  const lamarck::Body core = lamarck::Body::fromSpecs({{0, 0, -1, 0}}, 10);
+  const lamarck::Body brick = lamarck::Body::fromSpecs({{0, 0, -1, 0}, {1, 0, 0, 0}}, 10);
+  EXPECT_DOUBLE_EQ(lamarck::morphologicalDiversity({&core, &core, &brick}), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(lamarck::morphologicalDiversity({&core}), 0.0);
 }

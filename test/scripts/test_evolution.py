@@ -123,6 +123,13 @@ class EvolutionTest(unittest.TestCase):
         for individual in individuals.values():
             for parent in individual.parent_ids:
                 self.assertLess(individuals[parent].generation, individual.generation)
+            # The body's measures travel with it.
+            self.assertEqual(individual.traits.size, len(individual.body.modules))
+            self.assertEqual(individual.tree_distance_to_parent < 0, individual.generation == 0)
+        for generation in generations.values():
+            self.assertGreaterEqual(generation.diversity, 0.0)
+            sizes = [len(individuals[i].body.modules) for i in generation.population]
+            self.assertAlmostEqual(generation.mean_traits.size, sum(sizes) / len(sizes))
 
     def test_systems_end_to_end(self):
         for mode in ("lamarckian", "darwinian", "fixed_body_lamarckian", "fixed_body_darwinian"):

@@ -8,6 +8,7 @@
 
 #include <lamarck_msgs/Generation.h>
 #include <lamarck_msgs/Individual.h>
+#include <lamarck_msgs/MorphologicalTraits.h>
 #include <lamarck_msgs/RunInfo.h>
 
 #include <map>
@@ -50,6 +51,8 @@ class RunRecorder {
   bool exists_;
 };
 
+/// The eight traits as a message.
+lamarck_msgs::MorphologicalTraits traitsToMsg(const lamarck::MorphologicalTraits& traits);
 /// Conversions between the core's individuals and the recorded messages.
 lamarck_msgs::Individual individualToMsg(const lamarck::Individual& individual,
                                          const lamarck_msgs::Trajectory& trajectory);

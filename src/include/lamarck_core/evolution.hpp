@@ -32,6 +32,7 @@
 #include "lamarck_core/brain_genotype.hpp"
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/cppn_genome.hpp"
+#include "lamarck_core/morphology.hpp"
 #include "lamarck_core/random.hpp"
 
 namespace lamarck {
@@ -66,6 +67,11 @@ struct Individual {
   BrainGenotype brain;  ///< the genotype passed on (after write-back when Lamarckian)
   Body body;
   std::vector<double> inherited;  ///< CPG weights read from the brain genotype at birth
+  MorphologicalTraits traits;     ///< of the body (morphology.hpp)
+  /// Tree edit distance (type and rotation labels, tree_edit_distance.hpp) between this body
+  /// and the body of its fitter parent (fitness after learning; ties: the first); -1 without
+  /// parents.
+  int tree_distance_to_parent = -1;
   bool has_result = false;
   LearningResult result;
   double fitness() const { return result.fitness_after; }
@@ -80,7 +86,19 @@ struct GenerationSummary {
   double median_fitness = 0.0;
   double mean_fitness_before = 0.0;
   double mean_learning_delta = 0.0;
+  /// Morphological diversity: the mean tree edit distance over all pairs of the population.
+  double diversity = 0.0;
+  /// The traits averaged over the population.
+  MorphologicalTraits mean_traits;
+  /// Mean tree_distance_to_parent of the offspring (NaN for the initial population).
+  double mean_tree_distance_to_parent = 0.0;
 };
+
+/// Mean tree edit distance over all pairs of the bodies (0 for fewer than two).
+double morphologicalDiversity(const std::vector<const Body*>& bodies);
+
+/// The traits (the eight, the symmetries and the counts) averaged field by field.
+MorphologicalTraits meanTraits(const std::vector<const MorphologicalTraits*>& traits);
 
 /// A k-tournament with replacement: k random members, the fittest wins (ties: the first drawn).
 /// Returns an index into `fitness`.
