@@ -25,8 +25,8 @@ import rosbag
 import yaml
 from genpy import Time
 from geometry_msgs.msg import Point
-from lamarck_msgs.msg import (CpgWeights, Generation, Individual, Module, RobotBody, RunInfo,
-                              Trajectory)
+from lamarck_msgs.msg import (CpgWeights, Generation, Individual, Module, MorphologicalTraits,
+                              RobotBody, RunInfo, Trajectory)
 
 MODES = ("lamarckian", "darwinian", "fixed_body_lamarckian", "fixed_body_darwinian")
 TARGETS = [[1.0, -1.0], [0.0, -2.0]]
@@ -60,6 +60,8 @@ class Robot:
     fitness_after: float = 0.0
     evaluations: int = 0
     heading: float = 0.0
+    traits: tuple = ()            # the eight traits, synthetic but tied to the body
+    tree_distance: int = -1       # to the fitter parent; -1 without parents
 
 
 @dataclass
@@ -93,10 +95,19 @@ def config_yaml(settings, mode):
     return yaml.safe_dump(config, sort_keys=False)
 
 
+def synthetic_traits(rng, hinges):
+    """Eight traits in the order of report_morphology.TRAITS: size and joints follow the body
+    (a core with `hinges` hinges), the others are random in [0, 1]."""
+    modules = 1 + hinges
+    return (rng.random(), rng.random(), rng.random(), rng.random(), hinges / modules,
+            rng.random(), float(modules), rng.random())
+
+
 def random_robot(rng, robot_id):
     hinges = 0 if rng.random() < 0.1 else rng.randint(1, 4)
     return Robot(id=robot_id, generation=0, parents=(), hinges=hinges,
-                 potential=rng.uniform(0.2, 1.0), fitness_before=abs(rng.gauss(0.0, 0.1)))
+                 potential=rng.uniform(0.2, 1.0), fitness_before=abs(rng.gauss(0.0, 0.1)),
+                 traits=synthetic_traits(rng, hinges))
 
 
 def child_robot(rng, mode, robot_id, generation, first, second):
@@ -110,9 +121,11 @@ def child_robot(rng, mode, robot_id, generation, first, second):
         start = 0.6 * (first.fitness_after + second.fitness_after) / 2
     else:
         start = 0.9 * (first.fitness_before + second.fitness_before) / 2
+    fitter = second if second.fitness_after > first.fitness_after else first
     return Robot(id=robot_id, generation=generation, parents=(first.id, second.id),
                  hinges=hinges, potential=potential,
-                 fitness_before=max(0.0, start + rng.gauss(0.0, 0.05)))
+                 fitness_before=max(0.0, start + rng.gauss(0.0, 0.05)),
+                 traits=synthetic_traits(rng, hinges), tree_distance=abs(hinges - fitter.hinges))
 
 
 def learn(rng, robot, mode, settings):
@@ -174,7 +187,14 @@ def individual_message(rng, robot, settings):
         learned=CpgWeights(weights=learned), was_learned=robot.hinges > 0,
         fitness_before=robot.fitness_before, fitness_after=robot.fitness_after,
         evaluations=robot.evaluations, learning_curve=curve if robot.hinges else [],
-        trajectory=trajectory_message(rng, robot, settings))
+        trajectory=trajectory_message(rng, robot, settings),
+        traits=MorphologicalTraits(*robot.traits), tree_distance_to_parent=robot.tree_distance)
+
+
+def diversity(population):
+    """The stand-in for the mean pairwise tree edit distance: bodies differ by their hinges."""
+    pairs = [(a, b) for i, a in enumerate(population) for b in population[i + 1:]]
+    return sum(abs(a.hinges - b.hinges) for a, b in pairs) / len(pairs) if pairs else 0.0
 
 
 def generation_message(index, population, offspring, evaluations, wall_seconds):
@@ -187,7 +207,7 @@ def generation_message(index, population, offspring, evaluations, wall_seconds):
         mean_fitness_before=sum(r.fitness_before for r in offspring) / len(offspring),
         mean_learning_delta=sum(r.fitness_after - r.fitness_before for r in offspring)
         / len(offspring),
-        evaluations=evaluations, wall_seconds=wall_seconds)
+        evaluations=evaluations, wall_seconds=wall_seconds, diversity=diversity(population))
 
 
 def write_run(path, mode, seed, settings, duplicate=False):

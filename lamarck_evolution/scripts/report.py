@@ -37,6 +37,11 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 from scipy import stats  # noqa: E402
 
+# The report's other modules sit beside this script (also when it runs through rosrun's relay).
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report_common import CONFIDENCE, Figure, draw_band, mean_ci, mean_or_nan, save  # noqa: E402
+import report_morphology  # noqa: E402
+
 TOPIC_RUN_INFO = "/lamarck/run_info"
 TOPIC_INDIVIDUALS = "/lamarck/individuals"
 TOPIC_GENERATIONS = "/lamarck/generations"
@@ -48,7 +53,6 @@ COLORS = {"lamarckian": "tab:orange", "darwinian": "tab:blue",
 # Each system's fixed-body control: the same inheritance, on the initial bodies only.
 CONTROL_OF = {"lamarckian": "fixed_body_lamarckian", "darwinian": "fixed_body_darwinian"}
 EXTRA_COLORS = ("tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan")
-CONFIDENCE = 0.95
 TOP_TRAJECTORIES = 20
 TEST_METHOD = ("two-sided Mann-Whitney U test (equivalently the Wilcoxon rank-sum test), "
                "scipy.stats.mannwhitneyu")
@@ -87,6 +91,8 @@ class Robot:
     was_learned: bool
     evaluations: int
     path: np.ndarray  # (n, 2): core x, y at the sample rate; dropped unless needed
+    traits: tuple = None         # the eight traits (report_morphology.TRAITS); None in older bags
+    tree_distance: int = None    # tree edit distance to the fitter parent; None if unknown
 
     @property
     def learning_delta(self):
@@ -102,6 +108,7 @@ class GenerationRecord:
     mean_fitness: float
     evaluations: int
     wall_seconds: float
+    diversity: float = math.nan  # mean pairwise tree edit distance; NaN in older bags
 
 
 @dataclass
@@ -134,7 +141,9 @@ def robot_from_message(msg):
     return Robot(id=int(msg.id), generation=int(msg.generation),
                  parent_ids=tuple(int(i) for i in msg.parent_ids),
                  fitness_before=float(msg.fitness_before), fitness_after=float(msg.fitness_after),
-                 was_learned=bool(msg.was_learned), evaluations=int(msg.evaluations), path=path)
+                 was_learned=bool(msg.was_learned), evaluations=int(msg.evaluations), path=path,
+                 traits=report_morphology.traits_from_message(msg),
+                 tree_distance=report_morphology.tree_distance_from_message(msg))
 
 
 def generation_from_message(msg):
@@ -143,7 +152,8 @@ def generation_from_message(msg):
                             best_fitness=float(msg.best_fitness),
                             mean_fitness=float(msg.mean_fitness),
                             evaluations=int(msg.evaluations),
-                            wall_seconds=float(msg.wall_seconds))
+                            wall_seconds=float(msg.wall_seconds),
+                            diversity=report_morphology.diversity_from_message(msg))
 
 
 def read_run(path, notes):
@@ -236,24 +246,6 @@ def check_run(run, notes):
 
 # --------------------------------------------------------------------------------------------
 # Numbers per run and across runs
-
-def mean_ci(values):
-    """Mean and half width of its confidence interval (t * SE); half is NaN for n < 2."""
-    values = np.asarray([v for v in values if np.isfinite(v)], dtype=float)
-    if values.size == 0:
-        return math.nan, math.nan, 0
-    mean = float(values.mean())
-    if values.size < 2:
-        return mean, math.nan, 1
-    se = values.std(ddof=1) / math.sqrt(values.size)
-    half = float(stats.t.ppf(0.5 + CONFIDENCE / 2, values.size - 1) * se)
-    return mean, half, int(values.size)
-
-
-def mean_or_nan(values):
-    values = [v for v in values if np.isfinite(v)]
-    return float(np.mean(values)) if values else math.nan
-
 
 def completed_newborns(run):
     """All robots born in a completed generation (an unfinished one is left out)."""
@@ -441,26 +433,6 @@ def learning_delta_summary(systems):
 
 # --------------------------------------------------------------------------------------------
 # Figures
-
-@dataclass
-class Figure:
-    file: str
-    title: str
-    caption: str
-
-
-def draw_band(ax, x, mean, half, color, alpha):
-    ok = np.isfinite(half)
-    if ok.any():
-        ax.fill_between(x, np.where(ok, mean - half, np.nan), np.where(ok, mean + half, np.nan),
-                        color=color, alpha=alpha, linewidth=0)
-
-
-def save(fig, out, name):
-    fig.tight_layout()
-    fig.savefig(out / name, dpi=110)
-    plt.close(fig)
-
 
 def with_data(systems, key):
     return [s for s in systems if np.isfinite(s.series(key)[1]).any()]
@@ -835,6 +807,10 @@ def write_markdown(summary, out):
         parts += ["## Lamarckian vs Darwinian", "", markdown_table(TEST_HEADER, test_rows(summary)),
                   "", method_text(summary), ""]
     parts += [f"- {line}" for line in findings(summary)]
+    if summary["morphology"]["trait_tests"]:
+        parts += ["", "## Traits of the final populations, Lamarckian vs Darwinian", "",
+                  markdown_table(report_morphology.TRAIT_TEST_HEADER,
+                                 report_morphology.trait_test_rows(summary))]
     parts += ["", "## Figures", ""]
     parts += [f"- `{f['file']}`: {f['caption']}" for f in summary["figures"]]
     if summary["warnings"]:
@@ -866,6 +842,13 @@ def write_html(summary, out):
                   f"<p>{esc(method_text(summary))}</p>"]
     if findings(summary):
         parts += ["<ul>"] + [f"<li>{esc(line)}</li>" for line in findings(summary)] + ["</ul>"]
+    if summary["morphology"]["trait_tests"]:
+        parts += ["<h2>Traits of the final populations, Lamarckian vs Darwinian</h2>",
+                  html_table(report_morphology.TRAIT_TEST_HEADER,
+                             report_morphology.trait_test_rows(summary)),
+                  "<p>Welch's t-test (as the paper) and the two-sided Mann-Whitney U test on the "
+                  "traits of every member of the final populations, all runs pooled; Bonferroni "
+                  "over the 8 traits.</p>"]
     parts.append("<h2>Figures</h2>")
     for figure in summary["figures"]:
         parts.append(f"<figure><h3>{esc(figure['title'])}</h3><img src='{esc(figure['file'])}' "
@@ -909,6 +892,19 @@ def make_report(bags, out):
                draw_figure("parents vs offspring", notes, plot_parents_offspring, systems, out),
                draw_figure("learning delta", notes, plot_learning_delta, systems, out, tests),
                draw_figure("trajectories", notes, plot_trajectories, systems, out, notes)]
+    morphology = report_morphology.morphology_summary(systems)
+    for name, recorded in morphology["recorded"].items():
+        if not recorded:
+            notes.add(f"the {name} bags record no morphological traits (recorded before the evolver "
+                      "measured bodies): its morphology figures are left out")
+    figures += [draw_figure("traits", notes, report_morphology.plot_traits, systems, out,
+                            morphology["trait_tests"]),
+                draw_figure("tree distance vs fitness", notes, report_morphology.plot_distance_vs_fitness,
+                            systems, out, morphology["distance_vs_fitness"]),
+                draw_figure("tree distance over generations", notes,
+                            report_morphology.plot_distance_over_generations, systems, out),
+                draw_figure("diversity", notes, report_morphology.plot_diversity, systems, out),
+                draw_figure("PCA of the traits", notes, report_morphology.plot_pca, systems, out)]
     summary = {
         "bags": [str(b) for b in bags],
         "systems": {s.name: system_summary(s) for s in systems},
@@ -918,6 +914,7 @@ def make_report(bags, out):
         "confidence": CONFIDENCE,
         "efficiency": eff,
         "learning_delta": learning_delta_summary(systems),
+        "morphology": morphology,
         "figures": [vars(f) for f in figures if f is not None],
         "warnings": notes.items,
     }

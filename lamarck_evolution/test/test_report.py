@@ -24,7 +24,8 @@ from scipy import stats
 SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
 REPORT = SCRIPTS / "report.py"
 FIGURES = ("fitness_mean_max.png", "newborn_fitness_before.png", "parents_vs_offspring.png",
-           "learning_delta.png", "trajectories.png")
+           "learning_delta.png", "trajectories.png", "traits.png", "tree_distance_vs_fitness.png",
+           "tree_distance_generations.png", "diversity.png", "pca_traits.png")
 
 
 def load_script(name):
@@ -136,6 +137,34 @@ class ReportOnThreeSystems(unittest.TestCase):
         self.assertEqual(self.summary["bonferroni_m"], 3)
         for test in tests.values():
             self.assertAlmostEqual(test["p_bonferroni"], min(1.0, 3 * test["p"]), places=12)
+
+    def test_trait_tests_are_welch_and_mann_whitney_over_the_final_populations(self):
+        tests = {t["trait"]: t for t in self.summary["morphology"]["trait_tests"]}
+        self.assertEqual(len(tests), 8)
+        finals = {}
+        for mode in ("lamarckian", "darwinian"):
+            finals[mode] = np.array([t.robots[i].traits for t in self.groups[mode]
+                                     for i in t.populations[-1]])
+        for k, name in enumerate(("branching", "limbs", "length_of_limbs", "coverage", "joints",
+                                  "proportion", "size", "symmetry")):
+            a, b = finals["lamarckian"][:, k], finals["darwinian"][:, k]
+            welch = stats.ttest_ind(a, b, equal_var=False).pvalue
+            self.assertAlmostEqual(tests[name]["welch_p"], welch, places=12)
+            self.assertAlmostEqual(tests[name]["welch_p_bonferroni"], min(1.0, 8 * welch), places=12)
+            self.assertAlmostEqual(tests[name]["mean_a"], a.mean(), places=12)
+        page = (self.out / "index.html").read_text()
+        self.assertIn("Traits of the final populations", page)
+
+    def test_tree_distance_against_fitness(self):
+        fits = self.summary["morphology"]["distance_vs_fitness"]
+        for mode, truths in self.groups.items():
+            pairs = np.array([(r.tree_distance, r.fitness_after) for t in truths
+                              for r in t.robots.values() if r.tree_distance >= 0])
+            if np.ptp(pairs[:, 0]) == 0:
+                continue
+            r, _ = stats.pearsonr(pairs[:, 0], pairs[:, 1])
+            self.assertAlmostEqual(fits[mode]["pearson_r"], r, places=10)
+            self.assertEqual(fits[mode]["n"], len(pairs))
 
     def test_learning_delta_against_fixed_bodies(self):
         means = self.summary["learning_delta"]["mean_learning_delta"]

@@ -1,0 +1,302 @@
+"""Morphology in the report: the eight traits over generations, the tree edit distance of each
+newborn to its fitter parent (against fitness, and over generations), the population's
+morphological diversity, a PCA biplot of the traits, and the Lamarckian-vs-Darwinian tests of
+the final traits.
+
+The evolver records each individual's traits and tree distance, and each generation's
+diversity; bags recorded before it did carry none, and these figures are then skipped with a
+note."""
+
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.ticker import MaxNLocator
+from scipy import stats
+
+from report_common import Figure, draw_band, mean_ci, save
+
+TRAITS = ("branching", "limbs", "length_of_limbs", "coverage", "joints", "proportion", "size",
+          "symmetry")
+TRAIT_TITLES = {"branching": "branching", "limbs": "number of limbs",
+                "length_of_limbs": "length of limbs", "coverage": "coverage",
+                "joints": "number of joints", "proportion": "proportion", "size": "size (modules)",
+                "symmetry": "symmetry"}
+COMPARED = ("lamarckian", "darwinian")
+
+
+def traits_from_message(msg):
+    """The eight traits of an Individual message as a tuple, or None for older bags."""
+    traits = getattr(msg, "traits", None)
+    if traits is None:
+        return None
+    return tuple(float(getattr(traits, name)) for name in TRAITS)
+
+
+def tree_distance_from_message(msg):
+    """Tree edit distance to the fitter parent, None when unknown (older bags, no parents)."""
+    distance = getattr(msg, "tree_distance_to_parent", None)
+    return int(distance) if distance is not None and distance >= 0 else None
+
+
+def diversity_from_message(msg):
+    value = getattr(msg, "diversity", None)
+    return float(value) if value is not None else math.nan
+
+
+def whole_generations(ax):
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+
+
+def has_traits(system):
+    return any(r.traits is not None for run in system.runs for r in run.robots.values())
+
+
+def population_traits(run, generation):
+    """(n, 8) traits of the population after `generation`'s selection."""
+    rows = [run.robots[i].traits for i in generation.population
+            if i in run.robots and run.robots[i].traits is not None]
+    return np.array(rows, dtype=float).reshape(-1, len(TRAITS))
+
+
+def per_generation_series(system, value_of):
+    """Generation indices, mean over runs and CI half width of value_of(run, generation)."""
+    by_index = {}
+    for run in system.runs:
+        for generation in run.generations:
+            value = value_of(run, generation)
+            if value is not None and np.isfinite(value):
+                by_index.setdefault(generation.index, []).append(value)
+    indices = sorted(by_index)
+    columns = [mean_ci(by_index[i]) for i in indices]
+    return (np.array(indices, dtype=float), np.array([c[0] for c in columns], dtype=float),
+            np.array([c[1] for c in columns], dtype=float))
+
+
+def trait_mean(k):
+    def value(run, generation):
+        traits = population_traits(run, generation)
+        return float(traits[:, k].mean()) if traits.size else None
+    return value
+
+
+def final_traits(system):
+    """Traits of every member of each run's final population, all runs pooled."""
+    rows = [population_traits(run, run.final) for run in system.runs if run.final]
+    rows = [r for r in rows if r.size]
+    return np.vstack(rows) if rows else np.zeros((0, len(TRAITS)))
+
+
+def trait_tests(systems):
+    """Lamarckian vs Darwinian on each trait of the final populations: Welch's t-test (as the
+    paper) and the two-sided Mann-Whitney U test, both Bonferroni-corrected over the 8 traits."""
+    named = {s.name: s for s in systems}
+    if not all(name in named and has_traits(named[name]) for name in COMPARED):
+        return []
+    a, b = (final_traits(named[name]) for name in COMPARED)
+    if len(a) < 2 or len(b) < 2:
+        return []
+    tests = []
+    for k, trait in enumerate(TRAITS):
+        x, y = a[:, k], b[:, k]
+        if np.ptp(np.concatenate([x, y])) == 0:
+            welch_p, u, mw_p = 1.0, math.nan, 1.0
+        else:
+            welch_p = float(stats.ttest_ind(x, y, equal_var=False).pvalue)
+            result = stats.mannwhitneyu(x, y, alternative="two-sided")
+            u, mw_p = float(result.statistic), float(result.pvalue)
+        welch_p = 1.0 if not np.isfinite(welch_p) else welch_p
+        tests.append({"trait": trait, "n_a": int(len(x)), "n_b": int(len(y)),
+                      "mean_a": float(x.mean()), "mean_b": float(y.mean()),
+                      "welch_p": welch_p, "welch_p_bonferroni": min(1.0, welch_p * len(TRAITS)),
+                      "u": u, "mann_whitney_p": mw_p,
+                      "mann_whitney_p_bonferroni": min(1.0, mw_p * len(TRAITS))})
+    return tests
+
+
+def plot_traits(systems, out, tests):
+    drawn = [s for s in systems if has_traits(s)]
+    if not drawn:
+        return None
+    by_trait = {t["trait"]: t for t in tests}
+    fig, axes = plt.subplots(2, 4, figsize=(16, 7.5), squeeze=False)
+    for k, trait in enumerate(TRAITS):
+        ax = axes[k // 4][k % 4]
+        for system in drawn:
+            x, mean, half = per_generation_series(system, trait_mean(k))
+            ax.plot(x, mean, color=system.color, label=system.name)
+            draw_band(ax, x, mean, half, system.color, 0.2)
+        title = TRAIT_TITLES[trait]
+        if trait in by_trait:
+            title += f"\nWelch p = {by_trait[trait]['welch_p_bonferroni']:.3g} (Bonferroni)"
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("generation")
+        whole_generations(ax)
+        ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=8)
+    save(fig, out, "traits.png")
+    return Figure("traits.png", "Morphological traits over generations",
+                  "Mean of each trait over the population after selection, per generation, "
+                  "averaged over runs; bands: 95% confidence intervals. p: Lamarckian vs "
+                  "Darwinian on the final populations' traits, Welch's t-test, Bonferroni-"
+                  "corrected over the 8 traits (the Mann-Whitney test is in the table).")
+
+
+def offspring_distances(system):
+    """(tree distance, fitness after learning) of every newborn with parents."""
+    pairs = [(r.tree_distance, r.fitness_after) for run in system.runs for r in run.robots.values()
+             if r.tree_distance is not None and np.isfinite(r.fitness_after)]
+    return np.array(pairs, dtype=float).reshape(-1, 2)
+
+
+def distance_fitness_summary(systems):
+    result = {}
+    for system in systems:
+        pairs = offspring_distances(system)
+        if len(pairs) < 3 or np.ptp(pairs[:, 0]) == 0 or np.ptp(pairs[:, 1]) == 0:
+            continue
+        r, p = stats.pearsonr(pairs[:, 0], pairs[:, 1])
+        slope, intercept = np.polyfit(pairs[:, 0], pairs[:, 1], 1)
+        result[system.name] = {"n": int(len(pairs)), "pearson_r": float(r), "p": float(p),
+                               "slope": float(slope), "intercept": float(intercept)}
+    return result
+
+
+def plot_distance_vs_fitness(systems, out, summary):
+    drawn = [s for s in systems if len(offspring_distances(s))]
+    if not drawn:
+        return None
+    fig, axes = plt.subplots(1, len(drawn), figsize=(5.5 * len(drawn), 4.5), squeeze=False)
+    for ax, system in zip(axes[0], drawn):
+        pairs = offspring_distances(system)
+        top = int(pairs[:, 0].max())
+        bins = (np.arange(-0.5, top + 1.5, 1.0), 20)
+        ax.hist2d(pairs[:, 0], pairs[:, 1], bins=bins, cmap="viridis", density=True)
+        title = system.name
+        fit = summary.get(system.name)
+        if fit:
+            xs = np.array([0.0, float(top)])
+            ax.plot(xs, fit["slope"] * xs + fit["intercept"], color="red", lw=1.5)
+            title += f"\nr = {fit['pearson_r']:.3f} (p = {fit['p']:.3g}, n = {fit['n']})"
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("tree edit distance to the fitter parent")
+        ax.set_ylabel("fitness after learning")
+        whole_generations(ax)
+    save(fig, out, "tree_distance_vs_fitness.png")
+    return Figure("tree_distance_vs_fitness.png", "Tree edit distance to the parent vs fitness",
+                  "Density of the newborns (all generations after the first, all runs) by the "
+                  "tree edit distance of their body to the body of their fitter parent and by "
+                  "their fitness after learning; red: least-squares line, r: Pearson correlation.")
+
+
+def plot_distance_over_generations(systems, out):
+    def mean_distance(run, generation):
+        values = [r.tree_distance for r in run.newborns(generation.index) if r.tree_distance is not None]
+        return float(np.mean(values)) if values else None
+
+    series = [(s, per_generation_series(s, mean_distance)) for s in systems]
+    series = [(s, xs) for s, xs in series if len(xs[0])]
+    if not series:
+        return None
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for system, (x, mean, half) in series:
+        ax.plot(x, mean, color=system.color, label=system.name, marker="o", ms=3)
+        draw_band(ax, x, mean, half, system.color, 0.2)
+    ax.set_xlabel("generation")
+    ax.set_ylabel("mean tree edit distance to the fitter parent")
+    whole_generations(ax)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    save(fig, out, "tree_distance_generations.png")
+    return Figure("tree_distance_generations.png", "Tree edit distance to the parent over generations",
+                  "Mean tree edit distance between each newborn's body and its fitter parent's, "
+                  "per generation, averaged over runs; bands: 95% confidence intervals.")
+
+
+def plot_diversity(systems, out):
+    def diversity(run, generation):
+        return generation.diversity
+
+    series = [(s, per_generation_series(s, diversity)) for s in systems]
+    series = [(s, xs) for s, xs in series if len(xs[0])]
+    if not series:
+        return None
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for system, (x, mean, half) in series:
+        ax.plot(x, mean, color=system.color, label=system.name)
+        draw_band(ax, x, mean, half, system.color, 0.2)
+    ax.set_xlabel("generation")
+    ax.set_ylabel("mean pairwise tree edit distance")
+    whole_generations(ax)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    save(fig, out, "diversity.png")
+    return Figure("diversity.png", "Morphological diversity",
+                  "Mean tree edit distance over all pairs of bodies in the population after "
+                  "selection, per generation, averaged over runs; bands: 95% confidence intervals.")
+
+
+def plot_pca(systems, out):
+    """PCA of the standardised traits of every individual; a biplot of the first two axes."""
+    drawn = [s for s in systems if has_traits(s)]
+    rows, labels = [], []
+    for system in drawn:
+        for run in system.runs:
+            for robot in run.robots.values():
+                if robot.traits is not None:
+                    rows.append(robot.traits)
+                    labels.append(system.name)
+    if len(rows) < 3:
+        return None
+    data = np.array(rows, dtype=float)
+    spread = data.std(axis=0)
+    keep = spread > 0
+    if keep.sum() < 2:
+        return None
+    z = (data[:, keep] - data[:, keep].mean(axis=0)) / spread[keep]
+    _, singular, axes = np.linalg.svd(z, full_matrices=False)
+    explained = singular ** 2 / np.sum(singular ** 2)
+    scores = z @ axes[:2].T
+    fig, ax = plt.subplots(figsize=(7.5, 6.5))
+    labels = np.array(labels)
+    for system in drawn:
+        mine = labels == system.name
+        ax.scatter(scores[mine, 0], scores[mine, 1], s=8, alpha=0.5, color=system.color,
+                   label=system.name)
+    scale = 0.9 * np.abs(scores[:, :2]).max()
+    names = [t for t, k in zip(TRAITS, keep) if k]
+    for name, (dx, dy) in zip(names, axes[:2].T):
+        ax.arrow(0, 0, dx * scale, dy * scale, color="black", width=0.002 * scale, alpha=0.7)
+        ax.text(dx * scale * 1.08, dy * scale * 1.08, TRAIT_TITLES[name], fontsize=8, ha="center")
+    ax.set_xlabel(f"PC1 ({explained[0] * 100:.1f}% of the variance)")
+    ax.set_ylabel(f"PC2 ({explained[1] * 100:.1f}% of the variance)")
+    ax.axhline(0, color="gray", lw=0.5)
+    ax.axvline(0, color="gray", lw=0.5)
+    ax.legend(fontsize=8)
+    save(fig, out, "pca_traits.png")
+    left_out = [t for t, k in zip(TRAITS, keep) if not k]
+    caption = ("Principal components of the eight traits (each standardised) of every individual "
+               "of every run; points: individuals, arrows: the traits' loadings on the first two "
+               "components.")
+    if left_out:
+        caption += " Constant traits left out: " + ", ".join(left_out) + "."
+    return Figure("pca_traits.png", "PCA of the traits", caption)
+
+
+def morphology_summary(systems):
+    return {"trait_tests": trait_tests(systems), "distance_vs_fitness": distance_fitness_summary(systems),
+            "recorded": {s.name: has_traits(s) for s in systems}}
+
+
+TRAIT_TEST_HEADER = ("trait", "n", "mean lamarckian / darwinian", "Welch p", "Welch p Bonferroni",
+                     "Mann-Whitney p", "Mann-Whitney p Bonferroni")
+
+
+def trait_test_rows(summary):
+    rows = []
+    for t in summary["morphology"]["trait_tests"]:
+        rows.append((TRAIT_TITLES[t["trait"]], f"{t['n_a']} / {t['n_b']}",
+                     f"{t['mean_a']:.4g} / {t['mean_b']:.4g}", f"{t['welch_p']:.3g}",
+                     f"{t['welch_p_bonferroni']:.3g}", f"{t['mann_whitney_p']:.3g}",
+                     f"{t['mann_whitney_p_bonferroni']:.3g}"))
+    return rows
