@@ -35,6 +35,7 @@ endif()
 if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report.py)
   catkin_add_nosetests(test/test_report.py)
   catkin_add_nosetests(test/test_ted_command.py)
+  catkin_add_nosetests(test/test_report_page.py)
 endif()
 
 install(TARGETS lamarck_evolution_ros evolver ted

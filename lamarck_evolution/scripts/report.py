@@ -857,6 +857,20 @@ def write_html(summary, out):
     if summary["warnings"]:
         parts += ["<h2>Warnings</h2><ul>"] + [f"<li>{esc(w)}</li>" for w in summary["warnings"]]
         parts.append("</ul>")
+    # After loading, the page marks every picture as loaded or not, and names the broken ones,
+    # so that a reader (or a headless browser in the tests) sees a figure that did not load.
+    parts.append("<script>window.addEventListener('load', function () {"
+                 "var broken = [];"
+                 "for (var i = 0; i < document.images.length; i++) {"
+                 "var img = document.images[i];"
+                 "var ok = img.complete && img.naturalWidth > 0;"
+                 "img.setAttribute('data-loaded', ok ? 'yes' : 'no');"
+                 "if (!ok) { broken.push(img.getAttribute('src')); } }"
+                 "document.body.setAttribute('data-images-checked', String(document.images.length));"
+                 "if (broken.length) { var p = document.createElement('p');"
+                 "p.textContent = 'Figures that did not load: ' + broken.join(', ');"
+                 "p.style.color = 'red'; document.body.insertBefore(p, document.body.firstChild); }"
+                 "});</script>")
     parts.append("</body></html>")
     (out / "index.html").write_text("\n".join(parts) + "\n")
 

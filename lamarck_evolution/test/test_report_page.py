@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""The report's page in a real browser: headless Chromium opens index.html of a report on
+synthetic bags of all four systems; every figure on the page must load, and no figure may be
+empty (a single colour)."""
+import importlib.util
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.image as mpimg  # noqa: E402
+import numpy as np  # noqa: E402
+
+SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
+
+
+def load_script(name):
+    spec = importlib.util.spec_from_file_location(name, SCRIPTS / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def chromium():
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+class ReportPageTest(unittest.TestCase):
+    def test_every_figure_loads_and_shows_something(self):
+        browser = chromium()
+        self.assertIsNotNone(browser, "Chromium is not installed (Debian package chromium)")
+        make_test_bags = load_script("make_test_bags")
+        with tempfile.TemporaryDirectory() as tmp:
+            tmp = Path(tmp)
+            settings = make_test_bags.Settings(population=6, offspring=3, generations=4, samples=8)
+            truths = make_test_bags.make_bags(tmp / "bags", runs=2, settings=settings)
+            out = tmp / "report"
+            result = subprocess.run([sys.executable, str(SCRIPTS / "report.py"), *[t.bag for t in truths],
+                                     "--out", str(out)], capture_output=True, text=True, timeout=600)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            page = out / "index.html"
+            dom = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
+                                  "--virtual-time-budget=10000", "--dump-dom", page.as_uri()],
+                                 capture_output=True, text=True, timeout=300)
+            self.assertEqual(dom.returncode, 0, dom.stderr[-2000:])
+            html = dom.stdout
+            checked = re.search(r'data-images-checked="(\d+)"', html)
+            self.assertIsNotNone(checked, "the page's load check did not run: " + html[:500])
+            images = re.findall(r"<img[^>]*>", html)
+            self.assertEqual(int(checked.group(1)), len(images))
+            self.assertGreaterEqual(len(images), 10)
+            for img in images:
+                self.assertIn('data-loaded="yes"', img, img)
+                source = re.search(r'src="([^"]+)"', img).group(1)
+                pixels = mpimg.imread(str(out / source))
+                self.assertGreater(float(np.std(pixels)), 0.01, f"{source} is a single colour")
+
+
+if __name__ == "__main__":
+    unittest.main()
