@@ -30,6 +30,9 @@ target_link_libraries(ted ${catkin_LIBRARIES})
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
   catkin_install_python(PROGRAMS scripts/report.py scripts/replay.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  # report.py imports its package from beside itself, so it is installed beside it.
+  install(DIRECTORY scripts/lamarck_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+          PATTERN "__pycache__" EXCLUDE)
 endif()
 
 if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report.py)

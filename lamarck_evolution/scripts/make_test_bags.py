@@ -96,7 +96,7 @@ def config_yaml(settings, mode):
 
 
 def synthetic_traits(rng, hinges):
-    """Eight traits in the order of report_morphology.TRAITS: size and joints follow the body
+    """Eight traits in the order of lamarck_report.morphology.TRAITS: size and joints follow the body
     (a core with `hinges` hinges), the others are random in [0, 1]."""
     modules = 1 + hinges
     return (rng.random(), rng.random(), rng.random(), rng.random(), hinges / modules,

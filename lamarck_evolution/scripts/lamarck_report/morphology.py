@@ -9,12 +9,16 @@ note."""
 
 import math
 
-import matplotlib.pyplot as plt
-import numpy as np
-from matplotlib.ticker import MaxNLocator
-from scipy import stats
+import matplotlib
 
-from report_common import Figure, draw_band, mean_ci, save
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+import numpy as np  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
+from scipy import stats  # noqa: E402
+
+from .figures import Figure, draw_band, save  # noqa: E402
+from .stats import mean_ci  # noqa: E402
 
 TRAITS = ("branching", "limbs", "length_of_limbs", "coverage", "joints", "proportion", "size",
           "symmetry")

@@ -1,0 +1,106 @@
+"""The report command: read the bags, draw the figures, write summary.json and the pages."""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+
+from . import morphology as report_morphology  # noqa: E402
+from .figures import (plot_fitness, plot_learning_delta, plot_newborn_before,  # noqa: E402
+                      plot_parents_offspring, plot_trajectories)
+from .page import (TABLE_HEADER, TEST_HEADER, findings, json_clean, markdown_table,  # noqa: E402
+                   method_text, table_rows, test_rows, write_html, write_markdown)
+from .runs import Notes, ReportError, read_run  # noqa: E402
+from .stats import (CONFIDENCE, TEST_METHOD, efficiency, group_systems,  # noqa: E402
+                    learning_delta_summary, run_tests, system_summary)
+
+
+# --------------------------------------------------------------------------------------------
+# Command
+
+def draw_figure(name, notes, plot, *args):
+    """One figure; a figure that fails or has no data is noted and skipped, so that the
+    others and the tables still come out."""
+    try:
+        figure = plot(*args)
+    except Exception as error:  # a plotting bug must not cost the whole report
+        plt.close("all")
+        notes.add(f"figure '{name}' failed: {type(error).__name__}: {error}")
+        return None
+    if figure is None:
+        notes.add(f"figure '{name}' skipped: the bags hold no data for it")
+    return figure
+
+
+def make_report(bags, out):
+    """Read the bags, write figures and pages into `out`, return the summary dict."""
+    notes = Notes()
+    runs = [read_run(Path(bag), notes) for bag in bags]
+    out.mkdir(parents=True, exist_ok=True)
+    systems = group_systems(runs)
+    tests = run_tests(systems)
+    eff = efficiency(systems)
+    figures = [draw_figure("fitness", notes, plot_fitness, systems, out, eff),
+               draw_figure("newborn fitness before learning", notes, plot_newborn_before,
+                           systems, out, tests),
+               draw_figure("parents vs offspring", notes, plot_parents_offspring, systems, out),
+               draw_figure("learning delta", notes, plot_learning_delta, systems, out, tests),
+               draw_figure("trajectories", notes, plot_trajectories, systems, out, notes)]
+    morphology = report_morphology.morphology_summary(systems)
+    for name, recorded in morphology["recorded"].items():
+        if not recorded:
+            notes.add(f"the {name} bags record no morphological traits (recorded before the evolver "
+                      "measured bodies): its morphology figures are left out")
+    figures += [draw_figure("traits", notes, report_morphology.plot_traits, systems, out,
+                            morphology["trait_tests"]),
+                draw_figure("tree distance vs fitness", notes, report_morphology.plot_distance_vs_fitness,
+                            systems, out, morphology["distance_vs_fitness"]),
+                draw_figure("tree distance over generations", notes,
+                            report_morphology.plot_distance_over_generations, systems, out),
+                draw_figure("diversity", notes, report_morphology.plot_diversity, systems, out),
+                draw_figure("PCA of the traits", notes, report_morphology.plot_pca, systems, out)]
+    summary = {
+        "bags": [str(b) for b in bags],
+        "systems": {s.name: system_summary(s) for s in systems},
+        "tests": tests,
+        "test_method": TEST_METHOD,
+        "bonferroni_m": len(tests),
+        "confidence": CONFIDENCE,
+        "efficiency": eff,
+        "learning_delta": learning_delta_summary(systems),
+        "morphology": morphology,
+        "figures": [vars(f) for f in figures if f is not None],
+        "warnings": notes.items,
+    }
+    summary = json_clean(summary)
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    write_markdown(summary, out)
+    write_html(summary, out)
+    return summary
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(
+        description="Figures, summary table and statistics of evolution runs, from their bags.")
+    parser.add_argument("bags", nargs="+", metavar="BAG", help="one bag per run")
+    parser.add_argument("--out", required=True, type=Path, help="directory to write into")
+    args = parser.parse_args(argv)
+    try:
+        summary = make_report(args.bags, args.out)
+    except ReportError as error:
+        print(f"report.py: error: {error}", file=sys.stderr)
+        return 2
+    print(markdown_table(TABLE_HEADER, table_rows(summary)))
+    if summary["tests"]:
+        print()
+        print(markdown_table(TEST_HEADER, test_rows(summary)))
+        print(method_text(summary))
+    for line in findings(summary):
+        print(line)
+    print(f"\nwrote {args.out / 'index.html'}")
+    return 0

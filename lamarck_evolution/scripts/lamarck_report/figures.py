@@ -1,0 +1,254 @@
+"""The report's figures of fitness, newborns, parents, learning delta and trajectories, and
+their plumbing (Figure, draw_band, save)."""
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+
+from .stats import CONTROL_OF, TEST_METHOD  # noqa: E402
+
+TOP_TRAJECTORIES = 20
+CONFIG_DIR = Path(__file__).resolve().parents[3] / "config"
+
+
+@dataclass
+class Figure:
+    file: str
+    title: str
+    caption: str
+
+
+def draw_band(ax, x, mean, half, color, alpha):
+    ok = np.isfinite(half)
+    if ok.any():
+        ax.fill_between(x, np.where(ok, mean - half, np.nan), np.where(ok, mean + half, np.nan),
+                        color=color, alpha=alpha, linewidth=0)
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    fig.savefig(out / name, dpi=110)
+    plt.close(fig)
+
+
+# --------------------------------------------------------------------------------------------
+# Figures
+
+def with_data(systems, key):
+    return [s for s in systems if np.isfinite(s.series(key)[1]).any()]
+
+
+def plot_fitness(systems, out, eff):
+    drawn = with_data(systems, "pop_mean")
+    if not drawn:
+        return None
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for system in drawn:
+        x, mean, half, _ = system.series("pop_mean")
+        ax.plot(x, mean, color=system.color, label=f"{system.name} mean")
+        draw_band(ax, x, mean, half, system.color, 0.25)
+        x, best, half, _ = system.series("pop_max")
+        ax.plot(x, best, "o", ms=3.5, color=system.color, label=f"{system.name} max")
+        draw_band(ax, x, best, half, system.color, 0.12)
+    if eff and eff["lamarckian_generation_reaching_it"] is not None:
+        ax.axhline(eff["darwinian_final_mean_max_fitness"], color="red", ls=":", lw=1)
+        ax.axvline(eff["lamarckian_generation_reaching_it"], color="red", ls=":", lw=1)
+    ax.set_xlabel("generation")
+    ax.set_ylabel("fitness (after learning)")
+    ax.set_title("Population fitness: mean (lines) and max (dots), 95% CI over runs")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    save(fig, out, "fitness_mean_max.png")
+    caption = ("Mean (lines) and maximum (dots) fitness of the population after selection, per "
+               "generation, averaged over runs. Bands: 95% confidence intervals (sample mean ± "
+               "t-value × standard error).")
+    if eff and eff["lamarckian_generation_reaching_it"] is not None:
+        caption += (" Dotted red lines: the Darwinian final mean max fitness and the generation "
+                    "at which the Lamarckian mean max first reaches it.")
+    return Figure("fitness_mean_max.png", "Fitness over generations", caption)
+
+
+def p_text(tests, name):
+    test = next((t for t in tests if t["name"] == name), None)
+    if test is None:
+        return ""
+    return (f"{test['a']} vs {test['b']}: p = {test['p']:.3g} "
+            f"(Bonferroni ×{test['bonferroni_m']}: {test['p_bonferroni']:.3g})")
+
+
+def plot_newborn_before(systems, out, tests):
+    data = {s.name: {} for s in systems}
+    for system in systems:
+        for robot in system.newborns():
+            data[system.name].setdefault(robot.generation, []).append(robot.fitness_before)
+    drawn = [s for s in systems if data[s.name]]
+    if not drawn:
+        return None
+    generations = sorted({g for s in drawn for g in data[s.name]})
+    width = 0.8 / len(drawn)
+    fig, ax = plt.subplots(figsize=(max(8, 0.35 * len(generations) * len(drawn)), 5))
+    for k, system in enumerate(drawn):
+        gens = [g for g in generations if g in data[system.name]]
+        positions = [g + (k - (len(drawn) - 1) / 2) * width for g in gens]
+        values = [data[system.name][g] for g in gens]
+        boxes = ax.boxplot(values, positions=positions, widths=width * 0.9, patch_artist=True,
+                           manage_ticks=False, flierprops={"markersize": 2})
+        for box in boxes["boxes"]:
+            box.set_facecolor(system.color)
+            box.set_alpha(0.6)
+        ax.plot(positions, [np.mean(v) for v in values], "o", color="red", ms=3)
+        ax.plot([], [], "s", color=system.color, label=system.name)
+    ax.plot([], [], "o", color="red", ms=3, label="mean")
+    ax.set_xlabel("generation")
+    ax.set_ylabel("fitness before learning")
+    title = "Newborn fitness before learning (all runs merged)"
+    text = p_text(tests, "newborn_fitness_before")
+    ax.set_title(title + (f"\n{text}, Mann-Whitney U" if text else ""), fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    save(fig, out, "newborn_fitness_before.png")
+    return Figure("newborn_fitness_before.png", "Newborn fitness before learning",
+                  "Distribution of the fitness of the newborns before learning, per generation, "
+                  "all runs merged; red dots are the means. The p-value compares all newborns "
+                  "ever born (all generations, the initial one included, and all runs merged) "
+                  "with a " + TEST_METHOD + ".")
+
+
+def plot_parents_offspring(systems, out):
+    drawn = with_data(systems, "parents")
+    if not drawn:
+        return None
+    fig, axes = plt.subplots(1, len(drawn), figsize=(5.5 * len(drawn), 4.5), sharey=True,
+                             squeeze=False)
+    for ax, system in zip(axes[0], drawn):
+        for key, label, style in (("newborn_after", "newborns", "-"), ("parents", "parents", "--")):
+            x, mean, half, _ = system.series(key)
+            ok = np.isfinite(mean)
+            ax.plot(x[ok], mean[ok], style, color=system.color, label=label)
+            draw_band(ax, x[ok], mean[ok], half[ok], system.color, 0.2)
+        ax.set_title(system.name)
+        ax.set_xlabel("generation")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("mean fitness after learning")
+    save(fig, out, "parents_vs_offspring.png")
+    return Figure("parents_vs_offspring.png", "Parents vs offspring",
+                  "Mean fitness after learning of the newborns of each generation and of their "
+                  "parents (per newborn the mean of its parents, then averaged), averaged over "
+                  "runs; bands: 95% confidence intervals.")
+
+
+def plot_learning_delta(systems, out, tests):
+    drawn = with_data(systems, "delta")
+    if not drawn:
+        return None
+    named = {s.name: s for s in drawn}
+    pairs = [(named[name], named[control]) for name, control in CONTROL_OF.items()
+             if name in named and control in named]
+    panels = 2 if pairs else 1
+    fig, axes = plt.subplots(1, panels, figsize=(6.5 * panels, 4.5), squeeze=False)
+    ax = axes[0][0]
+    for system in drawn:
+        x, mean, half, _ = system.series("delta")
+        ax.plot(x, mean, color=system.color, label=system.name)
+        draw_band(ax, x, mean, half, system.color, 0.25)
+    text = p_text(tests, "learning_delta")
+    ax.set_title("Learning delta of the newborns" + (f"\n{text}" if text else ""), fontsize=10)
+    ax.set_xlabel("generation")
+    ax.set_ylabel("fitness after - before learning")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    if panels == 2:
+        plot_delta_of_delta(axes[0][1], pairs)
+    save(fig, out, "learning_delta.png")
+    caption = ("Learning delta (fitness after minus before learning) of the newborns, mean per "
+               "run then averaged over runs; bands: 95% confidence intervals.")
+    if text:
+        caption += " The p-value compares all newborns' deltas with a " + TEST_METHOD + "."
+    if panels == 2:
+        caption += (" Right: the delta of the learning delta, each evolved-body system's mean "
+                    "minus the mean of its own fixed-body control (same inheritance) per "
+                    "generation (morphological intelligence).")
+    return Figure("learning_delta.png", "Learning delta (morphological intelligence)", caption)
+
+
+def plot_delta_of_delta(ax, pairs):
+    for system, control in pairs:
+        fx, fmean, _, _ = control.series("delta")
+        base = dict(zip(fx, fmean))
+        x, mean, _, _ = system.series("delta")
+        diff = np.array([m - base.get(g, np.nan) for g, m in zip(x, mean)])
+        ax.plot(x, diff, color=system.color, label=f"{system.name} - {control.name}")
+    ax.axhline(0, color="black", lw=0.8)
+    ax.set_title("Delta of learning delta (evolved - fixed body)", fontsize=10)
+    ax.set_xlabel("generation")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+
+
+def task_targets(config, notes, bag):
+    """task.targets of a run's configuration as (x, y) pairs; follows `base` into the
+    package's config directory when the recorded configuration names one."""
+    seen = 0
+    while isinstance(config, dict) and seen < 5:
+        targets = (config.get("task") or {}).get("targets")
+        if targets is not None:
+            return [target_xy(t) for t in targets]
+        base = config.get("base")
+        if not base or not (CONFIG_DIR / base).is_file():
+            break
+        config = yaml.safe_load((CONFIG_DIR / base).read_text())
+        seen += 1
+    notes.add(f"{bag}: no task.targets in the recorded configuration; targets not drawn")
+    return []
+
+
+def target_xy(target):
+    if isinstance(target, dict):
+        return float(target.get("x", 0.0)), float(target.get("y", 0.0))
+    return float(target[0]), float(target[1])
+
+
+def best_final_robots(system, count=TOP_TRAJECTORIES):
+    """The `count` fittest robots of the last generations of all runs, with a path."""
+    pool = [(run.robots[i].fitness_after, run.bag, run.robots[i])
+            for run in system.runs if run.final
+            for i in run.final.population if i in run.robots and len(run.robots[i].path)]
+    pool.sort(key=lambda item: (-item[0], item[1], item[2].id))
+    return [robot for _, _, robot in pool[:count]]
+
+
+def plot_trajectories(systems, out, notes):
+    chosen = [(s, best_final_robots(s)) for s in systems]
+    chosen = [(s, robots) for s, robots in chosen if robots]
+    if not chosen:
+        return None
+    fig, axes = plt.subplots(1, len(chosen), figsize=(5.5 * len(chosen), 5.5), squeeze=False,
+                             sharex=True, sharey=True)
+    for ax, (system, robots) in zip(axes[0], chosen):
+        for robot in robots:
+            ax.plot(robot.path[:, 0], robot.path[:, 1], color="tab:blue", lw=1, alpha=0.7)
+            ax.plot(*robot.path[-1], "s", color="tab:green", ms=4)
+        ax.plot(*robots[0].path[0], "s", color="purple", ms=9, label="start", zorder=5)
+        targets = task_targets(system.runs[0].config, notes, system.runs[0].bag)
+        if targets:
+            tx, ty = zip(*targets)
+            ax.plot(tx, ty, "o", color="gold", mec="black", ms=12, label="targets", zorder=5)
+        ax.set_title(f"{system.name}: best {len(robots)} of the last generation", fontsize=10)
+        ax.set_xlabel("x (m)")
+        ax.set_aspect("equal", adjustable="box")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("y (m)")
+    save(fig, out, "trajectories.png")
+    return Figure("trajectories.png", "Trajectories of the best robots",
+                  f"Core paths of the best {TOP_TRAJECTORIES} robots of the last generation "
+                  "(all runs of a system pooled). Purple square: start; yellow circles: the "
+                  "targets (task.targets of the run's configuration); blue lines: paths; "
+                  "green squares: where they end.")

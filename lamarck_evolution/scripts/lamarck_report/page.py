@@ -1,0 +1,189 @@
+"""The report's pages: the tables, the findings and the method text, written as summary.md
+and index.html."""
+
+import html
+import math
+
+from . import morphology as report_morphology
+from .stats import COMPARED, TEST_METHOD
+
+MISSING = "–"
+
+
+# --------------------------------------------------------------------------------------------
+# Tables and pages
+
+def json_clean(value):
+    """Replace NaN and infinities (not JSON) by null, recursively."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: json_clean(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_clean(v) for v in value]
+    return value
+
+
+def fmt(value, spec=".4g"):
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return MISSING
+    return format(value, spec)
+
+
+def span(values):
+    if not values:
+        return "0"
+    low, high = min(values), max(values)
+    return str(low) if low == high else f"{low}-{high}"
+
+
+TABLE_HEADER = ("system", "runs", "generations/run", "individuals (all runs)", "final best",
+                "final mean", "evaluations/run", "wall s/run", "evaluations/s")
+
+
+def table_rows(summary):
+    rows = []
+    for name, s in summary["systems"].items():
+        rows.append((name, str(s["runs"]), span(s["generations_per_run"]),
+                     str(s["individuals_total"]),
+                     pm(s["final_best_fitness"], s["final_best_fitness_ci"]),
+                     pm(s["final_mean_fitness"], s["final_mean_fitness_ci"]),
+                     fmt(s["evaluations"], ",.0f"), fmt(s["wall_seconds"], ",.1f"),
+                     fmt(s["evaluations_per_second"], ",.1f")))
+    return rows
+
+
+def pm(mean, half):
+    text = fmt(mean)
+    return text if half is None or not math.isfinite(half) else f"{text} ± {fmt(half, '.2g')}"
+
+
+def markdown_table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+TEST_HEADER = ("test", "compared", "n", "median", "U", "p", "p Bonferroni")
+
+
+def test_rows(summary):
+    return [(t["name"], f"{t['a']} vs {t['b']}", f"{t['n_a']} / {t['n_b']}",
+             f"{t['median_a']:.4g} / {t['median_b']:.4g}", f"{t['u']:.1f}", f"{t['p']:.3g}",
+             f"{t['p_bonferroni']:.3g}") for t in summary["tests"]]
+
+
+def findings(summary):
+    """Sentences for the paper's headline numbers, computed from the data."""
+    lines = []
+    systems = summary["systems"]
+    if all(n in systems for n in COMPARED):
+        a, b = (systems[n]["final_mean_fitness"] for n in COMPARED)
+        if a is not None and b is not None and b != 0:
+            lines.append(f"Final mean fitness of {COMPARED[0]} is {(a - b) / abs(b) * 100:+.1f}% "
+                         f"relative to {COMPARED[1]} ({a:.4g} vs {b:.4g}).")
+    eff = summary["efficiency"]
+    if eff:
+        gen = eff["lamarckian_generation_reaching_it"]
+        if gen is None:
+            lines.append(f"The Lamarckian mean max fitness never reaches the Darwinian final "
+                         f"one ({eff['darwinian_final_mean_max_fitness']:.4g}).")
+        else:
+            lines.append(
+                f"The Lamarckian mean max fitness reaches the Darwinian final one "
+                f"({eff['darwinian_final_mean_max_fitness']:.4g}, generation "
+                f"{eff['darwinian_final_generation']}) at generation {gen}, after "
+                f"{eff['lamarckian_evaluations_by_then']:,.0f} evaluations per run against "
+                f"{eff['darwinian_final_evaluations']:,.0f}.")
+    for name, percent in summary["learning_delta"]["percent_above_own_control"].items():
+        if percent is not None and math.isfinite(percent):
+            control = summary["learning_delta"]["control_of"][name]
+            lines.append(f"Mean learning delta of {name} is {percent:.0f}% higher than that of "
+                         f"its fixed-body control ({control}).")
+    return lines
+
+
+def method_text(summary):
+    m = len(summary["tests"])
+    return (f"Tests: {TEST_METHOD}; p-values Bonferroni-corrected over the {m} tests reported "
+            f"(p × {m}, capped at 1; significance at 0.05 means p < {0.05 / max(m, 1):.3g} "
+            "uncorrected). Confidence intervals: sample mean ± t(0.975, n-1) × standard error "
+            "over runs.")
+
+
+def write_markdown(summary, out):
+    parts = ["# Evolution report", "", "Bags: " + ", ".join(f"`{b}`" for b in summary["bags"]),
+             "", "## Systems", "", markdown_table(TABLE_HEADER, table_rows(summary)), "",
+             "Final best / mean: of the last generation's population (fitness after learning), "
+             "mean ± 95% CI over runs. Evaluations and wall seconds: of the last generation "
+             "record, mean over runs; evaluations/s: their ratio, mean over runs.", ""]
+    if summary["tests"]:
+        parts += ["## Lamarckian vs Darwinian", "", markdown_table(TEST_HEADER, test_rows(summary)),
+                  "", method_text(summary), ""]
+    parts += [f"- {line}" for line in findings(summary)]
+    if summary["morphology"]["trait_tests"]:
+        parts += ["", "## Traits of the final populations, Lamarckian vs Darwinian", "",
+                  markdown_table(report_morphology.TRAIT_TEST_HEADER,
+                                 report_morphology.trait_test_rows(summary))]
+    parts += ["", "## Figures", ""]
+    parts += [f"- `{f['file']}`: {f['caption']}" for f in summary["figures"]]
+    if summary["warnings"]:
+        parts += ["", "## Warnings", ""] + [f"- {w}" for w in summary["warnings"]]
+    (out / "summary.md").write_text("\n".join(parts) + "\n")
+
+
+def html_table(header, rows):
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>"
+                   for row in rows)
+    return f"<table><tr>{head}</tr>{body}</table>"
+
+
+def write_html(summary, out):
+    esc = html.escape
+    parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Evolution report</title>",
+             "<style>body{font-family:sans-serif;max-width:1300px;margin:auto}"
+             "table{border-collapse:collapse}td,th{border:1px solid #999;padding:3px 8px}"
+             "img{max-width:100%}figure{margin:2em 0}</style></head><body>",
+             "<h1>Evolution report</h1>",
+             "<p>Bags: " + ", ".join(f"<code>{esc(b)}</code>" for b in summary["bags"]) + "</p>",
+             "<h2>Systems</h2>", html_table(TABLE_HEADER, table_rows(summary)),
+             "<p>Final best / mean: of the last generation's population, mean ± 95% CI over "
+             "runs. Evaluations and wall seconds: of the last generation record, mean over "
+             "runs.</p>"]
+    if summary["tests"]:
+        parts += ["<h2>Lamarckian vs Darwinian</h2>", html_table(TEST_HEADER, test_rows(summary)),
+                  f"<p>{esc(method_text(summary))}</p>"]
+    if findings(summary):
+        parts += ["<ul>"] + [f"<li>{esc(line)}</li>" for line in findings(summary)] + ["</ul>"]
+    if summary["morphology"]["trait_tests"]:
+        parts += ["<h2>Traits of the final populations, Lamarckian vs Darwinian</h2>",
+                  html_table(report_morphology.TRAIT_TEST_HEADER,
+                             report_morphology.trait_test_rows(summary)),
+                  "<p>Welch's t-test (as the paper) and the two-sided Mann-Whitney U test on the "
+                  "traits of every member of the final populations, all runs pooled; Bonferroni "
+                  "over the 8 traits.</p>"]
+    parts.append("<h2>Figures</h2>")
+    for figure in summary["figures"]:
+        parts.append(f"<figure><h3>{esc(figure['title'])}</h3><img src='{esc(figure['file'])}' "
+                     f"alt='{esc(figure['title'])}'><figcaption>{esc(figure['caption'])}"
+                     "</figcaption></figure>")
+    if summary["warnings"]:
+        parts += ["<h2>Warnings</h2><ul>"] + [f"<li>{esc(w)}</li>" for w in summary["warnings"]]
+        parts.append("</ul>")
+    # After loading, the page marks every picture as loaded or not, and names the broken ones,
+    # so that a reader (or a headless browser in the tests) sees a figure that did not load.
+    parts.append("<script>window.addEventListener('load', function () {"
+                 "var broken = [];"
+                 "for (var i = 0; i < document.images.length; i++) {"
+                 "var img = document.images[i];"
+                 "var ok = img.complete && img.naturalWidth > 0;"
+                 "img.setAttribute('data-loaded', ok ? 'yes' : 'no');"
+                 "if (!ok) { broken.push(img.getAttribute('src')); } }"
+                 "document.body.setAttribute('data-images-checked', String(document.images.length));"
+                 "if (broken.length) { var p = document.createElement('p');"
+                 "p.textContent = 'Figures that did not load: ' + broken.join(', ');"
+                 "p.style.color = 'red'; document.body.insertBefore(p, document.body.firstChild); }"
+                 "});</script>")
+    parts.append("</body></html>")
+    (out / "index.html").write_text("\n".join(parts) + "\n")

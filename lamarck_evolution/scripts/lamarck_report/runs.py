@@ -1,0 +1,209 @@
+"""Reading evolution bags into Run, Robot and GenerationRecord, and noting what looks wrong."""
+
+import math
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+import yaml
+
+from . import morphology as report_morphology
+
+TOPIC_RUN_INFO = "/lamarck/run_info"
+TOPIC_INDIVIDUALS = "/lamarck/individuals"
+TOPIC_GENERATIONS = "/lamarck/generations"
+TOPICS = (TOPIC_RUN_INFO, TOPIC_INDIVIDUALS, TOPIC_GENERATIONS)
+
+
+class ReportError(Exception):
+    """A problem with the input that ends the report with a clear message."""
+
+
+class Notes:
+    """Warnings met on the way: printed to stderr at once and listed in the report."""
+
+    def __init__(self):
+        self.items = []
+
+    def add(self, text):
+        self.items.append(text)
+        print(f"report.py: warning: {text}", file=sys.stderr)
+
+
+# --------------------------------------------------------------------------------------------
+# Reading bags
+
+@dataclass
+class Robot:
+    """The part of an Individual message that the report uses."""
+    id: int
+    generation: int
+    parent_ids: tuple
+    fitness_before: float
+    fitness_after: float
+    was_learned: bool
+    evaluations: int
+    path: np.ndarray  # (n, 2): core x, y at the sample rate; dropped unless needed
+    traits: tuple = None         # the eight traits (report_morphology.TRAITS); None in older bags
+    tree_distance: int = None    # tree edit distance to the fitter parent; None if unknown
+
+    @property
+    def learning_delta(self):
+        return self.fitness_after - self.fitness_before
+
+
+@dataclass
+class GenerationRecord:
+    index: int
+    population: tuple
+    offspring: tuple
+    best_fitness: float
+    mean_fitness: float
+    evaluations: int
+    wall_seconds: float
+    diversity: float = math.nan  # mean pairwise tree edit distance; NaN in older bags
+
+
+@dataclass
+class Run:
+    bag: str
+    mode: str
+    seed: int
+    started: str
+    config: dict
+    robots: dict                  # id -> Robot
+    generations: list             # GenerationRecord, by index
+    duplicates: int = 0           # Individual messages dropped as repeats of a known id
+    born: dict = field(default_factory=dict)  # generation -> its robots, in id order
+
+    def __post_init__(self):
+        for robot in sorted(self.robots.values(), key=lambda r: r.id):
+            self.born.setdefault(robot.generation, []).append(robot)
+
+    @property
+    def final(self):
+        return self.generations[-1] if self.generations else None
+
+    def newborns(self, generation):
+        """Robots born in `generation` (Individual.generation says when), in id order."""
+        return self.born.get(generation, [])
+
+
+def robot_from_message(msg):
+    path = np.array([(p.x, p.y) for p in msg.trajectory.core], dtype=float).reshape(-1, 2)
+    return Robot(id=int(msg.id), generation=int(msg.generation),
+                 parent_ids=tuple(int(i) for i in msg.parent_ids),
+                 fitness_before=float(msg.fitness_before), fitness_after=float(msg.fitness_after),
+                 was_learned=bool(msg.was_learned), evaluations=int(msg.evaluations), path=path,
+                 traits=report_morphology.traits_from_message(msg),
+                 tree_distance=report_morphology.tree_distance_from_message(msg))
+
+
+def generation_from_message(msg):
+    return GenerationRecord(index=int(msg.index), population=tuple(int(i) for i in msg.population),
+                            offspring=tuple(int(i) for i in msg.offspring),
+                            best_fitness=float(msg.best_fitness),
+                            mean_fitness=float(msg.mean_fitness),
+                            evaluations=int(msg.evaluations),
+                            wall_seconds=float(msg.wall_seconds),
+                            diversity=report_morphology.diversity_from_message(msg))
+
+
+def read_run(path, notes):
+    """Read one bag into a Run; ReportError if it is not a readable evolution record."""
+    import rosbag  # imported here so that --help works without ROS on the path
+
+    try:
+        bag = rosbag.Bag(str(path), "r")
+    except Exception as error:  # rosbag raises unrelated types (IOError, ROSBag*Exception, ...)
+        raise ReportError(unreadable(path, error)) from error
+    try:
+        with bag:
+            return collect_run(path, bag.read_messages(topics=list(TOPICS)), notes)
+    except ReportError:
+        raise
+    except Exception as error:
+        raise ReportError(unreadable(path, error)) from error
+
+
+def unreadable(path, error):
+    """The message for a bag rosbag cannot open or decode."""
+    if isinstance(error, OSError):
+        return f"cannot read bag {path}: {error.strerror or error}"
+    hint = "not a rosbag, or damaged"
+    if "unindexed" in type(error).__name__.lower():
+        hint = "unindexed (was the recording cut short? try `rosbag reindex`)"
+    return f"cannot read bag {path} ({hint}): {type(error).__name__}: {error}"
+
+
+def collect_run(path, messages, notes):
+    """Build a Run from (topic, message, time) tuples, dropping repeats of an id or index.
+
+    A resumed run may record an individual or generation again with identical content; the
+    first record wins."""
+    run_info, robots, generations, duplicates = None, {}, {}, 0
+    for topic, msg, _ in messages:
+        if topic == TOPIC_RUN_INFO:
+            run_info = run_info or msg
+        elif topic == TOPIC_INDIVIDUALS:
+            if msg.id in robots:
+                duplicates += 1
+            else:
+                robots[msg.id] = robot_from_message(msg)
+        elif topic == TOPIC_GENERATIONS:
+            generations.setdefault(msg.index, generation_from_message(msg))
+    if run_info is None:
+        raise ReportError(f"bag {path} has no {TOPIC_RUN_INFO} message; "
+                          "is it a record of an evolution run?")
+    config = parse_config(run_info.config_yaml, path, notes)
+    run = Run(bag=str(path), mode=system_of(run_info.mode, config), seed=int(run_info.seed),
+              started=run_info.started, config=config,
+              robots=robots, generations=[generations[i] for i in sorted(generations)],
+              duplicates=duplicates)
+    keep_final_paths(run)
+    check_run(run, notes)
+    return run
+
+
+def parse_config(text, path, notes):
+    try:
+        config = yaml.safe_load(text) if text else {}
+    except yaml.YAMLError as error:
+        notes.add(f"{path}: RunInfo.config_yaml is not YAML ({error}); targets unknown")
+        return {}
+    return config if isinstance(config, dict) else {}
+
+
+def keep_final_paths(run):
+    """Drop the trajectories nobody will plot: only the last population's are drawn."""
+    final = set(run.final.population) if run.final else set()
+    for robot in run.robots.values():
+        if robot.id not in final:
+            robot.path = np.empty((0, 2))
+
+
+def check_run(run, notes):
+    """Note what looks inconsistent in a run, without stopping the report."""
+    if not run.generations:
+        notes.add(f"{run.bag}: no completed generation")
+        return
+    missing = sum(1 for g in run.generations for i in g.population if i not in run.robots)
+    if missing:
+        notes.add(f"{run.bag}: {missing} population entries name ids with no Individual message")
+    final = run.final
+    fitness = [run.robots[i].fitness_after for i in final.population if i in run.robots]
+    if fitness and not math.isclose(max(fitness), final.best_fitness, rel_tol=1e-9, abs_tol=1e-12):
+        notes.add(f"{run.bag}: generation {final.index} records best_fitness "
+                  f"{final.best_fitness:.6g} but its population's best is {max(fitness):.6g}")
+
+
+def system_of(mode, config):
+    """The system a run belongs to. Bags of the single fixed-body mode of earlier versions
+    name their inheritance in evolution.fixed_body_lamarckian (default true)."""
+    if not mode:
+        return "unknown"
+    if mode == "fixed_body":
+        evolution = (config or {}).get("evolution", {}) if isinstance(config, dict) else {}
+        lamarckian = evolution.get("fixed_body_lamarckian", True)
+        return "fixed_body_lamarckian" if lamarckian else "fixed_body_darwinian"
+    return mode
