@@ -11,6 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 
 from . import morphology as report_morphology  # noqa: E402
+from . import pictures  # noqa: E402
 from .figures import (plot_fitness, plot_learning_delta, plot_newborn_before,  # noqa: E402
                       plot_parents_offspring, plot_trajectories)
 from .page import (TABLE_HEADER, TEST_HEADER, findings, json_clean, markdown_table,  # noqa: E402
@@ -37,8 +38,10 @@ def draw_figure(name, notes, plot, *args):
     return figure
 
 
-def make_report(bags, out):
-    """Read the bags, write figures and pages into `out`, return the summary dict."""
+def make_report(bags, out, video=False, robot_pictures=True):
+    """Read the bags, write figures and pages into `out`, return the summary dict. With
+    `video`, also an MP4 of the best robot of each system; `robot_pictures` renders the best
+    robots (MuJoCo, offscreen)."""
     notes = Notes()
     runs = [read_run(Path(bag), notes) for bag in bags]
     out.mkdir(parents=True, exist_ok=True)
@@ -64,6 +67,9 @@ def make_report(bags, out):
                             report_morphology.plot_distance_over_generations, systems, out),
                 draw_figure("diversity", notes, report_morphology.plot_diversity, systems, out),
                 draw_figure("PCA of the traits", notes, report_morphology.plot_pca, systems, out)]
+    if robot_pictures:
+        figures.append(draw_figure("best robots", notes, pictures.plot_best_robots, systems, out, notes))
+    videos = pictures.write_video(systems, out, notes) if video else []
     summary = {
         "bags": [str(b) for b in bags],
         "systems": {s.name: system_summary(s) for s in systems},
@@ -75,6 +81,7 @@ def make_report(bags, out):
         "learning_delta": learning_delta_summary(systems),
         "morphology": morphology,
         "figures": [vars(f) for f in figures if f is not None],
+        "videos": videos,
         "warnings": notes.items,
     }
     summary = json_clean(summary)
@@ -89,9 +96,14 @@ def main(argv=None):
         description="Figures, summary table and statistics of evolution runs, from their bags.")
     parser.add_argument("bags", nargs="+", metavar="BAG", help="one bag per run")
     parser.add_argument("--out", required=True, type=Path, help="directory to write into")
+    parser.add_argument("--video", action="store_true",
+                        help="also write best_<system>.mp4: the best robot of each system walking its "
+                             "recorded path (needs ffmpeg)")
+    parser.add_argument("--no-pictures", action="store_true",
+                        help="do not render the best robots (MuJoCo, offscreen, under xvfb-run without a display)")
     args = parser.parse_args(argv)
     try:
-        summary = make_report(args.bags, args.out)
+        summary = make_report(args.bags, args.out, video=args.video, robot_pictures=not args.no_pictures)
     except ReportError as error:
         print(f"report.py: error: {error}", file=sys.stderr)
         return 2

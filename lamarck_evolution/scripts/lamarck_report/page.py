@@ -127,6 +127,10 @@ def write_markdown(summary, out):
                                  report_morphology.trait_test_rows(summary))]
     parts += ["", "## Figures", ""]
     parts += [f"- `{f['file']}`: {f['caption']}" for f in summary["figures"]]
+    if summary.get("videos"):
+        parts += ["", "## Videos", ""]
+        parts += [f"- `{v['file']}`: the best {v['system']} robot (id {v['robot']}, fitness "
+                  f"{v['fitness']:.4g}) walking its recorded path" for v in summary["videos"]]
     if summary["warnings"]:
         parts += ["", "## Warnings", ""] + [f"- {w}" for w in summary["warnings"]]
     (out / "summary.md").write_text("\n".join(parts) + "\n")
@@ -139,37 +143,65 @@ def html_table(header, rows):
     return f"<table><tr>{head}</tr>{body}</table>"
 
 
+def anchor(file_name):
+    return file_name.rsplit(".", 1)[0]
+
+
+def contents(summary):
+    """The page's contents list: its sections and every figure."""
+    esc = html.escape
+    items = ["<li><a href='#systems'>Systems</a></li>"]
+    if summary["tests"]:
+        items.append("<li><a href='#tests'>Lamarckian vs Darwinian</a></li>")
+    if summary["morphology"]["trait_tests"]:
+        items.append("<li><a href='#traits'>Traits of the final populations</a></li>")
+    items += [f"<li><a href='#{esc(anchor(f['file']))}'>{esc(f['title'])}</a></li>" for f in summary["figures"]]
+    if summary.get("videos"):
+        items.append("<li><a href='#videos'>Videos</a></li>")
+    if summary["warnings"]:
+        items.append("<li><a href='#warnings'>Warnings</a></li>")
+    return "<nav><h2>Contents</h2><ol>" + "".join(items) + "</ol></nav>"
+
+
 def write_html(summary, out):
     esc = html.escape
     parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Evolution report</title>",
              "<style>body{font-family:sans-serif;max-width:1300px;margin:auto}"
              "table{border-collapse:collapse}td,th{border:1px solid #999;padding:3px 8px}"
-             "img{max-width:100%}figure{margin:2em 0}</style></head><body>",
+             "img{max-width:100%}video{max-width:48%}figure{margin:2em 0}"
+             "nav{columns:2;font-size:90%}</style></head><body>",
              "<h1>Evolution report</h1>",
+             contents(summary),
              "<p>Bags: " + ", ".join(f"<code>{esc(b)}</code>" for b in summary["bags"]) + "</p>",
-             "<h2>Systems</h2>", html_table(TABLE_HEADER, table_rows(summary)),
+             "<h2 id='systems'>Systems</h2>", html_table(TABLE_HEADER, table_rows(summary)),
              "<p>Final best / mean: of the last generation's population, mean ± 95% CI over "
              "runs. Evaluations and wall seconds: of the last generation record, mean over "
              "runs.</p>"]
     if summary["tests"]:
-        parts += ["<h2>Lamarckian vs Darwinian</h2>", html_table(TEST_HEADER, test_rows(summary)),
+        parts += ["<h2 id='tests'>Lamarckian vs Darwinian</h2>", html_table(TEST_HEADER, test_rows(summary)),
                   f"<p>{esc(method_text(summary))}</p>"]
     if findings(summary):
         parts += ["<ul>"] + [f"<li>{esc(line)}</li>" for line in findings(summary)] + ["</ul>"]
     if summary["morphology"]["trait_tests"]:
-        parts += ["<h2>Traits of the final populations, Lamarckian vs Darwinian</h2>",
+        parts += ["<h2 id='traits'>Traits of the final populations, Lamarckian vs Darwinian</h2>",
                   html_table(report_morphology.TRAIT_TEST_HEADER,
                              report_morphology.trait_test_rows(summary)),
                   "<p>Welch's t-test (as the paper) and the two-sided Mann-Whitney U test on the "
                   "traits of every member of the final populations, all runs pooled; Bonferroni "
                   "over the 8 traits.</p>"]
-    parts.append("<h2>Figures</h2>")
+    parts.append("<h2 id='figures'>Figures</h2>")
     for figure in summary["figures"]:
-        parts.append(f"<figure><h3>{esc(figure['title'])}</h3><img src='{esc(figure['file'])}' "
+        parts.append(f"<figure id='{esc(anchor(figure['file']))}'><h3>{esc(figure['title'])}</h3><img src='{esc(figure['file'])}' "
                      f"alt='{esc(figure['title'])}'><figcaption>{esc(figure['caption'])}"
                      "</figcaption></figure>")
+    if summary.get("videos"):
+        parts.append("<h2 id='videos'>Videos</h2>")
+        for v in summary["videos"]:
+            parts.append(f"<figure><video controls src='{esc(v['file'])}'></video><figcaption>The best "
+                         f"{esc(v['system'])} robot (id {v['robot']}, fitness {v['fitness']:.4g}) walking "
+                         "its recorded path; yellow: the targets.</figcaption></figure>")
     if summary["warnings"]:
-        parts += ["<h2>Warnings</h2><ul>"] + [f"<li>{esc(w)}</li>" for w in summary["warnings"]]
+        parts += ["<h2 id='warnings'>Warnings</h2><ul>"] + [f"<li>{esc(w)}</li>" for w in summary["warnings"]]
         parts.append("</ul>")
     # After loading, the page marks every picture as loaded or not, and names the broken ones,
     # so that a reader (or a headless browser in the tests) sees a figure that did not load.

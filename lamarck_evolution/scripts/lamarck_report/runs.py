@@ -46,6 +46,10 @@ class Robot:
     path: np.ndarray  # (n, 2): core x, y at the sample rate; dropped unless needed
     traits: tuple = None         # the eight traits (report_morphology.TRAITS); None in older bags
     tree_distance: int = None    # tree edit distance to the fitter parent; None if unknown
+    body: tuple = ()             # (type, rotation, parent, slot) per module, as recorded
+    learned: tuple = ()          # the learned CPG weights
+    qpos: np.ndarray = None      # (n, qpos width): the recorded state per sample; final population only
+    times: np.ndarray = None     # simulated time of each sample
 
     @property
     def learning_delta(self):
@@ -96,7 +100,19 @@ def robot_from_message(msg):
                  fitness_before=float(msg.fitness_before), fitness_after=float(msg.fitness_after),
                  was_learned=bool(msg.was_learned), evaluations=int(msg.evaluations), path=path,
                  traits=report_morphology.traits_from_message(msg),
-                 tree_distance=report_morphology.tree_distance_from_message(msg))
+                 tree_distance=report_morphology.tree_distance_from_message(msg),
+                 body=tuple((int(m.type), int(m.rotation), int(m.parent), int(m.slot)) for m in msg.body.modules),
+                 learned=tuple(float(w) for w in msg.learned.weights),
+                 qpos=recorded_states(msg.trajectory), times=np.array(msg.trajectory.time, dtype=float))
+
+
+def recorded_states(trajectory):
+    """The trajectory's qpos as rows of its width, or None when it holds none."""
+    width = int(trajectory.qpos_width)
+    values = np.array(trajectory.qpos, dtype=float)
+    if width <= 0 or values.size == 0 or values.size % width:
+        return None
+    return values.reshape(-1, width)
 
 
 def generation_from_message(msg):
@@ -180,6 +196,7 @@ def keep_final_paths(run):
     for robot in run.robots.values():
         if robot.id not in final:
             robot.path = np.empty((0, 2))
+            robot.qpos = None
 
 
 def check_run(run, notes):
