@@ -11,6 +11,10 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs roscpp geometry_msgs visualization_msgs tf2_ros)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(mujoco REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(PNG REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -36,7 +40,12 @@ target_link_libraries(watch lamarck_sim_ros ${catkin_LIBRARIES})
 add_executable(evaluate src/evaluate_main.cpp)
 target_link_libraries(evaluate ${catkin_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
 
-install(TARGETS lamarck_sim_ros sim_server watch evaluate
+# Offscreen pictures of a robot with MuJoCo's renderer: needs an X display (or xvfb-run -a).
+add_executable(render src/render_main.cpp)
+target_link_libraries(render ${catkin_LIBRARIES} mujoco::mujoco glfw PNG::PNG nlohmann_json::nlohmann_json
+  CLI11::CLI11)
+
+install(TARGETS lamarck_sim_ros sim_server watch evaluate render
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -45,3 +54,7 @@ install(TARGETS lamarck_sim_ros sim_server watch evaluate
 add_executable(timestep_study src/timestep_study.cpp)
 target_link_libraries(timestep_study ${catkin_LIBRARIES})
 install(TARGETS timestep_study RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_nosetests(test/test_render.py)
+endif()

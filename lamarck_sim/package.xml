@@ -13,6 +13,10 @@
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
+  <build_depend>libmujoco-dev</build_depend>
+  <build_depend>libglfw3-dev</build_depend>
+  <build_depend>libpng-dev</build_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>xvfb</test_depend>
 </package>

@@ -35,7 +35,7 @@ PY
   fi
 done
 end=$(date +%s)
-lamarck_evolution/scripts/report.py "$out/lamarckian_${seed}.bag" "$out/darwinian_${seed}.bag" --out "$out/report"
+lamarck_evolution/scripts/report.py "$out/lamarckian_${seed}.bag" "$out/darwinian_${seed}.bag" --out "$out/report" --video
 echo
 echo "wall time of both runs: $((end - start)) s"
 echo "bags:   $out/lamarckian_${seed}.bag $out/darwinian_${seed}.bag"

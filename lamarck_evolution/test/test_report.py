@@ -25,7 +25,7 @@ SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
 REPORT = SCRIPTS / "report.py"
 FIGURES = ("fitness_mean_max.png", "newborn_fitness_before.png", "parents_vs_offspring.png",
            "learning_delta.png", "trajectories.png", "traits.png", "tree_distance_vs_fitness.png",
-           "tree_distance_generations.png", "diversity.png", "pca_traits.png")
+           "tree_distance_generations.png", "diversity.png", "pca_traits.png", "best_robots.png")
 
 
 def load_script(name):

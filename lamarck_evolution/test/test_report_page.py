@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The report's page in a real browser: headless Chromium opens index.html of a report on
-synthetic bags of all four systems; every figure on the page must load, and no figure may be
-empty (a single colour)."""
+synthetic bags of all four systems; every figure on the page must load, no figure may be
+empty (a single colour), and the video of each system's best robot lasts its recorded path."""
 import importlib.util
 import re
 import shutil
@@ -46,7 +46,7 @@ class ReportPageTest(unittest.TestCase):
             truths = make_test_bags.make_bags(tmp / "bags", runs=2, settings=settings)
             out = tmp / "report"
             result = subprocess.run([sys.executable, str(SCRIPTS / "report.py"), *[t.bag for t in truths],
-                                     "--out", str(out)], capture_output=True, text=True, timeout=600)
+                                     "--out", str(out), "--video"], capture_output=True, text=True, timeout=900)
             self.assertEqual(result.returncode, 0, result.stderr)
             page = out / "index.html"
             dom = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
@@ -64,6 +64,15 @@ class ReportPageTest(unittest.TestCase):
                 source = re.search(r'src="([^"]+)"', img).group(1)
                 pixels = mpimg.imread(str(out / source))
                 self.assertGreater(float(np.std(pixels)), 0.01, f"{source} is a single colour")
+            # The videos: one per system, as long as the recorded path (8 samples at 5 Hz: 1.4 s).
+            videos = re.findall(r"<video[^>]*src=\"([^\"]+)\"", html)
+            self.assertEqual(sorted(videos), sorted(f"best_{mode}.mp4" for mode in make_test_bags.MODES))
+            for video in videos:
+                probe = subprocess.run(["ffprobe", "-v", "error", "-show_entries", "format=duration", "-of",
+                                        "default=noprint_wrappers=1:nokey=1", str(out / video)],
+                                       capture_output=True, text=True, timeout=60)
+                self.assertEqual(probe.returncode, 0, probe.stderr)
+                self.assertAlmostEqual(float(probe.stdout.strip()), 1.4, delta=0.2)
 
 
 if __name__ == "__main__":
