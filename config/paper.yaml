@@ -33,9 +33,11 @@ robot:                         # RoboGen "v1" modules
   root_body_density: 1000.0
 
 physics:
-  # Chosen by measurement (README, "Physics timestep"); the paper's code ran 0.0005 s RK4.
+  # Chosen by measurement (README, "Physics timestep"): Euler at 0.0005 s ranks robots and moves
+  # fitness as little as the reference's own noise, 4 times faster than the 0.0005 s RK4 of the
+  # paper's code (paper_code.yaml keeps RK4).
   timestep: 0.0005
-  integrator: RK4
+  integrator: Euler
   armature: 0.0
   kp: 1.0
   kv: 0.05

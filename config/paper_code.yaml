@@ -2,6 +2,8 @@
 # published. Only what differs from paper.yaml is here; docs/paper_vs_code.md gives the evidence
 # (file and line of the original) for every key.
 base: paper.yaml
+physics:
+  integrator: RK4              # the code's 0.0005 s RK4 (paper.yaml: Euler, chosen by measurement)
 cpg:
   initial_state: 0.78539816339744831   # 0.5 * pi / 2
   output: clip                         # clip(x, -1, 1) instead of tanh

@@ -1,10 +1,11 @@
 # The quick demo of `make run`: both systems in about 10 minutes on 2 cores.
 #
 # A small protocol (population 10, 5 offspring, 3 generations, RevDE with 100 evaluations),
-# and demo physics: Euler at 0.002 s with hinge armature 0.002, about 15 times faster than the
-# paper's 0.0005 s RK4. The timestep study (README, "Physics timestep") shows what that costs:
-# it ranks robots like the reference (Spearman 0.97) but moves fitness by 0.02 (median), more
-# than the reference's own noise floor, so it is for demonstrations, not for results.
+# and demo physics: Euler at 0.002 s with hinge armature 0.002, about 16 times faster than the
+# 0.0005 s RK4 of the paper's code and 4 times faster than paper.yaml's Euler at 0.0005 s. The
+# timestep study (docs/timestep_study.md) shows what that costs: it ranks robots like the
+# reference (Spearman 0.97) but moves fitness by 0.013 (median), ten times the reference's own
+# noise, so it is for demonstrations, not for results.
 base: paper.yaml
 physics:
   timestep: 0.002

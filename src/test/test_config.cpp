@@ -65,6 +65,9 @@ TEST(Config, TheTwoProfilesDifferWhereThePaperAndItsCodeDo) {
     EXPECT_FALSE(c->revde.force_one_dimension);
     EXPECT_EQ(c->cppn.core_slot_order, (std::vector<std::string>{"front", "left", "back", "right"}));
   }
+  EXPECT_EQ(paper.physics.integrator, "Euler");  // the timestep study's choice
+  EXPECT_EQ(code.physics.integrator, "RK4");
+  EXPECT_DOUBLE_EQ(code.physics.timestep, 0.0005);
   EXPECT_EQ(paper.cpg.output, "tanh");
   EXPECT_EQ(code.cpg.output, "clip");
   EXPECT_NEAR(paper.cpg.initial_state, 0.7071067811865475, 1e-15);
