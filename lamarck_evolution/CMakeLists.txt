@@ -9,6 +9,8 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -26,7 +28,10 @@ add_executable(evolver src/evolver_node.cpp)
 target_link_libraries(evolver lamarck_evolution_ros ${catkin_LIBRARIES})
 
 add_executable(ted src/ted_main.cpp)
-target_link_libraries(ted ${catkin_LIBRARIES})
+target_link_libraries(ted ${catkin_LIBRARIES} CLI11::CLI11)
+
+add_executable(body_measures src/body_measures_main.cpp)
+target_link_libraries(body_measures ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
   catkin_install_python(PROGRAMS scripts/report.py scripts/replay.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -41,7 +46,7 @@ if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report
   catkin_add_nosetests(test/test_report_page.py)
 endif()
 
-install(TARGETS lamarck_evolution_ros evolver ted
+install(TARGETS lamarck_evolution_ros evolver ted body_measures
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

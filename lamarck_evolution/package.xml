@@ -12,6 +12,8 @@
   <depend>lamarck_sim</depend>
   <depend>roscpp</depend>
   <depend>rosbag</depend>
+  <exec_depend>ffmpeg</exec_depend>
+  <exec_depend>xvfb</exec_depend>
   <exec_depend>python3-rosbag</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <test_depend>rostest</test_depend>

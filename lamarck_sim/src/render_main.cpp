@@ -35,6 +35,7 @@
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/mjcf_builder.hpp"
 #include "lamarck_core/robot_file.hpp"
+#include "lamarck_core/simulator.hpp"
 
 namespace {
 
@@ -174,20 +175,7 @@ std::string toCsv(const std::vector<double>& values) {
 /// robot's boxes touches the ground.
 void setStartingPose(const mjModel* model, mjData* data) {
   mj_resetData(model, data);
-  mj_kinematics(model, data);
-  double lowest = kInfinity;
-  for (int g = 0; g < model->ngeom; ++g) {
-    if (model->geom_bodyid[g] == 0 || model->geom_type[g] != mjGEOM_BOX) {
-      continue;
-    }
-    const mjtNum* axes = data->geom_xmat + 9 * static_cast<std::ptrdiff_t>(g);
-    const mjtNum* half = model->geom_size + 3 * static_cast<std::ptrdiff_t>(g);
-    const double reach = std::fabs(axes[6]) * half[0] + std::fabs(axes[7]) * half[1] + std::fabs(axes[8]) * half[2];
-    lowest = std::min(lowest, data->geom_xpos[3 * g + 2] - reach);
-  }
-  if (std::isfinite(lowest)) {
-    data->qpos[2] = -lowest;
-  }
+  data->qpos[2] = lamarck::dropHeight(model);
 }
 
 /// Sets the pose (velocities zero) and computes everything the renderer reads.

@@ -57,7 +57,7 @@
 #include "lamarck_core/simulator.hpp"
 
 #ifndef LAMARCK_DEFAULT_CONFIG
-#define LAMARCK_DEFAULT_CONFIG "/work/main/config/paper.yaml"
+#define LAMARCK_DEFAULT_CONFIG "config/paper.yaml"  // relative to the workspace root
 #endif
 
 namespace {

@@ -90,20 +90,24 @@ Simulator::Simulator(const Body& body, const Config& config)
     hinge_joint_.push_back(joint);
     hinge_qpos_.push_back(model_->jnt_qposadr[joint]);
   }
-  // Drop the robot so that its lowest corner touches the ground.
-  DataPtr data(mj_makeData(model_.get()));
-  mj_kinematics(model_.get(), data.get());
+  start_height_ = dropHeight(model_.get());
+}
+
+double dropHeight(const mjModel* model) {
+  // The robot's boxes in the model's initial pose: the lowest corner of any of them.
+  DataPtr data(mj_makeData(model));
+  mj_kinematics(model, data.get());
   double lowest = std::numeric_limits<double>::infinity();
-  for (int g = 0; g < model_->ngeom; ++g) {
-    if (model_->geom_bodyid[g] == 0 || model_->geom_type[g] != mjGEOM_BOX) {
+  for (int g = 0; g < model->ngeom; ++g) {
+    if (model->geom_bodyid[g] == 0 || model->geom_type[g] != mjGEOM_BOX) {
       continue;
     }
     const mjtNum* axes = data->geom_xmat + 9 * static_cast<std::ptrdiff_t>(g);
-    const mjtNum* half = model_->geom_size + 3 * static_cast<std::ptrdiff_t>(g);
+    const mjtNum* half = model->geom_size + 3 * static_cast<std::ptrdiff_t>(g);
     const double reach = std::fabs(axes[6]) * half[0] + std::fabs(axes[7]) * half[1] + std::fabs(axes[8]) * half[2];
     lowest = std::min(lowest, data->geom_xpos[3 * g + 2] - reach);
   }
-  start_height_ = -lowest;
+  return std::isfinite(lowest) ? -lowest : 0.0;
 }
 
 Simulator::~Simulator() = default;

@@ -44,6 +44,8 @@ def make_report(bags, out, video=False, robot_pictures=True):
     robots (MuJoCo, offscreen)."""
     notes = Notes()
     runs = [read_run(Path(bag), notes) for bag in bags]
+    for run in runs:
+        report_morphology.fill_missing(run, notes)
     out.mkdir(parents=True, exist_ok=True)
     systems = group_systems(runs)
     tests = run_tests(systems)
@@ -57,8 +59,8 @@ def make_report(bags, out, video=False, robot_pictures=True):
     morphology = report_morphology.morphology_summary(systems)
     for name, recorded in morphology["recorded"].items():
         if not recorded:
-            notes.add(f"the {name} bags record no morphological traits (recorded before the evolver "
-                      "measured bodies): its morphology figures are left out")
+            notes.add(f"the {name} bags hold no morphology and it could not be computed: its "
+                      "morphology figures are left out")
     figures += [draw_figure("traits", notes, report_morphology.plot_traits, systems, out,
                             morphology["trait_tests"]),
                 draw_figure("tree distance vs fitness", notes, report_morphology.plot_distance_vs_fitness,

@@ -4,10 +4,13 @@ morphological diversity, a PCA biplot of the traits, and the Lamarckian-vs-Darwi
 the final traits.
 
 The evolver records each individual's traits and tree distance, and each generation's
-diversity; bags recorded before it did carry none, and these figures are then skipped with a
-note."""
+diversity; for bags recorded before it did, they are computed from the recorded bodies by the
+same core code (`body_measures`)."""
 
+import json
 import math
+import shutil
+import subprocess
 
 import matplotlib
 
@@ -46,6 +49,47 @@ def tree_distance_from_message(msg):
 def diversity_from_message(msg):
     value = getattr(msg, "diversity", None)
     return float(value) if value is not None else math.nan
+
+
+def fill_missing(run, notes):
+    """For a bag recorded before the evolver measured bodies: compute the traits, the tree
+    distances to the fitter parents and the diversity from the recorded bodies, with the same
+    core code (`rosrun lamarck_evolution body_measures`). Returns True when it filled them in."""
+    robots = [r for r in run.robots.values() if r.body]
+    if not robots or all(r.traits is not None for r in robots):
+        return False
+    rosrun = shutil.which("rosrun")
+    if rosrun is None:
+        notes.add(f"{run.bag}: no morphology recorded, and no rosrun to compute it from the bodies")
+        return False
+    pairs, children = [], []
+    for robot in robots:
+        parents = [run.robots[p] for p in robot.parent_ids if p in run.robots]
+        if len(parents) == 2:
+            fitter = parents[1] if parents[1].fitness_after > parents[0].fitness_after else parents[0]
+            pairs.append([robot.id, fitter.id])
+            children.append(robot)
+    request = {"bodies": {str(r.id): [list(m) for m in r.body] for r in robots}, "pairs": pairs,
+               "populations": [[i for i in g.population if i in run.robots] for g in run.generations]}
+    try:
+        result = subprocess.run([rosrun, "lamarck_evolution", "body_measures"], input=json.dumps(request),
+                                capture_output=True, text=True, timeout=600)
+    except (OSError, subprocess.TimeoutExpired) as error:
+        notes.add(f"{run.bag}: could not compute the morphology from the bodies: {error}")
+        return False
+    if result.returncode != 0:
+        notes.add(f"{run.bag}: could not compute the morphology from the bodies: "
+                  f"{(result.stderr or result.stdout).strip()[-300:]}")
+        return False
+    answer = json.loads(result.stdout)
+    for robot in robots:
+        robot.traits = tuple(float(answer["traits"][str(robot.id)][name]) for name in TRAITS)
+    for robot, distance in zip(children, answer["distances"]):
+        robot.tree_distance = int(distance)
+    for generation, diversity in zip(run.generations, answer["diversity"]):
+        generation.diversity = float(diversity)
+    notes.add(f"{run.bag}: no morphology recorded; computed from the recorded bodies")
+    return True
 
 
 def whole_generations(ax):

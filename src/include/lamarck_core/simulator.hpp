@@ -83,6 +83,10 @@ class Simulator {
 double simulationTime(const mjData_* data);
 Vec2 corePosition(const mjData_* data);
 
+/// The free joint's height that puts the lowest corner of the robot's boxes, in the model's
+/// initial pose, on the ground (z = 0): where every evaluation drops the robot from.
+double dropHeight(const mjModel_* model);
+
 /// Number of physics steps in `period` seconds; throws std::invalid_argument unless the period
 /// is a whole number of timesteps.
 int stepsPer(double period, double timestep, const char* what);
