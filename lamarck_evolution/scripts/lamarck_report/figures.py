@@ -8,6 +8,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
@@ -60,6 +61,7 @@ def plot_fitness(systems, out, eff):
         ax.axhline(eff["darwinian_final_mean_max_fitness"], color="red", ls=":", lw=1)
         ax.axvline(eff["lamarckian_generation_reaching_it"], color="red", ls=":", lw=1)
     ax.set_xlabel("generation")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_ylabel("fitness (after learning)")
     ax.set_title("Population fitness: mean (lines) and max (dots), 95% CI over runs")
     ax.legend(fontsize=8)
@@ -106,6 +108,7 @@ def plot_newborn_before(systems, out, tests):
         ax.plot([], [], "s", color=system.color, label=system.name)
     ax.plot([], [], "o", color="red", ms=3, label="mean")
     ax.set_xlabel("generation")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_ylabel("fitness before learning")
     title = "Newborn fitness before learning (all runs merged)"
     text = p_text(tests, "newborn_fitness_before")
@@ -134,6 +137,7 @@ def plot_parents_offspring(systems, out):
             draw_band(ax, x[ok], mean[ok], half[ok], system.color, 0.2)
         ax.set_title(system.name)
         ax.set_xlabel("generation")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("mean fitness after learning")
@@ -161,6 +165,7 @@ def plot_learning_delta(systems, out, tests):
     text = p_text(tests, "learning_delta")
     ax.set_title("Learning delta of the newborns" + (f"\n{text}" if text else ""), fontsize=10)
     ax.set_xlabel("generation")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_ylabel("fitness after - before learning")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
@@ -188,6 +193,7 @@ def plot_delta_of_delta(ax, pairs):
     ax.axhline(0, color="black", lw=0.8)
     ax.set_title("Delta of learning delta (evolved - fixed body)", fontsize=10)
     ax.set_xlabel("generation")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
 
