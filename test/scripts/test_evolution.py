@@ -77,11 +77,11 @@ class EvolutionTest(unittest.TestCase):
         cls.dir = tempfile.mkdtemp(prefix="lamarck_evolution_test_")
         cls.runs = {}
 
-    def evolver(self, mode, seed, bag, learner="/a/learn"):
+    def evolver(self, mode, seed, bag, learner="/a/learn", extra=()):
         name = "evolver_%s_%d_%d" % (mode, seed, int(time.time() * 1000) % 100000)
         return subprocess.Popen(
             ["rosrun", "lamarck_evolution", "evolver", "__name:=" + name, "_config:=" + self.config,
-             "_mode:=" + mode, "_seed:=%d" % seed, "_bag:=" + bag, "_learners:=" + learner],
+             "_mode:=" + mode, "_seed:=%d" % seed, "_bag:=" + bag, "_learners:=" + learner, *extra],
             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
 
     def run_to_end(self, mode, seed, learner="/a/learn", tag=""):
@@ -165,12 +165,14 @@ class EvolutionTest(unittest.TestCase):
     def test_resume_after_kill_equals_unbroken_run(self):
         _, unbroken, unbroken_generations = self.run_to_end("lamarckian", 1, "/a/learn")
         bag = os.path.join(self.dir, "killed.bag")
-        process = self.evolver("lamarckian", 1, bag)
+        # One Learn request at a time, so that the bag grows newborn by newborn and the kill
+        # lands inside a generation (a deployment setting: the results do not depend on it).
+        process = self.evolver("lamarckian", 1, bag, extra=("_max_in_flight:=1",))
         population = self.settings["population"]
         deadline = time.time() + 600
         killed_at = None
         while time.time() < deadline and process.poll() is None:
-            time.sleep(0.2)
+            time.sleep(0.05)
             try:
                 _, individuals, _ = read_bag(bag)
             except Exception:  # the bag may be between writes
