@@ -41,7 +41,7 @@ add_executable(evaluate src/evaluate_main.cpp)
 target_link_libraries(evaluate ${catkin_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # Offscreen pictures of a robot with MuJoCo's renderer: needs an X display (or xvfb-run -a).
-add_executable(render src/render_main.cpp)
+add_executable(render src/render_main.cpp src/offscreen_renderer.cpp src/render_scene.cpp)
 target_link_libraries(render ${catkin_LIBRARIES} mujoco::mujoco glfw PNG::PNG nlohmann_json::nlohmann_json
   CLI11::CLI11)
 

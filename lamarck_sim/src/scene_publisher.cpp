@@ -50,6 +50,12 @@ void ScenePublisher::publish(const mjModel* m, const mjData* d, const std::vecto
   broadcaster_.sendTransform(frames);
 
   visualization_msgs::MarkerArray array;
+  // Each array is the whole scene: clear what an earlier (perhaps larger) robot left first.
+  visualization_msgs::Marker clear;
+  clear.header.frame_id = frame_;
+  clear.header.stamp = stamp;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  array.markers.push_back(clear);
   int id = 0;
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] == 0 || m->geom_type[g] != mjGEOM_BOX) {

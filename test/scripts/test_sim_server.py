@@ -115,6 +115,8 @@ class SimServerTest(unittest.TestCase):
         # A frame every 1/30 s of simulated time, at 4x real time.
         self.assertGreater(len(arrays), self.task.duration * 30 * 0.5)
         last = arrays[-1].markers
+        # Every array replaces the whole scene: it starts by deleting what was there.
+        self.assertTrue(all(a.markers[0].action == Marker.DELETEALL for a in arrays))
         boxes = [m for m in last if m.ns == "modules" and m.type == Marker.CUBE]
         self.assertEqual(len(boxes), 1 + 3 * 4 + 4)  # core, 3 boxes per hinge, 4 bricks
         self.assertEqual(len([m for m in last if m.ns == "targets"]), len(self.task.targets))
