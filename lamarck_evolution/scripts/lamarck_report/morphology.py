@@ -237,12 +237,9 @@ def plot_distance_vs_fitness(systems, out, summary):
                   "their fitness after learning; red: least-squares line, r: Pearson correlation.")
 
 
-def plot_distance_over_generations(systems, out):
-    def mean_distance(run, generation):
-        values = [r.tree_distance for r in run.newborns(generation.index) if r.tree_distance is not None]
-        return float(np.mean(values)) if values else None
-
-    series = [(s, per_generation_series(s, mean_distance)) for s in systems]
+def plot_generation_series(systems, out, value_of, ylabel, figure):
+    """One value per run and generation, averaged over runs with its 95% band, per system."""
+    series = [(s, per_generation_series(s, value_of)) for s in systems]
     series = [(s, xs) for s, xs in series if len(xs[0])]
     if not series:
         return None
@@ -251,37 +248,32 @@ def plot_distance_over_generations(systems, out):
         ax.plot(x, mean, color=system.color, label=system.name, marker="o", ms=3)
         draw_band(ax, x, mean, half, system.color, 0.2)
     ax.set_xlabel("generation")
-    ax.set_ylabel("mean tree edit distance to the fitter parent")
+    ax.set_ylabel(ylabel)
     whole_generations(ax)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    save(fig, out, "tree_distance_generations.png")
-    return Figure("tree_distance_generations.png", "Tree edit distance to the parent over generations",
-                  "Mean tree edit distance between each newborn's body and its fitter parent's, "
-                  "per generation, averaged over runs; bands: 95% confidence intervals.")
+    save(fig, out, figure.file)
+    return figure
+
+
+def plot_distance_over_generations(systems, out):
+    def mean_distance(run, generation):
+        values = [r.tree_distance for r in run.newborns(generation.index) if r.tree_distance is not None]
+        return float(np.mean(values)) if values else None
+
+    return plot_generation_series(
+        systems, out, mean_distance, "mean tree edit distance to the fitter parent",
+        Figure("tree_distance_generations.png", "Tree edit distance to the parent over generations",
+               "Mean tree edit distance between each newborn's body and its fitter parent's, "
+               "per generation, averaged over runs; bands: 95% confidence intervals."))
 
 
 def plot_diversity(systems, out):
-    def diversity(run, generation):
-        return generation.diversity
-
-    series = [(s, per_generation_series(s, diversity)) for s in systems]
-    series = [(s, xs) for s, xs in series if len(xs[0])]
-    if not series:
-        return None
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    for system, (x, mean, half) in series:
-        ax.plot(x, mean, color=system.color, label=system.name)
-        draw_band(ax, x, mean, half, system.color, 0.2)
-    ax.set_xlabel("generation")
-    ax.set_ylabel("mean pairwise tree edit distance")
-    whole_generations(ax)
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    save(fig, out, "diversity.png")
-    return Figure("diversity.png", "Morphological diversity",
-                  "Mean tree edit distance over all pairs of bodies in the population after "
-                  "selection, per generation, averaged over runs; bands: 95% confidence intervals.")
+    return plot_generation_series(
+        systems, out, lambda run, generation: generation.diversity, "mean pairwise tree edit distance",
+        Figure("diversity.png", "Morphological diversity",
+               "Mean tree edit distance over all pairs of bodies in the population after "
+               "selection, per generation, averaged over runs; bands: 95% confidence intervals."))
 
 
 def plot_pca(systems, out):
