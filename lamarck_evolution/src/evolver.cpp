@@ -162,7 +162,11 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
       evaluations_here_ += result.evaluations;
       ++learned_here_;
       best_so_far_ = std::max(best_so_far_, result.fitness_after);
-      publishProgress(++done, ids.size());
+      const lamarck_msgs::Progress progress = publishProgress(++done, ids.size());
+      // A line per learned newborn, so that a run at the paper's scale is not silent for hours.
+      ROS_INFO("evolver: generation %u: %zu/%zu learned (individual %u: fitness %.4f -> %.4f), %.1f evaluations/s",
+               progress.generation, done, ids.size(), id, result.fitness_before, result.fitness_after,
+               progress.evaluations_per_second);
     }
   };
   std::vector<std::thread> pool;
