@@ -3,6 +3,7 @@
 every individual and generation is in the bag; the same seed gives the same run (also with
 another number of sim threads), another seed another run; a run killed mid-generation and
 resumed ends as an unbroken run."""
+import json
 import os
 import signal
 import subprocess
@@ -76,6 +77,7 @@ class EvolutionTest(unittest.TestCase):
         cls.settings = merged_config(cls.config)["evolution"]
         cls.dir = tempfile.mkdtemp(prefix="lamarck_evolution_test_")
         cls.runs = {}
+        cls.bags = {}
 
     def evolver(self, mode, seed, bag, learner="/a/learn", extra=()):
         name = "evolver_%s_%d_%d" % (mode, seed, int(time.time() * 1000) % 100000)
@@ -93,6 +95,7 @@ class EvolutionTest(unittest.TestCase):
         _, err = process.communicate(timeout=900)
         self.assertEqual(process.returncode, 0, err.decode()[-2000:])
         self.runs[key] = read_bag(bag)
+        self.bags[key] = bag
         return self.runs[key]
 
     def expected_counts(self):
@@ -195,6 +198,27 @@ class EvolutionTest(unittest.TestCase):
         self.assertEqual({i: essence(m) for i, m in resumed.items()}, {i: essence(m) for i, m in unbroken.items()})
         self.assertEqual({g: tuple(m.population) for g, m in resumed_generations.items()},
                          {g: tuple(m.population) for g, m in unbroken_generations.items()})
+
+    def test_exported_robot_reproduces_its_recorded_fitness(self):
+        _, individuals, generations = self.run_to_end("lamarckian", 1)
+        bag = self.bags[("lamarckian", 1, "/a/learn")]
+        robot = os.path.join(self.dir, "best.yaml")
+        config = os.path.join(self.dir, "best_config.yaml")
+        out = subprocess.run(["rosrun", "lamarck_evolution", "export_robot.py", bag, "--best", "--out", robot,
+                              "--config-out", config], capture_output=True, text=True, timeout=120)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        last = generations[max(generations)]
+        best = max((individuals[i] for i in last.population), key=lambda m: (m.fitness_after, -m.id))
+        self.assertIn("individual %d," % best.id, out.stdout)
+        evaluated = subprocess.run(["rosrun", "lamarck_sim", "evaluate", robot, "--config", config],
+                                   capture_output=True, text=True, timeout=300)
+        self.assertEqual(evaluated.returncode, 0, evaluated.stderr)
+        self.assertEqual(json.loads(evaluated.stdout.strip().splitlines()[-1])["fitness"], best.fitness_after)
+        # An id the bag does not hold: a message, no file.
+        missing = subprocess.run(["rosrun", "lamarck_evolution", "export_robot.py", bag, "9999", "--out",
+                                  os.path.join(self.dir, "none.yaml")], capture_output=True, text=True, timeout=120)
+        self.assertNotEqual(missing.returncode, 0)
+        self.assertIn("no individual 9999", missing.stderr)
 
     def test_resume_refuses_another_run(self):
         bag = os.path.join(self.dir, "other.bag")

@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Exports an individual of a run's bag as a robot file that `evaluate`, `learn`, `watch` and
+`render` read: its body and its learned brain (or, with --inherited, the brain it was born with).
+
+    export_robot.py RUN.bag (ID | --best) --out ROBOT.yaml [--inherited] [--config-out CONFIG.yaml]
+
+--best takes the fittest member of the last recorded generation. --config-out writes the run's
+recorded configuration, with which `rosrun lamarck_sim evaluate ROBOT.yaml --config CONFIG.yaml`
+reproduces the recorded fitness (simulation is deterministic). Prints the individual's id,
+generation and fitness.
+"""
+import argparse
+import sys
+
+import rosbag
+import yaml
+
+TYPE_NAMES = {0: "core", 1: "brick", 2: "hinge"}
+
+
+def read_bag(path):
+    info, individuals, last_generation = None, {}, None
+    with rosbag.Bag(path) as bag:
+        for topic, msg, _ in bag.read_messages(
+                topics=["/lamarck/run_info", "/lamarck/individuals", "/lamarck/generations"]):
+            if topic == "/lamarck/run_info":
+                info = msg
+            elif topic == "/lamarck/individuals":
+                individuals.setdefault(msg.id, msg)
+            elif last_generation is None or msg.index >= last_generation.index:
+                last_generation = msg
+    return info, individuals, last_generation
+
+
+def robot_document(individual, inherited):
+    modules = []
+    for module in individual.body.modules:
+        entry = {"type": TYPE_NAMES.get(module.type, str(module.type))}
+        if module.parent >= 0:
+            entry.update({"parent": int(module.parent), "slot": int(module.slot), "rotation": 90 * int(module.rotation)})
+        modules.append(entry)
+    weights = individual.inherited.weights if inherited else individual.learned.weights
+    return {"name": f"individual_{individual.id}", "body": modules, "brain": [float(w) for w in weights]}
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description="Export an individual of a run's bag as a robot file.")
+    parser.add_argument("bag")
+    parser.add_argument("id", nargs="?", type=int, help="the individual's id")
+    parser.add_argument("--best", action="store_true", help="the fittest member of the last generation")
+    parser.add_argument("--out", required=True, help="robot file to write")
+    parser.add_argument("--inherited", action="store_true", help="the brain at birth instead of the learned one")
+    parser.add_argument("--config-out", help="also write the run's recorded configuration here")
+    args = parser.parse_args(argv)
+    if (args.id is None) == (not args.best):
+        parser.error("give either an individual's id or --best")
+    try:
+        info, individuals, last = read_bag(args.bag)
+    except Exception as error:  # rosbag raises unrelated types for unreadable files
+        print(f"export_robot: cannot read {args.bag}: {error}", file=sys.stderr)
+        return 1
+    if info is None:
+        print(f"export_robot: {args.bag} holds no run information; not a run of this suite", file=sys.stderr)
+        return 1
+    if args.best:
+        members = [individuals[i] for i in (last.population if last else []) if i in individuals]
+        if not members:
+            print(f"export_robot: {args.bag} records no completed generation", file=sys.stderr)
+            return 1
+        individual = max(members, key=lambda m: (m.fitness_after, -m.id))
+    else:
+        individual = individuals.get(args.id)
+        if individual is None:
+            print(f"export_robot: {args.bag} holds no individual {args.id} (ids 0 to {max(individuals, default=-1)})",
+                  file=sys.stderr)
+            return 1
+    with open(args.out, "w") as stream:
+        yaml.safe_dump(robot_document(individual, args.inherited), stream, default_flow_style=None, sort_keys=False)
+    if args.config_out:
+        with open(args.config_out, "w") as stream:
+            stream.write(info.config_yaml)
+    fitness = individual.fitness_before if args.inherited else individual.fitness_after
+    print(f"individual {individual.id}, generation {individual.generation}, "
+          f"fitness {'before' if args.inherited else 'after'} learning {fitness:.6g}: {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
