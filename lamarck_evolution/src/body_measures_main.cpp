@@ -9,7 +9,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "lamarck_core/evolution.hpp"
 #include "lamarck_core/morphology.hpp"
 #include "lamarck_core/tree_edit_distance.hpp"
 
@@ -18,14 +17,15 @@ namespace {
 lamarck::Body bodyFromJson(const nlohmann::json& modules) {
   std::vector<lamarck::ModuleSpec> specs;
   for (const auto& m : modules) {
-    specs.push_back(lamarck::ModuleSpec{m.at(0).get<int>(), m.at(1).get<int>(), m.at(2).get<int>(), m.at(3).get<int>()});
+    specs.push_back(
+        lamarck::ModuleSpec{m.at(0).get<int>(), m.at(1).get<int>(), m.at(2).get<int>(), m.at(3).get<int>()});
   }
   return lamarck::Body::fromSpecs(specs, static_cast<int>(specs.size()));
 }
 
 nlohmann::json traitsToJson(const lamarck::MorphologicalTraits& t) {
-  return {{"branching", t.branching}, {"limbs", t.limbs},           {"length_of_limbs", t.length_of_limbs},
-          {"coverage", t.coverage},   {"joints", t.joints},         {"proportion", t.proportion},
+  return {{"branching", t.branching}, {"limbs", t.limbs},      {"length_of_limbs", t.length_of_limbs},
+          {"coverage", t.coverage},   {"joints", t.joints},    {"proportion", t.proportion},
           {"size", t.size},           {"symmetry", t.symmetry}};
 }
 

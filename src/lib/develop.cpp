@@ -1,5 +1,6 @@
 #include "lamarck_core/develop.hpp"
 
+#include <array>
 #include <deque>
 #include <set>
 #include <stdexcept>
@@ -71,11 +72,12 @@ std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig
   std::deque<Growing> queue{Growing{0, ModuleType::kCore, 0, GridPosition{0, 0, 0}, rotationZ(0)}};
   const auto full = [&specs, &robot] { return static_cast<int>(specs.size()) >= robot.max_modules; };
   const bool lowest = cppn.output_choice == "lowest";
-  const std::vector<int> core_order = visitOrder(ModuleType::kCore, cppn);
+  const std::array<std::vector<int>, 3> orders{
+      visitOrder(ModuleType::kCore, cppn), visitOrder(ModuleType::kBrick, cppn), visitOrder(ModuleType::kHinge, cppn)};
   while (!queue.empty() && !full()) {
     const Growing parent = queue.front();
     queue.pop_front();
-    const std::vector<int> order = parent.type == ModuleType::kCore ? core_order : visitOrder(parent.type, cppn);
+    const std::vector<int>& order = orders[static_cast<std::size_t>(parent.type)];
     for (std::size_t k = 0; k < order.size() && !full(); ++k) {
       const int s = order[k];
       // The child's cell depends only on the parent's orientation and the slot: its own roll

@@ -12,6 +12,13 @@
 
 namespace lamarck {
 
+namespace {
+
+/// The fitness tournaments and survivor selection use, as a fitterParent rule.
+const char* const kSelectionFitness = "after_learning";
+
+}  // namespace
+
 EvolutionMode parseEvolutionMode(const std::string& name) {
   if (name == "lamarckian") {
     return EvolutionMode::kLamarckian;
@@ -99,14 +106,14 @@ std::pair<std::size_t, std::size_t> selectParents(const std::vector<double>& fit
   return {first, second};
 }
 
-const Individual& brainParent(const Individual& first, const Individual& second, const std::string& rule) {
+const Individual& fitterParent(const Individual& first, const Individual& second, const std::string& rule) {
   if (rule == "before_learning") {
     return second.result.fitness_before > first.result.fitness_before ? second : first;
   }
   if (rule == "after_learning") {
     return second.fitness() > first.fitness() ? second : first;
   }
-  throw std::invalid_argument("brainParent: unknown rule '" + rule + "' (before_learning or after_learning)");
+  throw std::invalid_argument("fitterParent: unknown rule '" + rule + "' (before_learning or after_learning)");
 }
 
 std::vector<std::size_t> nonSurvivors(const std::vector<double>& fitness, std::size_t keep) {
@@ -122,45 +129,6 @@ std::vector<std::size_t> nonSurvivors(const std::vector<double>& fitness, std::s
     }
   }
   return losers;
-}
-
-double morphologicalDiversity(const std::vector<const Body*>& bodies) {
-  std::vector<LabelledTree> trees;
-  trees.reserve(bodies.size());
-  for (const Body* body : bodies) {
-    trees.push_back(bodyTree(*body));
-  }
-  double total = 0.0;
-  std::size_t pairs = 0;
-  for (std::size_t a = 0; a < trees.size(); ++a) {
-    for (std::size_t b = a + 1; b < trees.size(); ++b) {
-      total += treeEditDistance(trees[a], trees[b]);
-      ++pairs;
-    }
-  }
-  return pairs == 0 ? 0.0 : total / static_cast<double>(pairs);
-}
-
-MorphologicalTraits meanTraits(const std::vector<const MorphologicalTraits*>& traits) {
-  MorphologicalTraits mean;
-  if (traits.empty()) {
-    return mean;
-  }
-  const auto n = static_cast<double>(traits.size());
-  for (const MorphologicalTraits* t : traits) {
-    mean.branching += t->branching / n;
-    mean.limbs += t->limbs / n;
-    mean.length_of_limbs += t->length_of_limbs / n;
-    mean.coverage += t->coverage / n;
-    mean.joints += t->joints / n;
-    mean.proportion += t->proportion / n;
-    mean.size += t->size / n;
-    mean.symmetry += t->symmetry / n;
-    mean.xy_symmetry += t->xy_symmetry / n;
-    mean.xz_symmetry += t->xz_symmetry / n;
-    mean.yz_symmetry += t->yz_symmetry / n;
-  }
-  return mean;
 }
 
 Evolution::Evolution(const Config& config, EvolutionMode mode, std::uint64_t seed)
@@ -179,14 +147,21 @@ Individual Evolution::makeIndividual(std::uint32_t generation, std::vector<std::
   Body body = developBody(body_genome, config_.robot, config_.cppn);
   const CpgLayout layout = CpgLayout::fromBody(body, config_.cpg.neighbour_distance);
   std::vector<double> inherited = brain.read(layout);
-  Individual born{next_id_++,       generation,      std::move(parents),   std::move(body_genome),
-                  std::move(brain), std::move(body), std::move(inherited), MorphologicalTraits{},
-                  -1,               false,           LearningResult{}};
+  Individual born{next_id_++,
+                  generation,
+                  std::move(parents),
+                  std::move(body_genome),
+                  std::move(brain),
+                  std::move(body),
+                  std::move(inherited),
+                  MorphologicalTraits{},
+                  -1,
+                  false,
+                  LearningResult{}};
   born.traits = morphologicalTraits(born.body);
   if (born.parents.size() == 2) {
-    const Individual& first = individual(born.parents[0]);
-    const Individual& second = individual(born.parents[1]);
-    const Individual& fitter = second.fitness() > first.fitness() ? second : first;
+    const Individual& fitter =
+        fitterParent(individual(born.parents[0]), individual(born.parents[1]), kSelectionFitness);
     born.tree_distance_to_parent = bodyTreeEditDistance(born.body, fitter.body);
   }
   return born;
@@ -197,7 +172,7 @@ CppnGenome Evolution::breedBody(const Individual& first, const Individual& secon
   const EvolutionConfig& e = config_.evolution;
   // NEAT crossover takes the disjoint and excess genes of the fitter parent (by the fitness that
   // selection uses); without crossover the fitter parent's genome is copied.
-  const bool first_fitter = first.fitness() >= second.fitness();
+  const bool first_fitter = &fitterParent(first, second, kSelectionFitness) == &first;
   const bool from_first = config_.cppn.crossover == "first_parent" || first_fitter;
   CppnGenome genome = from_first ? first.body_genome : second.body_genome;
   if (config_.cppn.crossover == "neat") {
@@ -253,7 +228,7 @@ std::vector<std::uint32_t> Evolution::breed() {
     const Individual& second = individual(population_[b]);
     CppnGenome genome = isFixedBody(mode_) ? individual(population_[losers[static_cast<std::size_t>(i)]]).body_genome
                                            : breedBody(first, second, generation, n);
-    BrainGenotype brain = brainParent(first, second, e.brain_parent).brain;
+    BrainGenotype brain = fitterParent(first, second, e.brain_parent).brain;
     Rng brain_mutation = stream(generation, n, RandomPurpose::kBrainMutation);
     brain.mutate(config_.brain, brain_mutation);
     Individual born = makeIndividual(generation, {first.id, second.id}, std::move(genome), std::move(brain));
@@ -343,8 +318,8 @@ GenerationSummary Evolution::select() {
   for (std::uint32_t id : newborns_) {
     distance += individual(id).tree_distance_to_parent;
   }
-  summary.mean_tree_distance_to_parent = completed_ == 0 ? std::numeric_limits<double>::quiet_NaN()
-                                                         : distance / static_cast<double>(newborns_.size());
+  summary.mean_tree_distance_to_parent =
+      completed_ == 0 ? std::numeric_limits<double>::quiet_NaN() : distance / static_cast<double>(newborns_.size());
   newborns_.clear();
   ++completed_;
   return summary;

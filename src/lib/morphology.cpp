@@ -120,4 +120,26 @@ MorphologicalTraits morphologicalTraits(const Body& body) {
   return traits;
 }
 
+MorphologicalTraits meanTraits(const std::vector<const MorphologicalTraits*>& traits) {
+  MorphologicalTraits mean;
+  if (traits.empty()) {
+    return mean;
+  }
+  const auto n = static_cast<double>(traits.size());
+  for (const MorphologicalTraits* t : traits) {
+    mean.branching += t->branching / n;
+    mean.limbs += t->limbs / n;
+    mean.length_of_limbs += t->length_of_limbs / n;
+    mean.coverage += t->coverage / n;
+    mean.joints += t->joints / n;
+    mean.proportion += t->proportion / n;
+    mean.size += t->size / n;
+    mean.symmetry += t->symmetry / n;
+    mean.xy_symmetry += t->xy_symmetry / n;
+    mean.xz_symmetry += t->xz_symmetry / n;
+    mean.yz_symmetry += t->yz_symmetry / n;
+  }
+  return mean;
+}
+
 }  // namespace lamarck

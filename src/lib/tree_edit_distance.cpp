@@ -361,4 +361,21 @@ int bodyTreeEditDistance(const Body& a, const Body& b, BodyTreeLabels labels) {
   return treeEditDistance(bodyTree(a, labels), bodyTree(b, labels));
 }
 
+double morphologicalDiversity(const std::vector<const Body*>& bodies) {
+  std::vector<LabelledTree> trees;
+  trees.reserve(bodies.size());
+  for (const Body* body : bodies) {
+    trees.push_back(bodyTree(*body));
+  }
+  double total = 0.0;
+  std::size_t pairs = 0;
+  for (std::size_t a = 0; a < trees.size(); ++a) {
+    for (std::size_t b = a + 1; b < trees.size(); ++b) {
+      total += treeEditDistance(trees[a], trees[b]);
+      ++pairs;
+    }
+  }
+  return pairs == 0 ? 0.0 : total / static_cast<double>(pairs);
+}
+
 }  // namespace lamarck

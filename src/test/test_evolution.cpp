@@ -117,7 +117,7 @@ TEST(Inheritance, BrainComesFromTheFitterParent) {
     }
     const lamarck::Individual& first = run.individual(born.parents[0]);
     const lamarck::Individual& second = run.individual(born.parents[1]);
-    const lamarck::Individual& expected = lamarck::brainParent(first, second, "before_learning");
+    const lamarck::Individual& expected = lamarck::fitterParent(first, second, "before_learning");
     EXPECT_GE(expected.result.fitness_before, std::min(first.result.fitness_before, second.result.fitness_before));
     // Darwinian: the newborn's genotype is the parent's, mutated: most genes differ (p = 0.8),
     // and every gene is within a few sigma of the parent's.
@@ -133,7 +133,7 @@ TEST(Inheritance, BrainComesFromTheFitterParent) {
   }
   EXPECT_EQ(checked, 12);  // 3 generations of 4 newborns
   // Ties go to the first parent.
-  EXPECT_EQ(&lamarck::brainParent(run.individual(0), run.individual(0), "before_learning"), &run.individual(0));
+  EXPECT_EQ(&lamarck::fitterParent(run.individual(0), run.individual(0), "before_learning"), &run.individual(0));
 }
 
 TEST(Inheritance, BrainParentRuleDecidesWhenTheTwoFitnessesDisagree) {
@@ -145,13 +145,13 @@ TEST(Inheritance, BrainParentRuleDecidesWhenTheTwoFitnessesDisagree) {
   first.result.fitness_after = 1.0;
   second.result.fitness_before = 0.1;  // ... the better learner
   second.result.fitness_after = 2.0;
-  EXPECT_EQ(&lamarck::brainParent(first, second, "before_learning"), &first);
-  EXPECT_EQ(&lamarck::brainParent(first, second, "after_learning"), &second);
-  EXPECT_EQ(&lamarck::brainParent(second, first, "before_learning"), &first);
-  EXPECT_EQ(&lamarck::brainParent(second, first, "after_learning"), &second);
+  EXPECT_EQ(&lamarck::fitterParent(first, second, "before_learning"), &first);
+  EXPECT_EQ(&lamarck::fitterParent(first, second, "after_learning"), &second);
+  EXPECT_EQ(&lamarck::fitterParent(second, first, "before_learning"), &first);
+  EXPECT_EQ(&lamarck::fitterParent(second, first, "after_learning"), &second);
   second.result.fitness_before = first.result.fitness_before;
-  EXPECT_EQ(&lamarck::brainParent(first, second, "before_learning"), &first);  // ties: the first
-  EXPECT_THROW(lamarck::brainParent(first, second, "average"), std::invalid_argument);
+  EXPECT_EQ(&lamarck::fitterParent(first, second, "before_learning"), &first);  // ties: the first
+  EXPECT_THROW(lamarck::fitterParent(first, second, "average"), std::invalid_argument);
 }
 
 TEST(Inheritance, EachRuleHoldsInAWholeRun) {
@@ -176,7 +176,7 @@ TEST(Inheritance, EachRuleHoldsInAWholeRun) {
       }
       const lamarck::Individual& first = run.individual(born.parents[0]);
       const lamarck::Individual& second = run.individual(born.parents[1]);
-      EXPECT_TRUE(born.brain == lamarck::brainParent(first, second, rule).brain) << rule << " " << id;
+      EXPECT_TRUE(born.brain == lamarck::fitterParent(first, second, rule).brain) << rule << " " << id;
       const bool before_says_first = first.result.fitness_before >= second.result.fitness_before;
       const bool after_says_first = first.fitness() >= second.fitness();
       disagreeing += before_says_first != after_says_first ? 1 : 0;

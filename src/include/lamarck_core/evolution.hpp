@@ -94,12 +94,6 @@ struct GenerationSummary {
   double mean_tree_distance_to_parent = 0.0;
 };
 
-/// Mean tree edit distance over all pairs of the bodies (0 for fewer than two).
-double morphologicalDiversity(const std::vector<const Body*>& bodies);
-
-/// The traits (the eight, the symmetries and the counts) averaged field by field.
-MorphologicalTraits meanTraits(const std::vector<const MorphologicalTraits*>& traits);
-
 /// A k-tournament with replacement: k random members, the fittest wins (ties: the first drawn).
 /// Returns an index into `fitness`.
 std::size_t tournament(const std::vector<double>& fitness, int size, Rng& rng);
@@ -114,9 +108,11 @@ std::vector<std::size_t> survivorIndices(const std::vector<double>& old_fitness,
 std::pair<std::size_t, std::size_t> selectParents(const std::vector<double>& fitness, int size, bool distinct,
                                                   Rng& rng);
 
-/// The parent whose brain is inherited: the better by the fitness that `rule` names
-/// ("before_learning" or "after_learning"), ties to the first.
-const Individual& brainParent(const Individual& first, const Individual& second, const std::string& rule);
+/// The fitter of two parents by the fitness that `rule` names ("before_learning" or
+/// "after_learning"), ties to the first. The brain comes from the fitter by
+/// evolution.brain_parent; NEAT crossover's fitter parent and tree_distance_to_parent use
+/// "after_learning", the fitness selection uses.
+const Individual& fitterParent(const Individual& first, const Individual& second, const std::string& rule);
 
 /// Indices of the members that survivor selection with `keep` old survivors drops, in
 /// population order (the fixed-body control hands their bodies to the newborns).

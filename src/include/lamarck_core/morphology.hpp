@@ -7,6 +7,8 @@
 // hinge's child continues along the hinge's own axis.
 #pragma once
 
+#include <vector>
+
 #include "lamarck_core/body.hpp"
 
 namespace lamarck {
@@ -47,5 +49,8 @@ struct MorphologicalTraits {
 
 /// All traits and counts of a body.
 MorphologicalTraits morphologicalTraits(const Body& body);
+
+/// The eight traits and the three symmetries averaged field by field (the counts stay 0).
+MorphologicalTraits meanTraits(const std::vector<const MorphologicalTraits*>& traits);
 
 }  // namespace lamarck

@@ -33,8 +33,8 @@
 // such a vector is never selected over one with a finite fitness, and is reported as -inf.
 // Every random draw comes from one Rng seeded by the constructor's seed, in a fixed order
 // (initial noise member by member, then per iteration: the permutation or two, and for every
-// candidate d* when it is forced, and the crossover mask). The same seed and the same fitness values give the same result
-// bit for bit, whatever the evaluator's parallelism.
+// candidate d* when it is forced, and the crossover mask). The same seed and the same fitness values give the same
+// result bit for bit, whatever the evaluator's parallelism.
 //
 // A zero-dimensional vector (a body without hinges) is rejected with std::invalid_argument:
 // such a body has nothing to learn, and the caller is expected to handle it before learning.

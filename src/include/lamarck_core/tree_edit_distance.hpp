@@ -71,4 +71,8 @@ int treeEditDistance(const LabelledTree& a, const LabelledTree& b);
 /// treeEditDistance(bodyTree(a, labels), bodyTree(b, labels)).
 int bodyTreeEditDistance(const Body& a, const Body& b, BodyTreeLabels labels = BodyTreeLabels::kTypeAndRotation);
 
+/// Morphological diversity: the mean tree edit distance (default labels) over all pairs of the
+/// bodies; 0 for fewer than two.
+double morphologicalDiversity(const std::vector<const Body*>& bodies);
+
 }  // namespace lamarck
