@@ -11,11 +11,13 @@ generation and fitness.
 """
 import argparse
 import sys
+from pathlib import Path
 
 import rosbag
-import yaml
 
-TYPE_NAMES = {0: "core", 1: "brick", 2: "hinge"}
+# The report's package sits beside this script (also when it runs through rosrun's relay).
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from lamarck_report.robot_files import write_robot_file  # noqa: E402
 
 
 def read_bag(path):
@@ -30,17 +32,6 @@ def read_bag(path):
             elif last_generation is None or msg.index >= last_generation.index:
                 last_generation = msg
     return info, individuals, last_generation
-
-
-def robot_document(individual, inherited):
-    modules = []
-    for module in individual.body.modules:
-        entry = {"type": TYPE_NAMES.get(module.type, str(module.type))}
-        if module.parent >= 0:
-            entry.update({"parent": int(module.parent), "slot": int(module.slot), "rotation": 90 * int(module.rotation)})
-        modules.append(entry)
-    weights = individual.inherited.weights if inherited else individual.learned.weights
-    return {"name": f"individual_{individual.id}", "body": modules, "brain": [float(w) for w in weights]}
 
 
 def main(argv=None):
@@ -74,8 +65,9 @@ def main(argv=None):
             print(f"export_robot: {args.bag} holds no individual {args.id} (ids 0 to {max(individuals, default=-1)})",
                   file=sys.stderr)
             return 1
-    with open(args.out, "w") as stream:
-        yaml.safe_dump(robot_document(individual, args.inherited), stream, default_flow_style=None, sort_keys=False)
+    body = [(m.type, m.rotation, m.parent, m.slot) for m in individual.body.modules]
+    weights = individual.inherited.weights if args.inherited else individual.learned.weights
+    write_robot_file(args.out, f"individual_{individual.id}", body, weights)
     if args.config_out:
         with open(args.config_out, "w") as stream:
             stream.write(info.config_yaml)

@@ -21,9 +21,9 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 from .figures import Figure, save, task_targets  # noqa: E402
+from .robot_files import write_robot_file  # noqa: E402
 
 BEST_PICTURES = 5
-TYPE_NAMES = {0: "core", 1: "brick", 2: "hinge"}
 VIDEO_FPS = 25
 RENDER_TIMEOUT = 600
 
@@ -49,15 +49,8 @@ def render_command():
 
 
 def robot_file(robot, path):
-    """Write a robot file (body and learned brain) that evaluate, learn, watch and render read."""
-    modules = []
-    for kind, rotation, parent, slot in robot.body:
-        module = {"type": TYPE_NAMES.get(kind, str(kind))}
-        if parent >= 0:
-            module.update({"parent": parent, "slot": slot, "rotation": 90 * rotation})
-        modules.append(module)
-    document = {"name": f"robot_{robot.id}", "body": modules, "brain": list(robot.learned)}
-    path.write_text(yaml.safe_dump(document, default_flow_style=None, sort_keys=False))
+    """Write a robot file of the robot's body and learned brain."""
+    write_robot_file(path, f"robot_{robot.id}", robot.body, robot.learned)
 
 
 def config_file(run, path):
