@@ -25,6 +25,11 @@ class Figure:
     caption: str
 
 
+def whole_generations(ax):
+    """Ticks at whole generations only."""
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+
+
 def draw_band(ax, x, mean, half, color, alpha):
     ok = np.isfinite(half)
     if ok.any():
@@ -61,7 +66,7 @@ def plot_fitness(systems, out, eff):
         ax.axhline(eff["darwinian_final_mean_max_fitness"], color="red", ls=":", lw=1)
         ax.axvline(eff["lamarckian_generation_reaching_it"], color="red", ls=":", lw=1)
     ax.set_xlabel("generation")
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    whole_generations(ax)
     ax.set_ylabel("fitness (after learning)")
     ax.set_title("Population fitness: mean (lines) and max (dots), 95% CI over runs")
     ax.legend(fontsize=8)
@@ -108,7 +113,7 @@ def plot_newborn_before(systems, out, tests):
         ax.plot([], [], "s", color=system.color, label=system.name)
     ax.plot([], [], "o", color="red", ms=3, label="mean")
     ax.set_xlabel("generation")
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    whole_generations(ax)
     ax.set_ylabel("fitness before learning")
     title = "Newborn fitness before learning (all runs merged)"
     text = p_text(tests, "newborn_fitness_before")
@@ -137,7 +142,7 @@ def plot_parents_offspring(systems, out):
             draw_band(ax, x[ok], mean[ok], half[ok], system.color, 0.2)
         ax.set_title(system.name)
         ax.set_xlabel("generation")
-        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+        whole_generations(ax)
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("mean fitness after learning")
@@ -165,7 +170,7 @@ def plot_learning_delta(systems, out, tests):
     text = p_text(tests, "learning_delta")
     ax.set_title("Learning delta of the newborns" + (f"\n{text}" if text else ""), fontsize=10)
     ax.set_xlabel("generation")
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    whole_generations(ax)
     ax.set_ylabel("fitness after - before learning")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
@@ -193,7 +198,7 @@ def plot_delta_of_delta(ax, pairs):
     ax.axhline(0, color="black", lw=0.8)
     ax.set_title("Delta of learning delta (evolved - fixed body)", fontsize=10)
     ax.set_xlabel("generation")
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    whole_generations(ax)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
 
@@ -221,13 +226,19 @@ def target_xy(target):
     return float(target[0]), float(target[1])
 
 
+def best_final(system, count, usable):
+    """The `count` fittest robots for which usable(robot) holds, of the last generations of
+    all runs, as (run, robot) pairs; ties by bag, then id."""
+    pool = [(run.robots[i].fitness_after, run.bag, run.robots[i].id, run, run.robots[i])
+            for run in system.runs if run.final
+            for i in run.final.population if i in run.robots and usable(run.robots[i])]
+    pool.sort(key=lambda item: (-item[0], item[1], item[2]))
+    return [(run, robot) for _, _, _, run, robot in pool[:count]]
+
+
 def best_final_robots(system, count=TOP_TRAJECTORIES):
     """The `count` fittest robots of the last generations of all runs, with a path."""
-    pool = [(run.robots[i].fitness_after, run.bag, run.robots[i])
-            for run in system.runs if run.final
-            for i in run.final.population if i in run.robots and len(run.robots[i].path)]
-    pool.sort(key=lambda item: (-item[0], item[1], item[2].id))
-    return [robot for _, _, robot in pool[:count]]
+    return [robot for _, robot in best_final(system, count, lambda robot: len(robot.path))]
 
 
 def plot_trajectories(systems, out, notes):

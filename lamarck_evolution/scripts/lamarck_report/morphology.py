@@ -17,10 +17,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 import numpy as np  # noqa: E402
-from matplotlib.ticker import MaxNLocator  # noqa: E402
 from scipy import stats  # noqa: E402
 
-from .figures import Figure, draw_band, save  # noqa: E402
+from .figures import Figure, draw_band, save, whole_generations  # noqa: E402
 from .stats import mean_ci  # noqa: E402
 
 TRAITS = ("branching", "limbs", "length_of_limbs", "coverage", "joints", "proportion", "size",
@@ -90,10 +89,6 @@ def fill_missing(run, notes):
         generation.diversity = float(diversity)
     notes.add(f"{run.bag}: no morphology recorded; computed from the recorded bodies")
     return True
-
-
-def whole_generations(ax):
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
 
 
 def has_traits(system):

@@ -20,12 +20,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from .figures import Figure, save, task_targets  # noqa: E402
+from .figures import Figure, best_final, save, task_targets  # noqa: E402
 from .robot_files import write_robot_file  # noqa: E402
 
 BEST_PICTURES = 5
 VIDEO_FPS = 25
 RENDER_TIMEOUT = 600
+
+
+def has_body(robot):
+    return bool(robot.body)
 
 
 def render_command():
@@ -64,22 +68,13 @@ def targets_argument(run, notes):
     return ",".join(f"{x:.6g},{y:.6g}" for x, y in targets)
 
 
-def best_of(system, count):
-    """The `count` fittest robots of the systems' final populations, with the run of each."""
-    pool = [(run.robots[i].fitness_after, run.bag, run.robots[i].id, run, run.robots[i])
-            for run in system.runs if run.final
-            for i in run.final.population if i in run.robots and run.robots[i].body]
-    pool.sort(key=lambda item: (-item[0], item[1], item[2]))
-    return [(run, robot) for _, _, _, run, robot in pool[:count]]
-
-
 def plot_best_robots(systems, out, notes):
     command = render_command()
     if command is None:
         notes.add("pictures of the best robots skipped: no renderer (rosrun lamarck_sim render), or neither a "
                   "display nor xvfb-run")
         return None
-    chosen = [(s, best_of(s, BEST_PICTURES)) for s in systems]
+    chosen = [(s, best_final(s, BEST_PICTURES, has_body)) for s in systems]
     chosen = [(s, best) for s, best in chosen if best]
     if not chosen:
         return None
@@ -152,7 +147,8 @@ def write_video(systems, out, notes):
         return []
     written = []
     for system in systems:
-        best = [(run, robot) for run, robot in best_of(system, BEST_PICTURES) if robot.qpos is not None]
+        best = [(run, robot) for run, robot in best_final(system, BEST_PICTURES, has_body)
+                if robot.qpos is not None]
         if not best:
             notes.add(f"video of {system.name} skipped: no recorded states in its bags")
             continue
