@@ -105,3 +105,6 @@ evolution:
   brain_parent: before_learning # the parent with the better fitness before learning gives the brain (the code)
   darwinian_initial_write_back: false   # the paper: no Darwinian individual inherits learned weights
   max_in_flight: 25             # Learn requests in flight at once (a whole generation)
+
+recording:                      # what the bag keeps besides the results (changes no result)
+  motion_rate: 25               # Hz of each individual's whole recorded state, for replay in rviz; 0: none

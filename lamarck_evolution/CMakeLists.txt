@@ -8,24 +8,32 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag)
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag tf2_msgs visualization_msgs)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(mujoco REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES lamarck_evolution_ros
-  CATKIN_DEPENDS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag)
+  CATKIN_DEPENDS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag tf2_msgs visualization_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 add_definitions(-DLAMARCK_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/paper.yaml")
 
-add_library(lamarck_evolution_ros src/run_record.cpp src/evolver.cpp)
-target_link_libraries(lamarck_evolution_ros ${catkin_LIBRARIES})
+add_library(lamarck_evolution_ros src/run_record.cpp src/evolver.cpp src/replay_source.cpp src/replay_scene.cpp)
+target_link_libraries(lamarck_evolution_ros ${catkin_LIBRARIES} mujoco::mujoco)
 add_dependencies(lamarck_evolution_ros ${catkin_EXPORTED_TARGETS})
 
 add_executable(evolver src/evolver_node.cpp)
 target_link_libraries(evolver lamarck_evolution_ros ${catkin_LIBRARIES})
+
+# Replay from a run's bag without simulation: live in rviz, or as a standard replay bag.
+add_executable(replay src/replay_main.cpp)
+target_link_libraries(replay lamarck_evolution_ros ${catkin_LIBRARIES} CLI11::CLI11)
+add_executable(export_replay src/export_replay_main.cpp)
+target_link_libraries(export_replay lamarck_evolution_ros ${catkin_LIBRARIES} CLI11::CLI11)
 
 add_executable(ted src/ted_main.cpp)
 target_link_libraries(ted ${catkin_LIBRARIES} CLI11::CLI11)
@@ -34,7 +42,7 @@ add_executable(body_measures src/body_measures_main.cpp)
 target_link_libraries(body_measures ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
-  catkin_install_python(PROGRAMS scripts/report.py scripts/replay.py scripts/export_robot.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  catkin_install_python(PROGRAMS scripts/report.py scripts/export_robot DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # report.py imports its package from beside itself, so it is installed beside it.
   install(DIRECTORY scripts/lamarck_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
           PATTERN "__pycache__" EXCLUDE)
@@ -46,7 +54,7 @@ if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report
   catkin_add_nosetests(test/test_report_page.py)
 endif()
 
-install(TARGETS lamarck_evolution_ros evolver ted body_measures
+install(TARGETS lamarck_evolution_ros evolver replay export_replay ted body_measures
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -12,6 +12,8 @@
   <depend>lamarck_sim</depend>
   <depend>roscpp</depend>
   <depend>rosbag</depend>
+  <depend>tf2_msgs</depend>
+  <depend>visualization_msgs</depend>
   <exec_depend>ffmpeg</exec_depend>
   <exec_depend>xvfb</exec_depend>
   <exec_depend>python3-rosbag</exec_depend>

@@ -26,7 +26,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 add_definitions(-DLAMARCK_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/paper.yaml")
 
 # Message conversions and the server logic, shared by the nodes of the other packages.
-add_library(lamarck_sim_ros src/conversions.cpp src/sim_server.cpp src/scene_publisher.cpp)
+add_library(lamarck_sim_ros src/conversions.cpp src/sim_server.cpp src/scene_messages.cpp src/scene_publisher.cpp)
 target_link_libraries(lamarck_sim_ros ${catkin_LIBRARIES})
 add_dependencies(lamarck_sim_ros ${catkin_EXPORTED_TARGETS})
 

@@ -125,6 +125,7 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
         srv.request.inherited = lamarck_sim::weightsToMsg(born.inherited);
         srv.request.seed = evolution_->learningSeed(id);
         srv.request.task = lamarck_sim::taskToMsg(config_.task);
+        srv.request.motion_rate = config_.recording.motion_rate;
       }
       bool answered = false;
       for (std::size_t attempt = 0; attempt < 3 * learners_.size() && !answered && ros::ok(); ++attempt) {
@@ -152,6 +153,14 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
       const std::lock_guard<std::mutex> lock(mutex);
       try {
         evolution_->setLearned(id, result);
+        // The motion first: a crash between the two leaves a motion whose individual is learned
+        // again on resume (and recorded again, the same), never an individual without its motion.
+        if (!srv.response.motion.time.empty()) {
+          lamarck_msgs::RecordedMotion motion;
+          motion.id = id;
+          motion.motion = srv.response.motion;
+          recorder_->write(kMotionsTopic, motion);
+        }
         recorder_->write(kIndividualsTopic, individualToMsg(evolution_->individual(id), srv.response.trajectory));
       } catch (const std::exception& e) {
         ROS_ERROR("evolver: individual %u: %s", id, e.what());

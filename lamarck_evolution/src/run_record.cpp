@@ -26,7 +26,7 @@ RunContents readRun(const std::string& path) {
   RunContents contents;
   try {
     rosbag::Bag bag(path, rosbag::bagmode::Read);
-    rosbag::View view(bag);
+    rosbag::View view(bag, rosbag::TopicQuery({kRunInfoTopic, kIndividualsTopic, kGenerationsTopic}));
     for (const rosbag::MessageInstance& m : view) {
       if (m.getTopic() == kRunInfoTopic) {
         if (auto info = m.instantiate<lamarck_msgs::RunInfo>()) {
@@ -71,6 +71,7 @@ void RunRecorder::append(const std::string& topic, const Message& msg) {
 void RunRecorder::write(const std::string& topic, const lamarck_msgs::RunInfo& msg) { append(topic, msg); }
 void RunRecorder::write(const std::string& topic, const lamarck_msgs::Individual& msg) { append(topic, msg); }
 void RunRecorder::write(const std::string& topic, const lamarck_msgs::Generation& msg) { append(topic, msg); }
+void RunRecorder::write(const std::string& topic, const lamarck_msgs::RecordedMotion& msg) { append(topic, msg); }
 
 lamarck_msgs::CppnGenome genomeToMsg(const lamarck::CppnGenome& genome) {
   const lamarck::CppnGenomeRecord r = genome.toRecord();

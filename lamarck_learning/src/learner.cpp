@@ -1,5 +1,7 @@
 #include "lamarck_learning/learner.hpp"
 
+#include <cmath>
+#include <stdexcept>
 #include <thread>
 
 #include "lamarck_sim/conversions.hpp"
@@ -25,6 +27,9 @@ std::vector<lamarck::EvaluationResult> resultsFromResponse(const lamarck_msgs::E
         r.final_position = r.core_positions.back();
       }
     }
+    if (k < res.motions.size()) {
+      r.motion = lamarck_sim::motionFromMsg(res.motions[k]);
+    }
   }
   return results;
 }
@@ -49,7 +54,7 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
 std::vector<lamarck::EvaluationResult> Learner::evaluateBatch(const lamarck_msgs::RobotBody& body,
                                                               const lamarck_msgs::TaskSettings& task,
                                                               const std::vector<std::vector<double>>& batch,
-                                                              std::vector<long>& counts) {
+                                                              std::vector<long>& counts, double motion_rate) {
   const std::size_t n = std::min(servers_.size(), batch.size());
   std::vector<std::vector<lamarck::EvaluationResult>> shares(n);
   std::vector<std::string> errors(n);
@@ -63,6 +68,7 @@ std::vector<lamarck::EvaluationResult> Learner::evaluateBatch(const lamarck_msgs
       lamarck_msgs::Evaluate srv;
       srv.request.body = body;
       srv.request.task = task;
+      srv.request.motion_rate = motion_rate;
       for (std::size_t k = begin; k < end; ++k) {
         srv.request.brains.push_back(lamarck_sim::weightsToMsg(batch[k]));
       }
@@ -107,16 +113,36 @@ std::vector<lamarck::EvaluationResult> Learner::evaluateBatch(const lamarck_msgs
   return results;
 }
 
+lamarck_msgs::Motion Learner::recordMotion(const lamarck_msgs::RobotBody& body, const lamarck_msgs::TaskSettings& task,
+                                           const lamarck::LearningOutcome& outcome, double motion_rate,
+                                           std::vector<long>& counts) {
+  // Learning evaluates its batches without recording the whole state (it would multiply the
+  // responses' size for vectors that are thrown away); the best vector is simulated once more
+  // with it. Simulation is deterministic, so this is the evaluation learning scored.
+  const std::vector<lamarck::EvaluationResult> again =
+      evaluateBatch(body, task, {outcome.weights}, counts, motion_rate);
+  const double fitness = again.front().fitness;
+  if (!(fitness == outcome.fitness_after) && !(std::isnan(fitness) && std::isnan(outcome.fitness_after))) {
+    throw std::runtime_error("recording the best brain's motion gave fitness " + std::to_string(fitness) +
+                             ", learning found " + std::to_string(outcome.fitness_after) +
+                             ": the sim servers do not simulate alike");
+  }
+  return lamarck_sim::motionToMsg(again.front().motion);
+}
+
 bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res) {
   try {
     const lamarck::Body body = lamarck_sim::bodyFromMsg(req.body, config_.robot.max_modules);
     const lamarck::TaskConfig task = lamarck_sim::taskFromMsg(req.task);
     lamarck::validateTask(task);
+    if (!std::isfinite(req.motion_rate) || req.motion_rate < 0.0) {
+      throw std::invalid_argument("motion_rate must be 0 (none) or positive");
+    }
     const lamarck_msgs::RobotBody body_msg = lamarck_sim::bodyToMsg(body);
     std::vector<long> counts(servers_.size(), 0);
     const lamarck::LearningOutcome outcome = lamarck::learnBrain(
         body, req.inherited.weights, req.seed, config_, [&](const std::vector<std::vector<double>>& batch) {
-          return evaluateBatch(body_msg, req.task, batch, counts);
+          return evaluateBatch(body_msg, req.task, batch, counts, 0.0);
         });
     res.success = true;
     res.learned = outcome.learned;
@@ -126,6 +152,9 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
     res.evaluations = static_cast<std::uint32_t>(outcome.evaluations);
     res.best_fitness_history = outcome.best_fitness_history;
     res.trajectory = lamarck_sim::trajectoryToMsg(outcome.best);
+    if (outcome.learned && req.motion_rate > 0.0) {
+      res.motion = recordMotion(body_msg, req.task, outcome, req.motion_rate, counts);
+    }
     for (long c : counts) {
       res.evaluations_per_server.push_back(static_cast<std::uint32_t>(c));
     }

@@ -85,6 +85,24 @@ lamarck_msgs::Trajectory trajectoryToMsg(const lamarck::EvaluationResult& result
   return msg;
 }
 
+lamarck_msgs::Motion motionToMsg(const lamarck::Motion& motion) {
+  lamarck_msgs::Motion msg;
+  msg.rate = motion.rate;
+  msg.time = motion.times;
+  msg.qpos_width = static_cast<std::uint32_t>(motion.qpos_width);
+  msg.qpos = motion.qpos;
+  return msg;
+}
+
+lamarck::Motion motionFromMsg(const lamarck_msgs::Motion& msg) {
+  lamarck::Motion motion;
+  motion.rate = msg.rate;
+  motion.times = msg.time;
+  motion.qpos_width = static_cast<int>(msg.qpos_width);
+  motion.qpos = msg.qpos;
+  return motion;
+}
+
 }  // namespace lamarck_sim
 
 namespace lamarck_sim {

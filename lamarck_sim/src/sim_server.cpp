@@ -21,7 +21,7 @@ void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_m
       batch.push_back(brain.weights);
     }
     const lamarck::TaskConfig task = taskFromMsg(req.task);
-    const std::vector<lamarck::EvaluationResult> results = simulator.evaluate(batch, task, threads);
+    const std::vector<lamarck::EvaluationResult> results = simulator.evaluate(batch, task, threads, req.motion_rate);
     std::string unstable;
     for (std::size_t k = 0; k < results.size(); ++k) {
       const auto& r = results[k];
@@ -29,6 +29,9 @@ void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_m
       res.targets_reached.push_back(static_cast<std::uint32_t>(r.targets_reached));
       res.stable.push_back(r.stable);
       res.trajectories.push_back(trajectoryToMsg(r));
+      if (req.motion_rate > 0.0) {
+        res.motions.push_back(motionToMsg(r.motion));
+      }
       if (!r.stable) {
         unstable += (unstable.empty() ? "" : "; ") + ("vector " + std::to_string(k) + ": " + r.problem);
       }
@@ -52,7 +55,12 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   if (threads_ <= 0) {
     threads_ = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   }
-  scene_ = std::make_unique<ScenePublisher>(nh, "world", "");
+  // Frame names carry a prefix (by default the namespace), so that the watch sessions of several
+  // sim servers can share one ROS graph.
+  SceneFrames frames;
+  private_nh.param<std::string>("fixed_frame", frames.fixed_frame, frames.fixed_frame);
+  private_nh.param<std::string>("frame_prefix", frames.prefix, framePrefixOf(nh.getNamespace()));
+  scene_ = std::make_unique<ScenePublisher>(nh, frames);
   evaluate_service_ = nh.advertiseService("evaluate", &SimServer::evaluate, this);
   watch_service_ = nh.advertiseService("watch", &SimServer::watch, this);
   ROS_INFO("sim_server: %d threads, timestep %g s (%s), config %s", threads_, config_.physics.timestep,

@@ -198,6 +198,11 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("max_in_flight", e.max_in_flight);
     s.finish();
   }
+  {
+    auto s = section_of("recording");
+    s.read("motion_rate", c.recording.motion_rate);
+    s.finish();
+  }
 }
 
 Config fromNode(const YAML::Node& root) {
@@ -277,6 +282,14 @@ void validateConfig(const Config& c) {
   require(c.evolution.offspring <= c.evolution.population, "evolution.offspring must not exceed the population");
   require(c.evolution.max_in_flight >= 1, "evolution.max_in_flight must be at least 1");
   require(c.threads >= 0, "threads must be non-negative");
+  const double motion_rate = c.recording.motion_rate;
+  require(std::isfinite(motion_rate) && motion_rate >= 0.0 && motion_rate <= 1000.0,
+          "recording.motion_rate must be in [0, 1000] Hz");
+  if (motion_rate > 0.0) {
+    const double steps = 1.0 / (motion_rate * c.physics.timestep);
+    require(std::fabs(steps - std::round(steps)) < 1e-6 * steps,
+            "recording.motion_rate: its sample period must be a whole number of physics timesteps");
+  }
 }
 
 Config parseConfig(const std::string& yaml_text) {

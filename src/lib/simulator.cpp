@@ -112,7 +112,8 @@ double dropHeight(const mjModel* model) {
 
 Simulator::~Simulator() = default;
 
-std::string Simulator::checkBatch(const std::vector<std::vector<double>>& batch, const TaskConfig& task) const {
+std::string Simulator::checkBatch(const std::vector<std::vector<double>>& batch, const TaskConfig& task,
+                                  double motion_rate) const {
   if (batch.empty()) {
     return "the batch holds no weight vectors";
   }
@@ -121,6 +122,12 @@ std::string Simulator::checkBatch(const std::vector<std::vector<double>>& batch,
     const double dt = config_.physics.timestep;
     stepsPer(1.0 / task.control_rate, dt, "control");
     stepsPer(1.0 / task.sample_rate, dt, "sample");
+    if (!std::isfinite(motion_rate) || motion_rate < 0.0) {
+      throw std::invalid_argument("the motion rate must be 0 (none) or positive");
+    }
+    if (motion_rate > 0.0) {
+      stepsPer(1.0 / motion_rate, dt, "motion");
+    }
   } catch (const std::exception& e) {
     return std::string("task: ") + e.what();
   }
@@ -134,8 +141,8 @@ std::string Simulator::checkBatch(const std::vector<std::vector<double>>& batch,
 }
 
 std::vector<EvaluationResult> Simulator::evaluate(const std::vector<std::vector<double>>& batch, const TaskConfig& task,
-                                                  int threads) const {
-  const std::string problem = checkBatch(batch, task);
+                                                  int threads, double motion_rate) const {
+  const std::string problem = checkBatch(batch, task, motion_rate);
   if (!problem.empty()) {
     throw std::invalid_argument(problem);
   }
@@ -148,7 +155,7 @@ std::vector<EvaluationResult> Simulator::evaluate(const std::vector<std::vector<
   auto worker = [&]() {
     DataPtr data(mj_makeData(model_.get()));
     for (std::size_t k = next++; k < batch.size(); k = next++) {
-      results[k] = run(data.get(), batch[k], task, nullptr, 0.0);
+      results[k] = run(data.get(), batch[k], task, nullptr, 0.0, motion_rate);
     }
   };
   if (threads == 1) {
@@ -167,17 +174,17 @@ std::vector<EvaluationResult> Simulator::evaluate(const std::vector<std::vector<
 }
 
 EvaluationResult Simulator::evaluateOne(const std::vector<double>& weights, const TaskConfig& task,
-                                        const FrameCallback& on_frame, double frame_period) const {
-  const std::string problem = checkBatch({weights}, task);
+                                        const FrameCallback& on_frame, double frame_period, double motion_rate) const {
+  const std::string problem = checkBatch({weights}, task, motion_rate);
   if (!problem.empty()) {
     throw std::invalid_argument(problem);
   }
   DataPtr data(mj_makeData(model_.get()));
-  return run(data.get(), weights, task, on_frame, frame_period);
+  return run(data.get(), weights, task, on_frame, frame_period, motion_rate);
 }
 
 EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, const TaskConfig& task,
-                                const FrameCallback& on_frame, double frame_period) const {
+                                const FrameCallback& on_frame, double frame_period, double motion_rate) const {
   using Clock = std::chrono::steady_clock;
   Clock::duration stepping{0};
   const mjModel* m = model_.get();
@@ -185,6 +192,7 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   const int control_steps = stepsPer(1.0 / task.control_rate, dt, "control");
   const int sample_steps = stepsPer(1.0 / task.sample_rate, dt, "sample");
   const int frame_steps = on_frame ? std::max(1, static_cast<int>(std::lround(frame_period / dt))) : 0;
+  const int motion_steps = motion_rate > 0.0 ? stepsPer(1.0 / motion_rate, dt, "motion") : 0;
   const auto total_steps = static_cast<long>(std::lround(task.duration / dt));
   const double control_period = 1.0 / task.control_rate;
 
@@ -221,6 +229,19 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   result.times.reserve(samples_expected);
   result.core_positions.reserve(samples_expected);
   result.qpos.reserve(samples_expected * static_cast<std::size_t>(m->nq));
+  Motion& motion = result.motion;
+  const auto recordMotion = [&]() {
+    motion.times.push_back(d->time);
+    motion.qpos.insert(motion.qpos.end(), d->qpos, d->qpos + m->nq);
+  };
+  if (motion_steps > 0) {
+    motion.rate = motion_rate;
+    motion.qpos_width = m->nq;
+    const auto motion_samples = static_cast<std::size_t>(total_steps / motion_steps + 1);
+    motion.times.reserve(motion_samples);
+    motion.qpos.reserve(motion_samples * static_cast<std::size_t>(m->nq));
+    recordMotion();
+  }
   sample();
   if (on_frame) {
     on_frame(m, d);
@@ -263,6 +284,9 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
     stepping += Clock::now() - before_step;
     if ((step + 1) % sample_steps == 0) {
       sample();
+    }
+    if (motion_steps > 0 && (step + 1) % motion_steps == 0) {
+      recordMotion();
     }
     if (frame_steps > 0 && (step + 1) % frame_steps == 0) {
       on_frame(m, d);

@@ -40,7 +40,7 @@ def merged_config(path):
 def read_bag(path):
     individuals, generations, info = {}, {}, None
     with rosbag.Bag(path) as bag:
-        for topic, msg, _ in bag.read_messages():
+        for topic, msg, _ in bag.read_messages(topics=["/lamarck/run_info", INDIVIDUALS, GENERATIONS]):
             if topic == INDIVIDUALS:
                 individuals.setdefault(msg.id, msg)
             elif topic == GENERATIONS:
@@ -204,7 +204,7 @@ class EvolutionTest(unittest.TestCase):
         bag = self.bags[("lamarckian", 1, "/a/learn")]
         robot = os.path.join(self.dir, "best.yaml")
         config = os.path.join(self.dir, "best_config.yaml")
-        out = subprocess.run(["rosrun", "lamarck_evolution", "export_robot.py", bag, "--best", "--out", robot,
+        out = subprocess.run(["rosrun", "lamarck_evolution", "export_robot", bag, "--best", "--out", robot,
                               "--config-out", config], capture_output=True, text=True, timeout=120)
         self.assertEqual(out.returncode, 0, out.stderr)
         last = generations[max(generations)]
@@ -215,7 +215,7 @@ class EvolutionTest(unittest.TestCase):
         self.assertEqual(evaluated.returncode, 0, evaluated.stderr)
         self.assertEqual(json.loads(evaluated.stdout.strip().splitlines()[-1])["fitness"], best.fitness_after)
         # An id the bag does not hold: a message, no file.
-        missing = subprocess.run(["rosrun", "lamarck_evolution", "export_robot.py", bag, "9999", "--out",
+        missing = subprocess.run(["rosrun", "lamarck_evolution", "export_robot", bag, "9999", "--out",
                                   os.path.join(self.dir, "none.yaml")], capture_output=True, text=True, timeout=120)
         self.assertNotEqual(missing.returncode, 0)
         self.assertIn("no individual 9999", missing.stderr)

@@ -2,13 +2,16 @@
 //
 // Topics: /lamarck/run_info (RunInfo, once, first), /lamarck/individuals (Individual, one per
 // individual ever made, in the order learning finished), /lamarck/generations (Generation,
-// one per completed generation). The bag is closed after every message, so that it is always
-// complete and indexed on disk: an evolver killed at any time leaves a readable bag to resume.
+// one per completed generation), /lamarck/motions (RecordedMotion: the whole state of each
+// individual's evaluated brain at recording.motion_rate, written just before the individual). The bag is closed after
+// every message, so that it is always complete and indexed on disk: an evolver killed at any time leaves a readable bag
+// to resume.
 #pragma once
 
 #include <lamarck_msgs/Generation.h>
 #include <lamarck_msgs/Individual.h>
 #include <lamarck_msgs/MorphologicalTraits.h>
+#include <lamarck_msgs/RecordedMotion.h>
 #include <lamarck_msgs/RunInfo.h>
 
 #include <map>
@@ -22,6 +25,7 @@ namespace lamarck_evolution {
 constexpr const char* kRunInfoTopic = "/lamarck/run_info";
 constexpr const char* kIndividualsTopic = "/lamarck/individuals";
 constexpr const char* kGenerationsTopic = "/lamarck/generations";
+constexpr const char* kMotionsTopic = "/lamarck/motions";
 
 /// What an existing bag holds (for resuming).
 struct RunContents {
@@ -41,6 +45,7 @@ class RunRecorder {
   void write(const std::string& topic, const lamarck_msgs::RunInfo& msg);
   void write(const std::string& topic, const lamarck_msgs::Individual& msg);
   void write(const std::string& topic, const lamarck_msgs::Generation& msg);
+  void write(const std::string& topic, const lamarck_msgs::RecordedMotion& msg);
   const std::string& path() const { return path_; }
 
  private:

@@ -24,11 +24,16 @@ class Learner {
   bool learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res);
   /// Evaluates a batch by splitting it into one contiguous share per server, in parallel; a
   /// share whose server fails goes to the next server. Adds to counts[s] the vectors server s
-  /// evaluated.
+  /// evaluated. With a positive motion_rate the results carry their motions.
   std::vector<lamarck::EvaluationResult> evaluateBatch(const lamarck_msgs::RobotBody& body,
                                                        const lamarck_msgs::TaskSettings& task,
                                                        const std::vector<std::vector<double>>& batch,
-                                                       std::vector<long>& counts);
+                                                       std::vector<long>& counts, double motion_rate);
+  /// The motion of the learned vector, from one more evaluation of it; throws when that
+  /// evaluation's fitness differs from the one learning found.
+  lamarck_msgs::Motion recordMotion(const lamarck_msgs::RobotBody& body, const lamarck_msgs::TaskSettings& task,
+                                    const lamarck::LearningOutcome& outcome, double motion_rate,
+                                    std::vector<long>& counts);
 
   lamarck::Config config_;
   std::vector<std::string> servers_;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <lamarck_msgs/CpgWeights.h>
+#include <lamarck_msgs/Motion.h>
 #include <lamarck_msgs/RobotBody.h>
 #include <lamarck_msgs/TaskSettings.h>
 #include <lamarck_msgs/Trajectory.h>
@@ -10,6 +11,7 @@
 
 #include "lamarck_core/body.hpp"
 #include "lamarck_core/config.hpp"
+#include "lamarck_core/motion.hpp"
 #include "lamarck_core/simulator.hpp"
 
 namespace lamarck_sim {
@@ -24,6 +26,9 @@ lamarck_msgs::TaskSettings taskToMsg(const lamarck::TaskConfig& task);
 lamarck_msgs::CpgWeights weightsToMsg(const std::vector<double>& weights);
 
 lamarck_msgs::Trajectory trajectoryToMsg(const lamarck::EvaluationResult& result);
+
+lamarck_msgs::Motion motionToMsg(const lamarck::Motion& motion);
+lamarck::Motion motionFromMsg(const lamarck_msgs::Motion& msg);
 
 }  // namespace lamarck_sim
 

@@ -1,34 +1,35 @@
-// Publishes a simulated robot for rviz: a tf frame per module (from the "module_<i>" sites)
-// and a MarkerArray with a box per collision geom, the path so far and the targets.
+// Publishes a simulated robot for rviz: the scene's tf frames and its MarkerArray (topic
+// "robot_markers" in the node handle's namespace).
 #pragma once
 
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
-#include <string>
 #include <vector>
 
 #include "lamarck_core/config.hpp"
-
-struct mjModel_;
-struct mjData_;
+#include "lamarck_sim/scene_messages.hpp"
 
 namespace lamarck_sim {
 
 class ScenePublisher {
  public:
-  /// frame: the fixed frame (e.g. "world"); prefix goes before every module frame name.
-  ScenePublisher(ros::NodeHandle& nh, std::string frame, std::string prefix);
+  ScenePublisher(ros::NodeHandle& nh, SceneFrames frames);
 
-  /// Publishes the state in `data` (its kinematics must be current), the path so far and targets.
+  /// Publishes the state in `data` (its kinematics must be current), the path so far and the
+  /// targets, stamped `stamp` (now when not given).
   void publish(const mjModel_* model, const mjData_* data, const std::vector<lamarck::Vec2>& path,
-               const std::vector<lamarck::Vec2>& targets, double target_tolerance);
+               const std::vector<lamarck::Vec2>& targets, double target_tolerance, ros::Time stamp = ros::Time());
+
+  /// Publishes a scene made elsewhere (e.g. from a recorded motion).
+  void publish(const SceneMessages& scene);
+
+  const SceneFrames& frames() const { return frames_; }
 
  private:
   tf2_ros::TransformBroadcaster broadcaster_;
   ros::Publisher markers_;
-  std::string frame_;
-  std::string prefix_;
+  SceneFrames frames_;
 };
 
 }  // namespace lamarck_sim

@@ -20,8 +20,9 @@ void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_m
 
 class SimServer {
  public:
-  /// Reads ~config (YAML path), ~threads (default: the config's, 0 = all cores) and
-  /// ~frame_rate (Hz of live frames, default 30).
+  /// Reads ~config (YAML path), ~threads (default: the config's, 0 = all cores),
+  /// ~frame_rate (Hz of live frames, default 30), ~fixed_frame (default "world") and
+  /// ~frame_prefix (before every frame name of a watch; default: the namespace, e.g. "a/").
   SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
 
  private:

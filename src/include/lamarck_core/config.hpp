@@ -159,6 +159,14 @@ struct EvolutionConfig {
   int max_in_flight = 25;  ///< Learn requests in flight at once
 };
 
+/// What a run records besides what the experiment computes. Changes no result.
+struct RecordingConfig {
+  /// Samples per simulated second of the whole state of each individual's evaluated brain (its
+  /// motion), recorded in the run's bag for replay without simulation; 0: none. A sample
+  /// period must be a whole number of physics timesteps.
+  double motion_rate = 25.0;
+};
+
 struct Config {
   RobotConfig robot;
   PhysicsConfig physics;
@@ -168,6 +176,7 @@ struct Config {
   CppnConfig cppn;
   RevdeConfig revde;
   EvolutionConfig evolution;
+  RecordingConfig recording;
   int threads = 0;  ///< simulation threads; 0 = the machine's cores
 };
 

@@ -14,6 +14,7 @@
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/cpg.hpp"
 #include "lamarck_core/mjcf_builder.hpp"
+#include "lamarck_core/motion.hpp"
 
 struct mjData_;
 
@@ -30,6 +31,9 @@ struct EvaluationResult {
   std::vector<std::array<double, 3>> core_positions;
   int qpos_width = 0;
   std::vector<double> qpos;  ///< qpos_width values per sample
+  /// The whole state at the motion rate asked for (for replay without simulation); empty when
+  /// none was asked for.
+  Motion motion;
   /// Wall time spent inside mj_step: the benchmark sets it against the evaluation's wall time
   /// to show what the controller, steering, sampling and bookkeeping add to the physics.
   double stepping_seconds = 0.0;
@@ -53,21 +57,25 @@ class Simulator {
   const mjModel_* model() const { return model_.get(); }
 
   /// Checks a batch before any simulation: returns an empty string or the first problem.
-  std::string checkBatch(const std::vector<std::vector<double>>& batch, const TaskConfig& task) const;
+  /// `motion_rate` (Hz, 0: none) must be a whole number of timesteps per sample.
+  std::string checkBatch(const std::vector<std::vector<double>>& batch, const TaskConfig& task,
+                         double motion_rate = 0.0) const;
 
   /// Evaluates every vector of the batch with up to `threads` workers (0: the machine's
-  /// cores). Throws std::invalid_argument when checkBatch finds a problem.
+  /// cores), recording each one's motion at `motion_rate` when it is positive. Throws
+  /// std::invalid_argument when checkBatch finds a problem. Recording changes no result.
   std::vector<EvaluationResult> evaluate(const std::vector<std::vector<double>>& batch, const TaskConfig& task,
-                                         int threads) const;
+                                         int threads, double motion_rate = 0.0) const;
 
   /// Evaluates one vector in the calling thread, calling `on_frame` every `frame_period`
   /// simulated seconds (and at the start) when given.
   EvaluationResult evaluateOne(const std::vector<double>& weights, const TaskConfig& task,
-                               const FrameCallback& on_frame = nullptr, double frame_period = 0.0) const;
+                               const FrameCallback& on_frame = nullptr, double frame_period = 0.0,
+                               double motion_rate = 0.0) const;
 
  private:
   EvaluationResult run(mjData_* data, const std::vector<double>& weights, const TaskConfig& task,
-                       const FrameCallback& on_frame, double frame_period) const;
+                       const FrameCallback& on_frame, double frame_period, double motion_rate) const;
 
   Body body_;
   Config config_;

@@ -1,0 +1,110 @@
+// replay RUN.bag [--best | --rank K | --id N] [--rate R] [--frame-rate F] [--inherited B] [--loop B]
+//
+// Plays an individual of a run's bag in rviz from its recorded motion, without simulating it:
+// a tf frame per module and the robot's markers, at real time or R times faster. A bag without
+// the individual's motion (recorded before motions were) is simulated again here, with the
+// configuration the bag records, and the replay says so.
+#include <ros/ros.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "lamarck_evolution/replay_scene.hpp"
+#include "lamarck_evolution/replay_source.hpp"
+#include "lamarck_sim/conversions.hpp"
+#include "lamarck_sim/scene_publisher.hpp"
+
+namespace {
+
+struct Options {
+  std::string bag;
+  bool best = false;
+  std::uint32_t rank = 0;
+  std::int64_t id = -1;
+  double rate = 1.0;
+  double frame_rate = 30.0;
+  bool inherited = false;
+  bool loop = false;
+};
+
+/// Plays the scene once from t = 0 to its end; false when ROS shut down on the way.
+bool playOnce(lamarck_evolution::ReplayScene& scene, lamarck_sim::ScenePublisher& publisher, const Options& options) {
+  const ros::Time start = ros::Time::now();
+  const ros::WallTime wall_start = ros::WallTime::now();
+  const double speed = options.rate > 0.0 ? options.rate : 1.0;
+  const auto frames = static_cast<long>(std::floor(scene.duration() * options.frame_rate + 1e-9));
+  for (long f = 0; f <= frames && ros::ok(); ++f) {
+    const double t = static_cast<double>(f) / options.frame_rate;
+    if (options.rate > 0.0) {
+      const ros::WallDuration wait = wall_start + ros::WallDuration(t / options.rate) - ros::WallTime::now();
+      if (wait > ros::WallDuration(0)) {
+        wait.sleep();
+      }
+    }
+    scene.poseAt(t);
+    // Stamped on the replay's own schedule: simulated time t shows at start + t / rate.
+    const lamarck_sim::SceneMessages messages = scene.messages(start + ros::Duration(t / speed), publisher.frames());
+    publisher.publish(messages);
+  }
+  return ros::ok();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "replay", ros::init_options::AnonymousName);
+  std::vector<std::string> args;
+  ros::removeROSArgs(argc, argv, args);
+  Options options;
+  CLI::App app{"Replay an individual of a run's bag in rviz (tf frames and markers) from its recorded motion"};
+  app.add_option("bag", options.bag, "the run's bag")->required();
+  // Unset values (rank 0, id -1) let a launch file pass all three.
+  app.add_flag("--best", options.best, "the fittest individual of the last generation (the default)");
+  app.add_option("--rank", options.rank, "the K-th fittest of the last generation (1: the fittest; 0: unset)");
+  app.add_option("--id", options.id, "the individual with this id (-1: unset)");
+  app.add_option("--rate", options.rate, "times real time (1: real time; 0: as fast as possible)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--frame-rate", options.frame_rate, "frames per simulated second")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--inherited", options.inherited, "true: the brain as born, before learning (simulated here)");
+  app.add_option("--loop", options.loop, "true: play again from the start until stopped");
+  std::vector<const char*> cli_args;
+  for (const std::string& a : args) {
+    cli_args.push_back(a.c_str());
+  }
+  try {
+    app.parse(static_cast<int>(cli_args.size()), cli_args.data());
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (static_cast<int>(options.best) + static_cast<int>(options.rank > 0) + static_cast<int>(options.id >= 0) > 1) {
+      throw std::invalid_argument("give one of --best, --rank K and --id N");
+    }
+    const lamarck_evolution::ReplaySource source(options.bag);
+    const lamarck_evolution::Selection selection =
+        options.id >= 0 ? lamarck_evolution::Selection::id(static_cast<std::uint32_t>(options.id))
+                        : lamarck_evolution::Selection::rank(options.rank > 0 ? options.rank : 1);
+    const std::uint32_t chosen = source.select(selection);
+    const lamarck_msgs::Individual& individual = source.individual(chosen);
+    const lamarck_evolution::ReplayPlan plan = lamarck_evolution::planReplay(
+        individual, source.motion(chosen), source.config(), options.inherited, source.config().recording.motion_rate);
+    std::cout << "replay: " << selection.describe() << ": individual " << individual.id << " of generation "
+              << individual.generation << ", recorded fitness " << plan.fitness << "; " << plan.note << std::endl;
+    const lamarck::Body body = lamarck_sim::bodyFromMsg(individual.body, source.config().robot.max_modules);
+    lamarck_evolution::ReplayScene scene(body, source.config(), plan.motion);
+    ros::NodeHandle nh;
+    ros::NodeHandle private_nh("~");
+    lamarck_sim::SceneFrames frames;
+    private_nh.param<std::string>("fixed_frame", frames.fixed_frame, frames.fixed_frame);
+    private_nh.param<std::string>("frame_prefix", frames.prefix, lamarck_sim::framePrefixOf(nh.getNamespace()));
+    lamarck_sim::ScenePublisher publisher(nh, frames);
+    // Give rviz and tf listeners a moment to connect before the first frame.
+    ros::WallDuration(0.5).sleep();
+    while (playOnce(scene, publisher, options) && options.loop) {
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "replay: " << e.what() << std::endl;
+    return 1;
+  }
+}

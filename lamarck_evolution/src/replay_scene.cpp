@@ -1,0 +1,100 @@
+#include "lamarck_evolution/replay_scene.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "lamarck_sim/conversions.hpp"
+
+namespace lamarck_evolution {
+
+namespace {
+
+std::string shortNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::string fitnessText(double fitness) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(6) << fitness;
+  return out.str();
+}
+
+}  // namespace
+
+ReplayPlan planReplay(const lamarck_msgs::Individual& individual, const std::optional<lamarck_msgs::Motion>& recorded,
+                      const lamarck::Config& config, bool inherited, double rate) {
+  ReplayPlan plan;
+  const double recorded_fitness = inherited ? individual.fitness_before : individual.fitness_after;
+  plan.fitness = recorded_fitness;
+  if (recorded && !inherited) {
+    plan.motion = lamarck_sim::motionFromMsg(*recorded);
+    const std::string problem = plan.motion.problem();
+    if (problem.empty()) {
+      plan.note = "its recorded motion (" + shortNumber(plan.motion.rate) + " Hz), no simulation";
+      return plan;
+    }
+    plan.note = "the recorded motion is unusable (" + problem + "): ";
+  } else if (!inherited) {
+    plan.note = individual.was_learned
+                    ? "the bag holds no motion of it (recorded before motions were, or with recording.motion_rate 0): "
+                    : "it was not learned (a body without hinges), so no motion was recorded: ";
+  }
+  const lamarck::Body body = lamarck_sim::bodyFromMsg(individual.body, config.robot.max_modules);
+  const lamarck::Simulator simulator(body, config);
+  const std::vector<double>& weights = inherited ? individual.inherited.weights : individual.learned.weights;
+  const lamarck::EvaluationResult result = simulator.evaluateOne(weights, config.task, nullptr, 0.0, rate);
+  plan.motion = result.motion;
+  plan.simulated = true;
+  plan.simulated_fitness = result.fitness;
+  plan.note += "simulated again with the run's recorded configuration: fitness " + fitnessText(result.fitness) +
+               " (recorded " + fitnessText(recorded_fitness) + ")";
+  return plan;
+}
+
+void ReplayScene::DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
+
+ReplayScene::ReplayScene(const lamarck::Body& body, const lamarck::Config& config, lamarck::Motion motion)
+    : simulator_(body, config), motion_(std::move(motion)), task_(config.task) {
+  const std::string problem = motion_.problem();
+  if (!problem.empty()) {
+    throw std::runtime_error(problem);
+  }
+  if (motion_.qpos_width != simulator_.model()->nq) {
+    throw std::runtime_error("the motion has " + std::to_string(motion_.qpos_width) +
+                             " state values per sample, the body " + std::to_string(simulator_.model()->nq) +
+                             ": it is another body's");
+  }
+  data_.reset(mj_makeData(simulator_.model()));
+  poseAt(0.0);
+}
+
+ReplayScene::~ReplayScene() = default;
+
+void ReplayScene::poseAt(double t) {
+  time_ = t;
+  const std::vector<double> state = motion_.stateAt(t);
+  std::copy(state.begin(), state.end(), data_->qpos);
+  mj_kinematics(simulator_.model(), data_.get());
+}
+
+lamarck::Vec2 ReplayScene::core() const { return lamarck::corePosition(data_.get()); }
+
+lamarck_sim::SceneMessages ReplayScene::messages(const ros::Time& stamp, const lamarck_sim::SceneFrames& frames) const {
+  std::vector<lamarck::Vec2> path;
+  const auto width = static_cast<std::size_t>(motion_.qpos_width);
+  for (std::size_t k = 0; k < motion_.samples() && motion_.times[k] < time_; ++k) {
+    path.push_back(lamarck::Vec2{motion_.qpos[k * width], motion_.qpos[k * width + 1]});
+  }
+  path.push_back(core());
+  return lamarck_sim::sceneMessages(simulator_.model(), data_.get(), path, task_.targets, task_.target_tolerance, stamp,
+                                    frames);
+}
+
+}  // namespace lamarck_evolution

@@ -1,0 +1,203 @@
+#!/usr/bin/env python3
+"""rostest: replaying a run's individuals from its bag, without simulation.
+
+A tiny Lamarckian run through the real nodes gives a bag with motions. The replay node on it
+publishes a tf frame for every module of the chosen body, and its core frame follows the
+recorded trajectory sample for sample; on a copy of the bag without motions it simulates again
+(and says so) with the same result. export_replay writes /tf and markers in simulated time, and
+`rosbag play --clock` of it gives a tf listener the frames and /clock the bag's times. rviz with
+the shipped configuration, under Xvfb, shows the module colours during a replay."""
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+import unittest
+
+import rosbag
+import rospy
+import rostest
+import tf2_ros
+from rosgraph_msgs.msg import Clock
+from tf2_msgs.msg import TFMessage
+
+MOTIONS = "/lamarck/motions"
+FRAME_RATE = 25.0  # replay frames per simulated second: the recorded motion rate, so frames fall on samples
+
+
+def read_run(path):
+    info, individuals, generations, motions = None, {}, {}, {}
+    with rosbag.Bag(path) as bag:
+        for topic, msg, _ in bag.read_messages():
+            if topic == "/lamarck/run_info":
+                info = msg
+            elif topic == "/lamarck/individuals":
+                individuals[msg.id] = msg
+            elif topic == "/lamarck/generations":
+                generations[msg.index] = msg
+            elif topic == MOTIONS:
+                motions[msg.id] = msg.motion
+    return info, individuals, generations, motions
+
+
+def fittest(individuals, generations):
+    last = generations[max(generations)]
+    return sorted(last.population, key=lambda i: (-individuals[i].fitness_after, i))
+
+
+class FrameRecorder:
+    """Every transform of one child frame seen on /tf, in arrival order."""
+
+    def __init__(self, child):
+        self.child = child
+        self.seen = []
+        self.subscriber = rospy.Subscriber("/tf", TFMessage, self.on_tf, queue_size=1000)
+
+    def on_tf(self, msg):
+        for t in msg.transforms:
+            if t.child_frame_id == self.child:
+                p = t.transform.translation
+                self.seen.append((t.header.stamp.to_sec(), (p.x, p.y, p.z)))
+
+    def close(self):
+        self.subscriber.unregister()
+
+
+class ReplayTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_replay")
+        rospy.wait_for_service("/a/learn", timeout=60.0)
+        cls.dir = tempfile.mkdtemp(prefix="lamarck_replay_test_")
+        cls.bag = os.path.join(cls.dir, "run.bag")
+        subprocess.run(["rosrun", "lamarck_evolution", "evolver", "__name:=evolver_replay_test",
+                        "_config:=" + rospy.get_param("~config"), "_mode:=lamarckian", "_seed:=2",
+                        "_bag:=" + cls.bag, "_learners:=/a/learn"], check=True, timeout=300)
+        cls.info, cls.individuals, cls.generations, cls.motions = read_run(cls.bag)
+        cls.tf = tf2_ros.Buffer(cache_time=rospy.Duration(600))
+        cls.listener = tf2_ros.TransformListener(cls.tf)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def replay(self, bag, ns, *args):
+        recorder = FrameRecorder(ns + "/module_0")
+        time.sleep(0.5)
+        out = subprocess.run(["rosrun", "lamarck_evolution", "replay", bag, *args, "--frame-rate", str(FRAME_RATE),
+                              "__ns:=/" + ns], capture_output=True, text=True, timeout=120)
+        time.sleep(0.5)
+        recorder.close()
+        self.assertEqual(out.returncode, 0, out.stderr)
+        return out.stdout, recorder.seen
+
+    def assert_follows_recording(self, individual, motion, seen, rate):
+        """Frame k of the replay shows the recorded sample k; the recorded trajectory (at the
+        task's sample rate) is every few frames of it."""
+        self.assertGreater(len(seen), 0.8 * len(motion.time), "too few core frames arrived")
+        width = motion.qpos_width
+        # Stamps follow the replay's schedule (t / rate after its start): place each frame on the
+        # frame grid, and anchor the grid at the frame whose position matches a sample exactly.
+        first_stamp = seen[0][0]
+        offsets = [round((stamp - first_stamp) * rate * FRAME_RATE) for stamp, _ in seen]
+        start = None
+        for k in range(len(motion.time)):
+            if tuple(motion.qpos[k * width:k * width + 3]) == seen[0][1]:
+                start = k
+                break
+        self.assertIsNotNone(start, "the first core frame is none of the recorded samples")
+        for offset, (_, position) in zip(offsets, seen):
+            k = start + offset
+            self.assertLess(k, len(motion.time))
+            for axis in range(3):
+                self.assertAlmostEqual(position[axis], motion.qpos[k * width + axis], places=12)
+        trajectory = individual.trajectory
+        samples_per_point = round(FRAME_RATE / (len(trajectory.time) - 1) * trajectory.time[-1])
+        by_frame = {start + offset: position for offset, (_, position) in zip(offsets, seen)}
+        checked = 0
+        for j, point in enumerate(trajectory.core):
+            frame = j * samples_per_point
+            if frame in by_frame:
+                self.assertAlmostEqual(by_frame[frame][0], point.x, places=12)
+                self.assertAlmostEqual(by_frame[frame][1], point.y, places=12)
+                self.assertAlmostEqual(by_frame[frame][2], point.z, places=12)
+                checked += 1
+        self.assertGreater(checked, 0.8 * len(trajectory.core))
+
+    def test_bag_records_a_motion_per_learned_individual(self):
+        learned = {i for i, ind in self.individuals.items() if ind.was_learned}
+        self.assertEqual(set(self.motions), learned)
+        for i in learned:
+            motion = self.motions[i]
+            self.assertEqual(motion.rate, 25.0)
+            self.assertEqual(len(motion.qpos), len(motion.time) * motion.qpos_width)
+            self.assertAlmostEqual(motion.time[-1], self.individuals[i].trajectory.time[-1])
+
+    def test_replay_of_the_best_publishes_every_module_and_the_recorded_path(self):
+        best = fittest(self.individuals, self.generations)[0]
+        individual = self.individuals[best]
+        out, seen = self.replay(self.bag, "replay_best", "--best", "--rate", "2")
+        self.assertIn("individual %d of generation %d" % (best, individual.generation), out)
+        self.assertIn("no simulation", out)
+        for m in range(len(individual.body.modules)):
+            self.assertTrue(self.tf.can_transform("world", "replay_best/module_%d" % m, rospy.Time(0),
+                                                  rospy.Duration(2.0)), "no frame for module %d" % m)
+        self.assert_follows_recording(individual, self.motions[best], seen, 2.0)
+
+    def test_replay_by_id_and_rank_and_a_clear_error(self):
+        ranking = fittest(self.individuals, self.generations)
+        out, _ = self.replay(self.bag, "replay_rank", "--rank", "2", "--rate", "0")
+        self.assertIn("individual %d of generation" % ranking[1], out)
+        out, _ = self.replay(self.bag, "replay_id", "--id", "0", "--rate", "0")
+        self.assertIn("individual 0 of generation 0", out)
+        missing = subprocess.run(["rosrun", "lamarck_evolution", "replay", self.bag, "--id", "999"],
+                                 capture_output=True, text=True, timeout=60)
+        self.assertNotEqual(missing.returncode, 0)
+        self.assertIn("no individual 999", missing.stderr)
+
+    def test_a_bag_without_motions_is_simulated_again_with_the_same_path(self):
+        old = os.path.join(self.dir, "without_motions.bag")
+        with rosbag.Bag(self.bag) as source, rosbag.Bag(old, "w") as target:
+            for topic, msg, stamp in source.read_messages(raw=True):
+                if topic != MOTIONS:
+                    target.write(topic, msg, stamp, raw=True)
+        best = fittest(self.individuals, self.generations)[0]
+        out, seen = self.replay(old, "replay_old", "--best", "--rate", "2")
+        self.assertIn("simulated again", out)
+        self.assert_follows_recording(self.individuals[best], self.motions[best], seen, 2.0)
+
+    def test_export_replay_bag_plays_with_rosbag(self):
+        out_bag = os.path.join(self.dir, "replay.bag")
+        subprocess.run(["rosrun", "lamarck_evolution", "export_replay", self.bag, "--best", "2", "--out", out_bag,
+                        "--prefix", "exported/"], check=True, timeout=120)
+        ranking = fittest(self.individuals, self.generations)
+        counts, end = {}, 0.0
+        with rosbag.Bag(out_bag) as bag:
+            for topic, msg, stamp in bag.read_messages():
+                counts[topic] = counts.get(topic, 0) + 1
+                end = stamp.to_sec()
+                if topic == "/tf":
+                    for t in msg.transforms:
+                        self.assertEqual(t.header.stamp, stamp)
+        frames = sum(len(self.motions[i].time) for i in ranking[:2])
+        self.assertEqual(counts, {"/tf": frames, "/robot_markers": frames})
+        # Exporting over an existing file is refused and leaves it alone.
+        again = subprocess.run(["rosrun", "lamarck_evolution", "export_replay", self.bag, "--out", out_bag],
+                               capture_output=True, text=True, timeout=60)
+        self.assertNotEqual(again.returncode, 0)
+        self.assertIn("exists already", again.stderr)
+
+        clocks = []
+        clock = rospy.Subscriber("/clock", Clock, lambda msg: clocks.append(msg.clock.to_sec()))
+        subprocess.run(["rosbag", "play", "--clock", "-q", "-r", "4", out_bag], check=True, timeout=120)
+        clock.unregister()
+        for m in range(len(self.individuals[ranking[1]].body.modules)):
+            self.assertTrue(self.tf.can_transform("world", "exported/module_%d" % m, rospy.Time(0),
+                                                  rospy.Duration(2.0)), "no exported frame for module %d" % m)
+        self.assertTrue(clocks, "rosbag play --clock published no clock")
+        self.assertGreaterEqual(min(clocks), 1.0 - 1e-6)
+        self.assertLessEqual(max(clocks), end + 1e-6)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("lamarck_tests", "replay", ReplayTest)
