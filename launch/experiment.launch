@@ -7,6 +7,9 @@
   <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag"/>
   <arg name="threads" default="0"/>        <!-- sim threads; 0: the machine's cores -->
   <arg name="ns" default="$(arg mode)_$(arg seed)"/>
+  <!-- seconds between the evolver's progress lines: at most one per min, at least one per max -->
+  <arg name="progress_min_interval" default="30.0"/>
+  <arg name="progress_max_interval" default="60.0"/>
 
   <group ns="$(arg ns)">
     <node pkg="lamarck_sim" type="sim_server" name="sim_server" output="log">
@@ -22,6 +25,8 @@
       <param name="mode" value="$(arg mode)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="bag" value="$(arg bag)"/>
+      <param name="progress_min_interval" value="$(arg progress_min_interval)"/>
+      <param name="progress_max_interval" value="$(arg progress_max_interval)"/>
       <rosparam param="learners" subst_value="true">[/$(arg ns)/learn]</rosparam>
     </node>
   </group>

@@ -4,13 +4,16 @@
 #include <lamarck_msgs/Progress.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <thread>
 
+#include "lamarck_core/progress.hpp"
 #include "lamarck_sim/conversions.hpp"
 
 namespace lamarck_evolution {
@@ -40,6 +43,9 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   learners_ = lamarck_sim::readNameList(private_nh, "learners", {"learn"});
   config_ = lamarck::loadConfig(config_path);
   private_nh.param("max_in_flight", max_in_flight_, config_.evolution.max_in_flight);
+  private_nh.param("progress_min_interval", progress_min_interval_, kDefaultProgressMinInterval);
+  private_nh.param("progress_max_interval", progress_max_interval_, kDefaultProgressMaxInterval);
+  lamarck::ProgressClock(progress_min_interval_, progress_max_interval_, 0.0);  // throws on bad intervals
   if (bag.empty()) {
     throw std::runtime_error("~bag (the run's bag file) must be given");
   }
@@ -108,11 +114,14 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
     evolution_->setLearned(id, learningFromMsg(recorded->second));
     evaluations_total_ += recorded->second.evaluations;
   }
+  const auto generation = static_cast<std::uint32_t>(evolution_->completedGenerations());
   std::mutex mutex;
+  std::condition_variable news;  // a newborn was learned, or a worker ended
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::size_t done = ids.size() - todo.size();
-  publishProgress(done, ids.size());
+  lamarck::ProgressClock clock(progress_min_interval_, progress_max_interval_, elapsedSeconds());
+  publishProgress(generation, done, ids.size());
   auto worker = [&](std::size_t w) {
     // Each worker keeps to one learner, spreading the load; on failure it tries the others.
     for (std::size_t k = next++; k < todo.size() && !failed && ros::ok(); k = next++) {
@@ -162,17 +171,44 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
       evaluations_here_ += result.evaluations;
       ++learned_here_;
       best_so_far_ = std::max(best_so_far_, result.fitness_after);
-      const lamarck_msgs::Progress progress = publishProgress(++done, ids.size());
-      // A line per learned newborn, so that a run at the paper's scale is not silent for hours.
-      ROS_INFO("evolver: generation %u: %zu/%zu learned (individual %u: fitness %.4f -> %.4f), %.1f evaluations/s",
-               progress.generation, done, ids.size(), id, result.fitness_before, result.fitness_after,
-               progress.evaluations_per_second);
+      const lamarck_msgs::Progress progress = publishProgress(generation, ++done, ids.size());
+      // The bag records every newborn; the log only has the throttled progress lines below.
+      ROS_DEBUG("evolver: generation %u: %zu/%zu learned (individual %u: fitness %.4f -> %.4f), %.1f evaluations/s",
+                generation, done, ids.size(), id, result.fitness_before, result.fitness_after,
+                progress.evaluations_per_second);
+      clock.changed();
+      news.notify_one();
     }
   };
   std::vector<std::thread> pool;
   const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(max_in_flight_), todo.size());
+  std::size_t running = workers;
   for (std::size_t w = 0; w < workers; ++w) {
-    pool.emplace_back(worker, w);
+    pool.emplace_back([&, w] {
+      worker(w);
+      const std::lock_guard<std::mutex> lock(mutex);
+      --running;
+      news.notify_one();
+    });
+  }
+  {
+    // This thread writes the progress lines while the workers learn: after news once the minimum
+    // interval has passed, and after the maximum interval even when no newborn finished.
+    std::unique_lock<std::mutex> lock(mutex);
+    while (running > 0) {
+      news.wait_for(lock, std::chrono::duration<double>(std::max(0.0, clock.nextDue() - elapsedSeconds())));
+      const double now = elapsedSeconds();
+      if (running > 0 && !failed && ros::ok() && clock.due(now)) {
+        const lamarck_msgs::Progress progress = publishProgress(generation, done, ids.size());
+        ROS_INFO(
+            "evolver: generation %u/%u: %u/%u newborns learned, %.1f evaluations/s, %s left in the generation, %s "
+            "left in the run",
+            generation, progress.generations - 1, progress.individuals_done, progress.individuals_total,
+            progress.evaluations_per_second, lamarck::formatDuration(progress.eta_generation_seconds).c_str(),
+            lamarck::formatDuration(progress.eta_seconds).c_str());
+        clock.logged(now);
+      }
+    }
   }
   for (auto& t : pool) {
     t.join();
@@ -180,23 +216,29 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
   return !failed && ros::ok();
 }
 
-lamarck_msgs::Progress Evolver::publishProgress(std::size_t done, std::size_t total) {
+double Evolver::elapsedSeconds() const { return (ros::WallTime::now() - started_).toSec(); }
+
+lamarck_msgs::Progress Evolver::publishProgress(std::uint32_t generation, std::size_t done, std::size_t total) {
   lamarck_msgs::Progress msg;
   msg.mode = lamarck::evolutionModeName(mode_);
-  msg.generation = static_cast<std::uint32_t>(evolution_->completedGenerations());
+  msg.generation = generation;
   msg.generations = static_cast<std::uint32_t>(config_.evolution.generations);
   msg.individuals_done = static_cast<std::uint32_t>(done);
   msg.individuals_total = static_cast<std::uint32_t>(total);
   msg.best_fitness = best_so_far_;
   msg.mean_fitness = mean_so_far_;
-  const double elapsed = (ros::WallTime::now() - started_).toSec();
-  msg.evaluations_per_second = elapsed > 0.0 ? static_cast<double>(evaluations_here_) / elapsed : 0.0;
-  // Individuals still to learn in the whole run, at this process's pace.
-  const int g = evolution_->completedGenerations();
-  const long remaining_generations = std::max(0, config_.evolution.generations - g - 1);
-  const double remaining =
-      static_cast<double>(total - done) + static_cast<double>(remaining_generations) * config_.evolution.offspring;
-  msg.eta_seconds = learned_here_ > 0 ? remaining * elapsed / static_cast<double>(learned_here_) : -1.0;
+  lamarck::ProgressCounts counts;
+  counts.generation_done = done;
+  counts.generation_total = total;
+  counts.later_individuals = lamarck::laterIndividuals(config_.evolution.generations, config_.evolution.offspring,
+                                                       static_cast<int>(generation));
+  counts.learned_here = learned_here_;
+  counts.evaluations_here = evaluations_here_;
+  counts.elapsed_seconds = std::max(0.0, elapsedSeconds());  // the wall clock may step back
+  const lamarck::ProgressEstimate estimate = lamarck::estimateProgress(counts);
+  msg.evaluations_per_second = estimate.evaluations_per_second;
+  msg.eta_seconds = estimate.eta_run_seconds;
+  msg.eta_generation_seconds = estimate.eta_generation_seconds;
   progress_.publish(msg);
   return msg;
 }
@@ -214,13 +256,13 @@ bool Evolver::run() {
     if (previous_.generations.count(summary.index) == 0) {
       recorder_->write(kGenerationsTopic, generationToMsg(summary, evaluations_total_, wall));
     }
-    const lamarck_msgs::Progress progress = publishProgress(newborns.size(), newborns.size());
-    const std::string time_left = progress.eta_seconds < 0.0
-                                      ? std::string("time left unknown")
-                                      : "about " + std::to_string(std::lround(progress.eta_seconds)) + " s left";
-    ROS_INFO("evolver: generation %u/%d: best %.4f mean %.4f (newborns before learning %.4f), %.1f evaluations/s, %s",
-             summary.index, config_.evolution.generations - 1, summary.best_fitness, summary.mean_fitness,
-             summary.mean_fitness_before, progress.evaluations_per_second, time_left.c_str());
+    const lamarck_msgs::Progress progress = publishProgress(summary.index, newborns.size(), newborns.size());
+    ROS_INFO(
+        "evolver: generation %u/%d: best %.4f mean %.4f (newborns before learning %.4f), %.1f evaluations/s, %s "
+        "left in the run",
+        summary.index, config_.evolution.generations - 1, summary.best_fitness, summary.mean_fitness,
+        summary.mean_fitness_before, progress.evaluations_per_second,
+        lamarck::formatDuration(progress.eta_seconds).c_str());
   }
   if (evolution_->done()) {
     ROS_INFO("evolver: run complete: %s", recorder_->path().c_str());

@@ -78,11 +78,6 @@ ProgressClock::ProgressClock(double min_interval, double max_interval, double no
   }
 }
 
-void ProgressClock::restart(double now) {
-  last_ = now;
-  changed_ = false;
-}
-
 bool ProgressClock::due(double now) const {
   const double since = now - last_;
   return (changed_ && since >= min_interval_) || since >= max_interval_;

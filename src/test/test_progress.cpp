@@ -132,14 +132,6 @@ TEST(ProgressClock, LinesFollowTheRuleOverALongStretch) {
   EXPECT_EQ(lines, 20 + 5);
 }
 
-TEST(ProgressClock, RestartStartsTheIntervalsAgainWithoutNews) {
-  lamarck::ProgressClock clock(kMin, kMax, 0.0);
-  clock.changed();
-  clock.restart(50.0);
-  EXPECT_FALSE(clock.due(50.0 + kMin));
-  EXPECT_TRUE(clock.due(50.0 + kMax));
-}
-
 TEST(ProgressClock, RejectsIntervalsOutOfOrder) {
   EXPECT_THROW(lamarck::ProgressClock(kMax, kMin, 0.0), std::invalid_argument);
   EXPECT_THROW(lamarck::ProgressClock(-1.0, kMax, 0.0), std::invalid_argument);

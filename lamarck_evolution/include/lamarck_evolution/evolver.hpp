@@ -18,11 +18,18 @@
 
 namespace lamarck_evolution {
 
+/// Default seconds between two progress lines while a generation is learned: at most one line per
+/// kDefaultProgressMinInterval, and at least one per kDefaultProgressMaxInterval.
+inline constexpr double kDefaultProgressMinInterval = 30.0;
+inline constexpr double kDefaultProgressMaxInterval = 60.0;
+
 class Evolver {
  public:
   /// Reads ~config, ~mode (lamarckian | darwinian | fixed_body_lamarckian | fixed_body_darwinian), ~seed, ~bag,
   /// ~learners (Learn service names, default ["learn"]) and ~max_in_flight (default: the config's). An existing bag is
-  /// resumed: it must hold a run of the same mode, seed and configuration.
+  /// resumed: it must hold a run of the same mode, seed and configuration. ~progress_min_interval and
+  /// ~progress_max_interval (seconds, defaults above) space the progress lines; like ~max_in_flight they are
+  /// deployment settings, not part of the experiment.
   Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
 
   /// Runs to the end (or until ROS shuts down); returns false when the run could not finish.
@@ -31,8 +38,10 @@ class Evolver {
  private:
   /// Learns the newborns that the bag does not hold yet, writing each to the bag when done.
   bool learnNewborns(const std::vector<std::uint32_t>& ids);
-  /// Publishes the run's progress and returns what it published.
-  lamarck_msgs::Progress publishProgress(std::size_t done, std::size_t total);
+  /// Publishes the run's progress in generation `generation` and returns what it published.
+  lamarck_msgs::Progress publishProgress(std::uint32_t generation, std::size_t done, std::size_t total);
+  /// Seconds since this process started.
+  double elapsedSeconds() const;
 
   lamarck::Config config_;
   std::string config_yaml_;
@@ -40,6 +49,8 @@ class Evolver {
   std::uint64_t seed_ = 0;
   std::vector<std::string> learners_;
   int max_in_flight_ = 1;
+  double progress_min_interval_ = kDefaultProgressMinInterval;
+  double progress_max_interval_ = kDefaultProgressMaxInterval;
   std::unique_ptr<lamarck::Evolution> evolution_;
   std::unique_ptr<RunRecorder> recorder_;
   RunContents previous_;  // what the bag held when this process started

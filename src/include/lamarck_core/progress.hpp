@@ -55,9 +55,6 @@ class ProgressClock {
   /// both finite. `now` starts the first interval.
   ProgressClock(double min_interval, double max_interval, double now);
 
-  /// Starts the intervals again at `now` (e.g. when a generation starts, right after its own
-  /// line), with nothing changed.
-  void restart(double now);
   /// Notes that something worth a line happened (a newborn was learned).
   void changed() { changed_ = true; }
   /// Whether a line is due at `now`.
