@@ -34,7 +34,8 @@ add_executable(body_measures src/body_measures_main.cpp)
 target_link_libraries(body_measures ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
-  catkin_install_python(PROGRAMS scripts/report.py scripts/replay.py scripts/export_robot.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  catkin_install_python(PROGRAMS scripts/report.py scripts/replay.py scripts/export_robot.py
+                        scripts/progress_display.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # report.py imports its package from beside itself, so it is installed beside it.
   install(DIRECTORY scripts/lamarck_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
           PATTERN "__pycache__" EXCLUDE)
@@ -44,6 +45,7 @@ if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report
   catkin_add_nosetests(test/test_report.py)
   catkin_add_nosetests(test/test_ted_command.py)
   catkin_add_nosetests(test/test_report_page.py)
+  catkin_add_nosetests(test/test_progress_display.py)
 endif()
 
 install(TARGETS lamarck_evolution_ros evolver ted body_measures

@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
 # Show the evolver's progress lines as they come, through the pipe to grep below.
 export ROSCONSOLE_STDOUT_LINE_BUFFERED=1 PYTHONUNBUFFERED=1
+source scripts/progress_display.sh
 set +u
 source devel/setup.bash
 set -u
@@ -19,8 +20,10 @@ start=$(date +%s)
 for mode in lamarckian darwinian; do
   bag="$out/${mode}_${seed}.bag"
   echo "=== $mode run (seed $seed, config $config) -> $bag"
+  progress_display_start "/${mode}_${seed}/progress"  # the launch's namespace
   roslaunch --skip-log-check launch/$mode.launch config:="$config" seed:="$seed" bag:="$bag" \
-    2>&1 | grep --line-buffered -E "evolver: |ERROR|FATAL" || true
+    2>&1 | progress_log_filter || true
+  progress_display_stop
   if ! /usr/bin/python3 - "$bag" <<'PY'
 import sys, yaml, rosbag
 with rosbag.Bag(sys.argv[1]) as bag:

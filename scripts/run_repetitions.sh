@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
 # Show the evolver's progress lines as they come, through the pipe to grep below.
 export ROSCONSOLE_STDOUT_LINE_BUFFERED=1 PYTHONUNBUFFERED=1
+source scripts/progress_display.sh
 n="${1:?usage: run_repetitions.sh N [CONFIG] [OUT_DIR] [SYSTEMS...]}"
 config="$(realpath "${2:-config/paper.yaml}")"
 out="$(realpath -m "${3:-results/repetitions}")"
@@ -23,8 +24,10 @@ for seed in $(seq 1 "$n"); do
   for mode in "${systems[@]}"; do
     bag="$out/${mode}_${seed}.bag"
     echo "=== $mode seed $seed -> $bag"
+    progress_display_start "/${mode}_${seed}/progress"  # the launch's namespace
     roslaunch --skip-log-check launch/$mode.launch config:="$config" seed:="$seed" bag:="$bag" \
-      2>&1 | grep --line-buffered -E "evolver: |ERROR|FATAL" || true
+      2>&1 | progress_log_filter || true
+    progress_display_stop
     bags+=("$bag")
   done
 done
