@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Sourced by run_main.sh and run_repetitions.sh: the one-line progress display of a run on a
 # terminal, beside the evolver's log lines. On a terminal the display (progress_display.py, in the
 # background) redraws the last line in place, and each log line first clears it; otherwise (CI, a
