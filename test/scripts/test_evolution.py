@@ -2,7 +2,7 @@
 """rostest: tiny evolution runs of every system through the real nodes, recorded to bags:
 every individual and generation is in the bag; the same seed gives the same run (also with
 another number of sim threads), another seed another run; a run killed mid-generation and
-resumed ends as an unbroken run."""
+resumed ends as an unbroken run; the progress messages the runs publish are consistent."""
 import json
 import os
 import signal
@@ -15,8 +15,11 @@ import rosbag
 import rospy
 import rostest
 import yaml
+from lamarck_msgs.msg import Progress
 
 INDIVIDUALS = "/lamarck/individuals"
+# Where the evolvers started by this test publish their progress (rosrun, no namespace).
+PROGRESS = "/progress"
 GENERATIONS = "/lamarck/generations"
 
 
@@ -78,6 +81,9 @@ class EvolutionTest(unittest.TestCase):
         cls.dir = tempfile.mkdtemp(prefix="lamarck_evolution_test_")
         cls.runs = {}
         cls.bags = {}
+        # Every progress message of every run this test starts (the topic is not in the bags).
+        cls.progress = []
+        cls.progress_subscriber = rospy.Subscriber(PROGRESS, Progress, cls.progress.append, queue_size=100)
 
     def evolver(self, mode, seed, bag, learner="/a/learn", extra=()):
         name = "evolver_%s_%d_%d" % (mode, seed, int(time.time() * 1000) % 100000)
@@ -219,6 +225,25 @@ class EvolutionTest(unittest.TestCase):
                                   os.path.join(self.dir, "none.yaml")], capture_output=True, text=True, timeout=120)
         self.assertNotEqual(missing.returncode, 0)
         self.assertIn("no individual 9999", missing.stderr)
+
+    def test_progress_messages_are_consistent(self):
+        self.run_to_end("lamarckian", 1)  # at least one run; the others' messages count too
+        s = self.settings
+        self.assertGreater(len(self.progress), 0)
+        for msg in list(self.progress):
+            self.assertEqual(msg.generations, s["generations"])
+            self.assertLess(msg.generation, msg.generations)
+            self.assertIn(msg.individuals_total, (s["population"], s["offspring"]))
+            self.assertLessEqual(msg.individuals_done, msg.individuals_total)
+            self.assertGreaterEqual(msg.evaluations_per_second, 0.0)
+            for eta in (msg.eta_seconds, msg.eta_generation_seconds):
+                self.assertTrue(eta >= 0.0 or eta == -1.0, eta)  # -1: not known yet
+            if msg.eta_seconds >= 0.0 and msg.eta_generation_seconds >= 0.0:
+                self.assertLessEqual(msg.eta_generation_seconds, msg.eta_seconds)
+            if msg.generation == msg.generations - 1 and msg.individuals_done == msg.individuals_total:
+                self.assertEqual((msg.eta_seconds, msg.eta_generation_seconds), (0.0, 0.0))
+        # Once newborns are learned, the time left is estimated.
+        self.assertTrue(any(msg.eta_seconds > 0.0 for msg in self.progress))
 
     def test_resume_refuses_another_run(self):
         bag = os.path.join(self.dir, "other.bag")
