@@ -16,5 +16,6 @@
   <exec_depend>xvfb</exec_depend>
   <exec_depend>python3-rosbag</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>rospy</exec_depend>  <!-- replay.py, progress_display.py -->
   <test_depend>rostest</test_depend>
 </package>
