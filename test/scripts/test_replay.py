@@ -14,7 +14,10 @@ import tempfile
 import time
 import unittest
 
+import matplotlib.image
+import numpy
 import rosbag
+import rospkg
 import rospy
 import rostest
 import tf2_ros
@@ -197,6 +200,58 @@ class ReplayTest(unittest.TestCase):
         self.assertTrue(clocks, "rosbag play --clock published no clock")
         self.assertGreaterEqual(min(clocks), 1.0 - 1e-6)
         self.assertLessEqual(max(clocks), end + 1e-6)
+
+
+    def test_rviz_with_the_shipped_configuration_shows_the_module_colours(self):
+        shot = os.path.join(self.dir, "rviz.png")
+        read_end, write_end = os.pipe()
+        xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1280x800x24"],
+                                pass_fds=(write_end,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(write_end)
+        display = ":" + os.read(read_end, 16).decode().strip()
+        os.close(read_end)
+        env = dict(os.environ, DISPLAY=display)
+        config = os.path.join(rospkg.RosPack().get_path("lamarck_sim"), "rviz", "watch.rviz")
+        # rviz and the replay in one namespace: the configuration's marker topic is relative.
+        rviz = subprocess.Popen(["rosrun", "rviz", "rviz", "-d", config, "__ns:=/viewed"], env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        replay = subprocess.Popen(["rosrun", "lamarck_evolution", "replay", self.bag, "--best", "--loop", "true",
+                                   "__ns:=/viewed"], stdout=subprocess.DEVNULL)
+        try:
+            colours = {}
+            deadline = time.time() + 90.0
+            while time.time() < deadline:
+                time.sleep(3.0)
+                subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-f", "x11grab", "-video_size", "1280x800",
+                                "-i", display, "-frames:v", "1", shot], check=True, timeout=60)
+                colours = colour_counts(matplotlib.image.imread(shot))
+                if all(count > 20 for count in colours.values()):
+                    break
+        finally:
+            for process in (replay, rviz, xvfb):
+                process.terminate()
+                process.wait(timeout=30)
+        best = self.individuals[fittest(self.individuals, self.generations)[0]]
+        self.assertGreater(colours["core"], 20, "no core (yellow) in %s: %s" % (shot, colours))
+        self.assertGreater(colours["targets"], 20, "no targets (violet) in %s: %s" % (shot, colours))
+        if any(m.type == 2 for m in best.body.modules):
+            self.assertGreater(colours["hinge"], 20, "no hinge (green) in %s: %s" % (shot, colours))
+        if any(m.type == 1 for m in best.body.modules):
+            self.assertGreater(colours["brick"], 20, "no brick (red) in %s: %s" % (shot, colours))
+
+
+def colour_counts(image):
+    """Pixels of each module colour (core yellow, brick red, hinge green) and of the targets
+    (violet), by the ratios of their channels, which rviz's shading keeps. Only the right part of
+    the window counts: the 3D view, not the panel's icons."""
+    view = image[:, image.shape[1] // 3:, :]
+    r, g, b = (view[:, :, k].astype(numpy.float64) for k in range(3))
+    return {
+        "core": int(numpy.sum((r > 0.5) & (g > 0.6 * r) & (g < r) & (b < 0.35 * r))),
+        "brick": int(numpy.sum((r > 0.4) & (g < 0.4 * r) & (b < 0.4 * r) & (numpy.abs(g - b) < 0.1))),
+        "hinge": int(numpy.sum((g > 0.3) & (r > 0.12 * g) & (r < 0.5 * g) & (b < 0.5 * g))),
+        "targets": int(numpy.sum((b > 0.4) & (r > 0.45 * b) & (r < 0.85 * b) & (g < 0.85 * r))),
+    }
 
 
 if __name__ == "__main__":
