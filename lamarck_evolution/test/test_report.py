@@ -83,6 +83,19 @@ class ReportOnThreeSystems(unittest.TestCase):
             self.assertIn(f"src='{name}'", page)
         self.assertEqual(sorted(f["file"] for f in self.summary["figures"]), sorted(FIGURES))
 
+    def test_best_robots_are_the_fittest_of_the_last_populations_with_their_replay(self):
+        rows = self.summary["best_robots"]
+        page = (self.out / "index.html").read_text()
+        for mode, truths in self.groups.items():
+            pool = sorted(((t.robots[i].fitness_after, t.bag, i) for t in truths for i in t.populations[-1]),
+                          key=lambda item: (-item[0], item[1], item[2]))[:5]
+            listed = [r for r in rows if r["system"] == mode]
+            self.assertEqual([(r["fitness"], r["bag"], r["id"]) for r in listed], pool)
+            self.assertEqual([r["rank"] for r in listed], list(range(1, len(pool) + 1)))
+            for r in listed:
+                self.assertEqual(r["replay"], f"roslaunch lamarck_evolution replay.launch bag:={r['bag']} id:={r['id']}")
+                self.assertIn(r["replay"], page)
+
     def test_counts(self):
         for mode, truths in self.groups.items():
             system = self.summary["systems"][mode]

@@ -10,6 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 
+from . import best_robots as report_best  # noqa: E402
 from . import morphology as report_morphology  # noqa: E402
 from . import pictures  # noqa: E402
 from .figures import (plot_fitness, plot_learning_delta, plot_newborn_before,  # noqa: E402
@@ -84,6 +85,7 @@ def make_report(bags, out, video=False, robot_pictures=True):
         "morphology": morphology,
         "figures": [vars(f) for f in figures if f is not None],
         "videos": videos,
+        "best_robots": report_best.best_robots(systems),
         "warnings": notes.items,
     }
     summary = json_clean(summary)

@@ -4,6 +4,7 @@ and index.html."""
 import html
 import math
 
+from . import best_robots as report_best
 from . import morphology as report_morphology
 from .stats import COMPARED, TEST_METHOD
 
@@ -111,6 +112,11 @@ def method_text(summary):
             "over runs.")
 
 
+BEST_ROBOTS_NOTE = ("The fittest members of each system's last generations (all runs pooled). "
+                    "The replay command plays one in rviz from its recorded motion; "
+                    "`rosrun lamarck_evolution export_robot BAG ID --out ROBOT.yaml` makes it a robot file.")
+
+
 def write_markdown(summary, out):
     parts = ["# Evolution report", "", "Bags: " + ", ".join(f"`{b}`" for b in summary["bags"]),
              "", "## Systems", "", markdown_table(TABLE_HEADER, table_rows(summary)), "",
@@ -125,6 +131,9 @@ def write_markdown(summary, out):
         parts += ["", "## Traits of the final populations, Lamarckian vs Darwinian", "",
                   markdown_table(report_morphology.TRAIT_TEST_HEADER,
                                  report_morphology.trait_test_rows(summary))]
+    if summary.get("best_robots"):
+        parts += ["", "## Best robots", "", report_best.markdown(summary["best_robots"]), "",
+                  BEST_ROBOTS_NOTE]
     parts += ["", "## Figures", ""]
     parts += [f"- `{f['file']}`: {f['caption']}" for f in summary["figures"]]
     if summary.get("videos"):
@@ -155,6 +164,8 @@ def contents(summary):
         items.append("<li><a href='#tests'>Lamarckian vs Darwinian</a></li>")
     if summary["morphology"]["trait_tests"]:
         items.append("<li><a href='#traits'>Traits of the final populations</a></li>")
+    if summary.get("best_robots"):
+        items.append("<li><a href='#best'>Best robots</a></li>")
     items += [f"<li><a href='#{esc(anchor(f['file']))}'>{esc(f['title'])}</a></li>" for f in summary["figures"]]
     if summary.get("videos"):
         items.append("<li><a href='#videos'>Videos</a></li>")
@@ -189,6 +200,9 @@ def write_html(summary, out):
                   "<p>Welch's t-test (as the paper) and the two-sided Mann-Whitney U test on the "
                   "traits of every member of the final populations, all runs pooled; Bonferroni "
                   "over the 8 traits.</p>"]
+    if summary.get("best_robots"):
+        parts += ["<h2 id='best'>Best robots</h2>", report_best.html_table(summary["best_robots"]),
+                  f"<p>{esc(BEST_ROBOTS_NOTE)}</p>"]
     parts.append("<h2 id='figures'>Figures</h2>")
     for figure in summary["figures"]:
         parts.append(f"<figure id='{esc(anchor(figure['file']))}'><h3>{esc(figure['title'])}</h3><img src='{esc(figure['file'])}' "
