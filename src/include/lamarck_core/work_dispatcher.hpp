@@ -1,0 +1,439 @@
+// Work pulled by free servers, with deadlines and fail-over: the splitting and fault logic of
+// the learner (pieces of a RevDE batch over sim servers) and of the evolver (newborns over
+// learners), kept free of ROS so that it is tested with servers made of plain functions.
+//
+// A batch of jobs is handed out in pieces: whenever a server has a free call slot, it takes the
+// next `jobs_per_call` jobs (for a sim server: as many vectors as it has threads), so a slow or
+// busy server holds back only its own piece. Every call has a deadline, `deadline_factor` times
+// its expected duration from the measured time per job (never below `deadline_floor`). A piece
+// whose server fails or misses its deadline goes back to the front of the queue at once, for
+// the next free server; the server is set aside and probed in the background until it answers
+// again. With no server left, the batch waits (and says so through the log callback). Results
+// are stored by job, so they never depend on which server answered, and the first answer for a
+// job wins (a late answer from a server that missed its deadline is just as good).
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace lamarck {
+
+/// Thrown by a server call for a request that is bad in itself: every server would refuse it,
+/// so the batch fails with this message instead of trying elsewhere.
+class RejectedWork : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Thrown by a server call when the server computes something other than what was asked (e.g.
+/// other settings): it is set aside for good and never probed back.
+class IncompatibleServer : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct DispatchSettings {
+  double deadline_factor = 4.0;   ///< a call's deadline: this many times its expected duration
+  double deadline_floor = 10.0;   ///< s: no call's deadline is shorter
+  double first_deadline = 600.0;  ///< s: the deadline before any call has been timed
+  double probe_period = 1.0;      ///< s between two probes of a server set aside
+  double log_period = 30.0;       ///< s between two "waiting for a server" lines
+  int max_in_flight = 0;          ///< calls open at once over all servers; 0: only the servers' own limits
+};
+
+/// What a server did so far (over all batches) and how it stands.
+struct ServerReport {
+  std::string name;
+  long jobs_done = 0;  ///< jobs whose result came from this server
+  int failures = 0;    ///< calls that failed or missed their deadline
+  bool aside = false;  ///< set aside, being probed
+  bool incompatible = false;
+};
+
+template <typename Job, typename Result>
+class WorkDispatcher {
+ public:
+  struct Server {
+    std::string name;
+    int jobs_per_call = 1;     ///< jobs in one call (a sim server: its threads)
+    int concurrent_calls = 1;  ///< calls it takes at once
+    /// Computes one result per job, in order; throws on failure (RejectedWork,
+    /// IncompatibleServer, or anything else for a fault of the server). May block.
+    std::function<std::vector<Result>(const std::vector<Job>&)> call;
+    /// True when the server answers again. May block (then it stays aside).
+    std::function<bool()> probe;
+  };
+  using Log = std::function<void(const std::string&)>;
+  /// Called in the thread of run(), outside the dispatcher's lock, as each job's result comes.
+  using OnDone = std::function<void(std::size_t job, const Result& result)>;
+
+  WorkDispatcher(std::vector<Server> servers, DispatchSettings settings, Log log = nullptr)
+      : state_(std::make_shared<State>()) {
+    if (servers.empty()) {
+      throw std::invalid_argument("the dispatcher needs at least one server");
+    }
+    for (auto& s : servers) {
+      if (s.jobs_per_call < 1 || s.concurrent_calls < 1 || !s.call) {
+        throw std::invalid_argument("server " + s.name + ": jobs_per_call and concurrent_calls must be >= 1");
+      }
+      state_->servers.push_back(ServerState{std::move(s)});
+    }
+    state_->settings = settings;
+    state_->log = std::move(log);
+  }
+
+  WorkDispatcher(const WorkDispatcher&) = delete;
+  WorkDispatcher& operator=(const WorkDispatcher&) = delete;
+
+  /// Computes every job's result. Several threads may run batches at once; they share the
+  /// servers. Throws RejectedWork when a server refused a job as bad, std::runtime_error when
+  /// every server is incompatible or `keep_going` turns false.
+  std::vector<Result> run(const std::vector<Job>& jobs, const OnDone& on_done = nullptr,
+                          const std::function<bool()>& keep_going = nullptr) {
+    auto batch = std::make_shared<Batch>(jobs);
+    const std::shared_ptr<State> state = state_;
+    std::unique_lock<std::mutex> lock(state->mutex);
+    Clock::time_point last_log = Clock::now();
+    bool waiting = false;  // no server was available at the last look
+    while (true) {
+      // Hand the finished jobs to the caller, outside the lock.
+      while (!batch->finished.empty()) {
+        const std::size_t job = batch->finished.front();
+        batch->finished.pop_front();
+        if (on_done) {
+          lock.unlock();
+          on_done(job, *batch->results[job]);
+          lock.lock();
+        }
+      }
+      if (!batch->rejection.empty()) {
+        throw RejectedWork(batch->rejection);
+      }
+      if (batch->done == jobs.size()) {
+        break;
+      }
+      if (keep_going && !keep_going()) {
+        throw std::runtime_error("stopped with " + std::to_string(jobs.size() - batch->done) + " jobs left");
+      }
+      const Clock::time_point now = Clock::now();
+      expireCalls(*state, now);
+      startProbes(state, now);
+      dispatch(state, batch, now);
+      const bool any_usable = std::any_of(state->servers.begin(), state->servers.end(),
+                                          [](const ServerState& s) { return !s.incompatible; });
+      if (!any_usable) {
+        throw std::runtime_error("no usable server: every server computes something other than asked");
+      }
+      Clock::time_point wake = nextWakeUp(*state, now);
+      if (!batch->pending.empty() && noServerAvailable(*state)) {
+        if (!waiting || secondsBetween(last_log, now) >= state->settings.log_period) {
+          last_log = now;
+          say(*state, "no server answers: waiting, " + std::to_string(jobs.size() - batch->done) + " jobs left");
+        }
+        waiting = true;
+        wake = std::min(wake, last_log + seconds(state->settings.log_period));
+      } else {
+        waiting = false;
+      }
+      state->changed.wait_until(lock, wake);
+    }
+    std::vector<Result> results;
+    results.reserve(jobs.size());
+    for (auto& r : batch->results) {
+      results.push_back(std::move(*r));
+    }
+    return results;
+  }
+
+  std::vector<ServerReport> reports() const {
+    const std::lock_guard<std::mutex> lock(state_->mutex);
+    std::vector<ServerReport> out;
+    for (const ServerState& s : state_->servers) {
+      out.push_back(ServerReport{s.server.name, s.jobs_done, s.failures, s.aside, s.incompatible});
+    }
+    return out;
+  }
+
+  /// The measured seconds one job takes on one of a server's slots (0 before any call).
+  double secondsPerJob() const {
+    const std::lock_guard<std::mutex> lock(state_->mutex);
+    return state_->seconds_per_job;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  struct ServerState {
+    Server server;
+    int busy = 0;  // open calls, including ones past their deadline
+    bool aside = false;
+    bool incompatible = false;
+    bool probing = false;
+    Clock::time_point next_probe{};
+    long jobs_done = 0;
+    int failures = 0;
+  };
+
+  struct Batch;
+
+  struct Call {
+    std::shared_ptr<Batch> batch;
+    std::size_t server = 0;
+    std::vector<std::size_t> jobs;
+    Clock::time_point started;
+    Clock::time_point deadline;
+    bool expired = false;
+  };
+
+  struct Batch {
+    explicit Batch(const std::vector<Job>& j) : jobs(j), results(j.size()), live(j.size(), 0), queued(j.size(), true) {
+      for (std::size_t k = 0; k < j.size(); ++k) {
+        pending.push_back(k);
+      }
+    }
+    std::vector<Job> jobs;
+    std::vector<std::optional<Result>> results;
+    std::vector<int> live;     // open calls holding the job that have not missed their deadline
+    std::vector<bool> queued;  // in `pending`
+    std::deque<std::size_t> pending;
+    std::deque<std::size_t> finished;  // done, not yet handed to on_done
+    std::size_t done = 0;
+    std::string rejection;
+  };
+
+  struct State {
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::vector<ServerState> servers;
+    std::vector<std::shared_ptr<Call>> calls;  // open calls of every batch
+    DispatchSettings settings;
+    Log log;
+    double seconds_per_job = 0.0;
+  };
+
+  static double secondsBetween(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  }
+
+  static Clock::duration seconds(double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  }
+
+  static void say(const State& state, const std::string& text) {
+    if (state.log) {
+      state.log(text);
+    }
+  }
+
+  static bool noServerAvailable(const State& state) {
+    return std::none_of(state.servers.begin(), state.servers.end(),
+                        [](const ServerState& s) { return !s.aside && !s.incompatible; });
+  }
+
+  static double deadlineFor(const State& state, const ServerState& s, std::size_t jobs) {
+    if (state.seconds_per_job <= 0.0) {
+      return state.settings.first_deadline;
+    }
+    const auto rounds = static_cast<double>((jobs + static_cast<std::size_t>(s.server.jobs_per_call) - 1) /
+                                            static_cast<std::size_t>(s.server.jobs_per_call));
+    return std::max(state.settings.deadline_floor, state.settings.deadline_factor * state.seconds_per_job * rounds);
+  }
+
+  /// Puts a job back at the front of the queue unless it is done, queued or still held by a
+  /// call within its deadline.
+  static void requeue(Batch& batch, std::size_t job) {
+    if (!batch.results[job] && !batch.queued[job] && batch.live[job] == 0) {
+      batch.pending.push_front(job);
+      batch.queued[job] = true;
+    }
+  }
+
+  static void setAside(State& state, std::size_t server, const std::string& why) {
+    ServerState& s = state.servers[server];
+    ++s.failures;
+    if (!s.aside && !s.incompatible) {
+      say(state, s.server.name + " set aside: " + why);
+    }
+    s.aside = true;
+    s.next_probe = Clock::now() + seconds(state.settings.probe_period);
+  }
+
+  static void expireCalls(State& state, Clock::time_point now) {
+    for (const auto& call : state.calls) {
+      if (call->expired || now < call->deadline) {
+        continue;
+      }
+      call->expired = true;
+      for (std::size_t job : call->jobs) {
+        --call->batch->live[job];
+        requeue(*call->batch, job);
+      }
+      setAside(
+          state, call->server,
+          "no answer within its deadline of " + std::to_string(secondsBetween(call->started, call->deadline)) + " s");
+    }
+  }
+
+  static void startProbes(const std::shared_ptr<State>& state, Clock::time_point now) {
+    for (std::size_t i = 0; i < state->servers.size(); ++i) {
+      ServerState& s = state->servers[i];
+      if (!s.aside || s.incompatible || s.probing || now < s.next_probe) {
+        continue;
+      }
+      if (!s.server.probe) {
+        s.aside = false;  // nothing to probe with: try it again with work
+        continue;
+      }
+      s.probing = true;
+      std::thread([state, i, probe = s.server.probe]() {
+        bool answers = false;
+        try {
+          answers = probe();
+        } catch (const std::exception&) {
+          answers = false;
+        }
+        const std::lock_guard<std::mutex> lock(state->mutex);
+        ServerState& server = state->servers[i];
+        server.probing = false;
+        if (answers && server.aside && !server.incompatible) {
+          server.aside = false;
+          say(*state, server.server.name + " answers again");
+        } else {
+          server.next_probe = Clock::now() + seconds(state->settings.probe_period);
+        }
+        state->changed.notify_all();
+      }).detach();
+    }
+  }
+
+  static void dispatch(const std::shared_ptr<State>& state, const std::shared_ptr<Batch>& batch,
+                       Clock::time_point now) {
+    for (std::size_t i = 0; i < state->servers.size() && !batch->pending.empty(); ++i) {
+      ServerState& s = state->servers[i];
+      while (!s.aside && !s.incompatible && s.busy < s.server.concurrent_calls && !batch->pending.empty() &&
+             (state->settings.max_in_flight <= 0 ||
+              static_cast<int>(state->calls.size()) < state->settings.max_in_flight)) {
+        auto call = std::make_shared<Call>();
+        call->batch = batch;
+        call->server = i;
+        while (!batch->pending.empty() && static_cast<int>(call->jobs.size()) < s.server.jobs_per_call) {
+          const std::size_t job = batch->pending.front();
+          batch->pending.pop_front();
+          batch->queued[job] = false;
+          ++batch->live[job];
+          call->jobs.push_back(job);
+        }
+        call->started = now;
+        call->deadline = now + seconds(deadlineFor(*state, s, call->jobs.size()));
+        ++s.busy;
+        state->calls.push_back(call);
+        std::vector<Job> work;
+        work.reserve(call->jobs.size());
+        for (std::size_t job : call->jobs) {
+          work.push_back(batch->jobs[job]);
+        }
+        std::thread([state, call, work = std::move(work), fn = s.server.call]() {
+          std::vector<Result> results;
+          std::string failure;
+          bool rejected = false;
+          bool incompatible = false;
+          try {
+            results = fn(work);
+            if (results.size() != work.size()) {
+              failure = "answered " + std::to_string(results.size()) + " results for " + std::to_string(work.size()) +
+                        " jobs";
+            }
+          } catch (const RejectedWork& e) {
+            rejected = true;
+            failure = e.what();
+          } catch (const IncompatibleServer& e) {
+            incompatible = true;
+            failure = e.what();
+          } catch (const std::exception& e) {
+            failure = e.what();
+          }
+          finishCall(*state, call, std::move(results), failure, rejected, incompatible);
+        }).detach();
+      }
+    }
+  }
+
+  static void finishCall(State& state, const std::shared_ptr<Call>& call, std::vector<Result> results,
+                         const std::string& failure, bool rejected, bool incompatible) {
+    const std::lock_guard<std::mutex> lock(state.mutex);
+    const Clock::time_point now = Clock::now();
+    ServerState& s = state.servers[call->server];
+    --s.busy;
+    state.calls.erase(std::find(state.calls.begin(), state.calls.end(), call));
+    Batch& batch = *call->batch;
+    if (!call->expired) {
+      for (std::size_t job : call->jobs) {
+        --batch.live[job];
+      }
+    }
+    if (failure.empty()) {
+      if (!call->expired) {
+        // The time one job takes on one slot, smoothed over calls.
+        const auto per_call = static_cast<std::size_t>(s.server.jobs_per_call);
+        const double rounds = static_cast<double>((call->jobs.size() + per_call - 1) / per_call);
+        const double measured = secondsBetween(call->started, now) / rounds;
+        state.seconds_per_job = state.seconds_per_job <= 0.0 ? measured : 0.5 * (state.seconds_per_job + measured);
+      }
+      for (std::size_t k = 0; k < call->jobs.size(); ++k) {
+        const std::size_t job = call->jobs[k];
+        if (!batch.results[job]) {
+          batch.results[job] = std::move(results[k]);
+          ++batch.done;
+          ++s.jobs_done;
+          batch.finished.push_back(job);
+        }
+      }
+    } else if (rejected) {
+      batch.rejection = s.server.name + " refused the work: " + failure;
+    } else {
+      if (incompatible) {
+        if (!s.incompatible) {
+          say(state, s.server.name + " set aside for good: " + failure);
+        }
+        s.incompatible = true;
+      } else if (!call->expired) {
+        setAside(state, call->server, failure);
+      }
+      for (std::size_t job : call->jobs) {
+        requeue(batch, job);
+      }
+    }
+    state.changed.notify_all();
+  }
+
+  static Clock::time_point nextWakeUp(const State& state, Clock::time_point now) {
+    Clock::time_point wake = now + std::chrono::seconds(1);
+    for (const auto& call : state.calls) {
+      if (!call->expired) {
+        wake = std::min(wake, call->deadline);
+      }
+    }
+    for (const ServerState& s : state.servers) {
+      if (s.aside && !s.probing && !s.incompatible) {
+        wake = std::min(wake, s.next_probe);
+      }
+    }
+    return wake;
+  }
+
+  std::shared_ptr<State> state_;
+};
+
+}  // namespace lamarck

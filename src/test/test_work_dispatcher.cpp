@@ -1,0 +1,333 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <utility>
+
+#include "lamarck_core/work_dispatcher.hpp"
+
+using lamarck::DispatchSettings;
+using Dispatcher = lamarck::WorkDispatcher<int, long>;
+
+namespace {
+
+/// What the servers compute: every server the same, as sim servers do.
+long square(int job) { return static_cast<long>(job) * job; }
+
+std::vector<int> jobs(int n) {
+  std::vector<int> out;
+  for (int k = 0; k < n; ++k) {
+    out.push_back(k);
+  }
+  return out;
+}
+
+std::vector<long> expected(int n) {
+  std::vector<long> out;
+  for (int k = 0; k < n; ++k) {
+    out.push_back(square(k));
+  }
+  return out;
+}
+
+/// A fake server: a delay per call, and switches for faults.
+struct FakeServer {
+  explicit FakeServer(std::string n) : name(std::move(n)) {}
+  FakeServer(const FakeServer&) = delete;
+  FakeServer& operator=(const FakeServer&) = delete;
+
+  std::string name;
+  std::chrono::milliseconds delay{1};
+  std::atomic<bool> down{false};    // calls fail (as a killed server's do) and probes say no
+  std::atomic<bool> frozen{false};  // calls and probes block until released
+  std::atomic<int> fail_after{-1};  // calls after this many fail (-1: never)
+  std::atomic<int> calls{0};
+  std::mutex mutex;
+  std::vector<std::size_t> piece_sizes;
+  std::promise<void> release;
+  std::shared_future<void> released{release.get_future().share()};
+
+  std::vector<long> call(const std::vector<int>& work) {
+    const int index = calls++;
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      piece_sizes.push_back(work.size());
+    }
+    if (frozen) {
+      released.wait();
+    }
+    if (down || (fail_after >= 0 && index >= fail_after)) {
+      throw std::runtime_error(name + " is gone");
+    }
+    std::this_thread::sleep_for(delay);
+    std::vector<long> out;
+    for (int job : work) {
+      out.push_back(square(job));
+    }
+    return out;
+  }
+
+  bool probe() {
+    if (frozen) {
+      released.wait();
+    }
+    return !down;
+  }
+
+  Dispatcher::Server server(int jobs_per_call) {
+    Dispatcher::Server s;
+    s.name = name;
+    s.jobs_per_call = jobs_per_call;
+    s.call = [this](const std::vector<int>& work) { return call(work); };
+    s.probe = [this]() { return probe(); };
+    return s;
+  }
+
+  ~FakeServer() {
+    try {
+      release.set_value();  // let blocked calls end before the server goes
+    } catch (const std::future_error&) {
+    }
+    // Detached call and probe threads may still touch this object: wait until they are out.
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+};
+
+DispatchSettings quickSettings() {
+  DispatchSettings s;
+  s.first_deadline = 2.0;
+  s.deadline_floor = 0.2;
+  s.deadline_factor = 4.0;
+  s.probe_period = 0.02;
+  s.log_period = 0.05;
+  return s;
+}
+
+long jobsDoneBy(const Dispatcher& d, const std::string& name) {
+  for (const auto& r : d.reports()) {
+    if (r.name == name) {
+      return r.jobs_done;
+    }
+  }
+  return -1;
+}
+
+lamarck::ServerReport reportOf(const Dispatcher& d, const std::string& name) {
+  for (const auto& r : d.reports()) {
+    if (r.name == name) {
+      return r;
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST(WorkDispatcher, EveryJobGetsItsResultInPiecesOfEachServersSize) {
+  FakeServer a{"a"};
+  FakeServer b{"b"};
+  Dispatcher d({a.server(3), b.server(2)}, quickSettings());
+  EXPECT_EQ(d.run(jobs(50)), expected(50));
+  EXPECT_EQ(jobsDoneBy(d, "a") + jobsDoneBy(d, "b"), 50);
+  EXPECT_GT(jobsDoneBy(d, "a"), 0);
+  EXPECT_GT(jobsDoneBy(d, "b"), 0);
+  for (std::size_t size : a.piece_sizes) {
+    EXPECT_LE(size, 3U);
+  }
+  for (std::size_t size : b.piece_sizes) {
+    EXPECT_LE(size, 2U);
+  }
+  EXPECT_GT(d.secondsPerJob(), 0.0);
+}
+
+TEST(WorkDispatcher, ASlowServerHoldsBackOnlyItsOwnPieces) {
+  FakeServer fast{"fast"};
+  FakeServer slow{"slow"};
+  slow.delay = std::chrono::milliseconds(150);
+  Dispatcher d({fast.server(2), slow.server(2)}, quickSettings());
+  EXPECT_EQ(d.run(jobs(60)), expected(60));
+  // Free servers pull work: the slow one gets a piece or two while the fast one does the rest.
+  EXPECT_GT(jobsDoneBy(d, "fast"), 5 * jobsDoneBy(d, "slow"));
+}
+
+TEST(WorkDispatcher, AKilledServersPieceGoesElsewhereAtOnceAndTheServerIsSetAside) {
+  FakeServer alive{"alive"};
+  FakeServer killed{"killed"};
+  killed.fail_after = 1;  // answers one call, then every call fails
+  std::vector<std::string> log;
+  std::mutex log_mutex;
+  Dispatcher d({killed.server(4), alive.server(4)}, quickSettings(), [&](const std::string& line) {
+    const std::lock_guard<std::mutex> lock(log_mutex);
+    log.push_back(line);
+  });
+  EXPECT_EQ(d.run(jobs(80)), expected(80));
+  const auto report = reportOf(d, "killed");
+  EXPECT_GE(report.failures, 1);
+  EXPECT_TRUE(report.aside);
+  EXPECT_LE(report.jobs_done, 4);
+  bool said = false;
+  for (const auto& line : log) {
+    said = said || line.find("killed set aside: killed is gone") != std::string::npos;
+  }
+  EXPECT_TRUE(said);
+}
+
+TEST(WorkDispatcher, AFrozenServerMissesItsDeadlineAndItsPieceIsDoneElsewhere) {
+  FakeServer alive{"alive"};
+  FakeServer frozen{"frozen"};
+  frozen.frozen = true;
+  DispatchSettings settings = quickSettings();
+  settings.first_deadline = 0.3;
+  Dispatcher d({frozen.server(3), alive.server(3)}, settings);
+  EXPECT_EQ(d.run(jobs(30)), expected(30));
+  EXPECT_EQ(jobsDoneBy(d, "frozen"), 0);
+  EXPECT_EQ(jobsDoneBy(d, "alive"), 30);
+  EXPECT_TRUE(reportOf(d, "frozen").aside);
+  EXPECT_EQ(frozen.calls, 1);  // set aside after its one piece: no more work sent to it
+  // A second batch runs on the live server only, without waiting for the frozen one.
+  EXPECT_EQ(d.run(jobs(12)), expected(12));
+  EXPECT_EQ(frozen.calls, 1);
+}
+
+TEST(WorkDispatcher, AServerSetAsideIsProbedAndComesBack) {
+  FakeServer steady{"steady"};
+  FakeServer flaky{"flaky"};
+  flaky.down = true;
+  Dispatcher d({flaky.server(2), steady.server(2)}, quickSettings());
+  EXPECT_EQ(d.run(jobs(20)), expected(20));
+  EXPECT_TRUE(reportOf(d, "flaky").aside);
+  flaky.down = false;
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  steady.delay = std::chrono::milliseconds(20);
+  EXPECT_EQ(d.run(jobs(40)), expected(40));
+  EXPECT_FALSE(reportOf(d, "flaky").aside);
+  EXPECT_GT(jobsDoneBy(d, "flaky"), 0);
+}
+
+TEST(WorkDispatcher, WithNoServerLeftTheBatchWaitsAndSaysSo) {
+  FakeServer only{"only"};
+  only.down = true;
+  std::atomic<int> waiting_lines{0};
+  Dispatcher d({only.server(5)}, quickSettings(), [&](const std::string& line) {
+    if (line.find("waiting") != std::string::npos) {
+      ++waiting_lines;
+    }
+  });
+  std::thread revive([&]() {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    only.down = false;
+  });
+  EXPECT_EQ(d.run(jobs(15)), expected(15));
+  revive.join();
+  EXPECT_GE(waiting_lines, 2);
+}
+
+TEST(WorkDispatcher, ARejectedRequestFailsTheBatchWithoutTryingElsewhere) {
+  FakeServer other{"other"};
+  Dispatcher::Server picky;
+  picky.name = "picky";
+  picky.call = [](const std::vector<int>&) -> std::vector<long> {
+    throw lamarck::RejectedWork("vector 0 is too long");
+  };
+  Dispatcher d({picky, other.server(1)}, quickSettings());
+  try {
+    d.run(jobs(3));
+    ADD_FAILURE() << "no exception";
+  } catch (const lamarck::RejectedWork& e) {
+    EXPECT_NE(std::string(e.what()).find("picky refused the work: vector 0 is too long"), std::string::npos);
+  }
+}
+
+TEST(WorkDispatcher, AnIncompatibleServerIsSetAsideForGood) {
+  FakeServer good{"good"};
+  Dispatcher::Server other;
+  other.name = "other_physics";
+  other.call = [](const std::vector<int>&) -> std::vector<long> {
+    throw lamarck::IncompatibleServer("it simulates other physics");
+  };
+  other.probe = []() { return true; };
+  Dispatcher d({other, good.server(2)}, quickSettings());
+  EXPECT_EQ(d.run(jobs(10)), expected(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(d.run(jobs(10)), expected(10));
+  EXPECT_TRUE(reportOf(d, "other_physics").incompatible);
+  EXPECT_EQ(jobsDoneBy(d, "other_physics"), 0);
+
+  Dispatcher alone({other}, quickSettings());
+  EXPECT_THROW(alone.run(jobs(2)), std::runtime_error);
+}
+
+TEST(WorkDispatcher, ConcurrentBatchesShareTheServersAndTheCapOnCallsHolds) {
+  std::atomic<int> open{0};
+  std::atomic<int> most{0};
+  std::vector<Dispatcher::Server> servers;
+  for (int i = 0; i < 3; ++i) {
+    Dispatcher::Server s;
+    s.name = "s" + std::to_string(i);
+    s.concurrent_calls = 4;
+    s.call = [&](const std::vector<int>& work) {
+      const int now = ++open;
+      int seen = most;
+      while (now > seen && !most.compare_exchange_weak(seen, now)) {
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      --open;
+      std::vector<long> out;
+      for (int job : work) {
+        out.push_back(square(job));
+      }
+      return out;
+    };
+    servers.push_back(s);
+  }
+  DispatchSettings settings = quickSettings();
+  settings.max_in_flight = 5;
+  Dispatcher d(servers, settings);
+  std::vector<long> first;
+  std::vector<long> second;
+  std::thread other([&]() { second = d.run(jobs(70)); });
+  first = d.run(jobs(90));
+  other.join();
+  EXPECT_EQ(first, expected(90));
+  EXPECT_EQ(second, expected(70));
+  EXPECT_LE(most, 5);
+  EXPECT_GE(most, 2);
+}
+
+TEST(WorkDispatcher, EachResultIsHandedOverOnceInTheCallersThread) {
+  FakeServer a{"a"};
+  FakeServer b{"b"};
+  b.fail_after = 2;
+  Dispatcher d({a.server(2), b.server(2)}, quickSettings());
+  std::map<std::size_t, long> seen;
+  const std::thread::id caller = std::this_thread::get_id();
+  bool other_thread = false;
+  d.run(jobs(25), [&](std::size_t job, const long& result) {
+    other_thread = other_thread || std::this_thread::get_id() != caller;
+    EXPECT_TRUE(seen.emplace(job, result).second) << "job " << job << " handed over twice";
+  });
+  EXPECT_FALSE(other_thread);
+  ASSERT_EQ(seen.size(), 25U);
+  for (const auto& [job, result] : seen) {
+    EXPECT_EQ(result, square(static_cast<int>(job)));
+  }
+}
+
+TEST(WorkDispatcher, StopsWhenToldAndRefusesBadServers) {
+  FakeServer only{"only"};
+  only.down = true;
+  Dispatcher d({only.server(1)}, quickSettings());
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(d.run(jobs(3), nullptr,
+                     [&]() { return std::chrono::steady_clock::now() - start < std::chrono::milliseconds(100); }),
+               std::runtime_error);
+  EXPECT_THROW(Dispatcher({}, quickSettings()), std::invalid_argument);
+  Dispatcher::Server bad = only.server(0);
+  EXPECT_THROW(Dispatcher({bad}, quickSettings()), std::invalid_argument);
+  EXPECT_EQ(Dispatcher({only.server(1)}, quickSettings()).run({}), std::vector<long>{});
+}
