@@ -43,6 +43,14 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   learners_ = lamarck_sim::readNameList(private_nh, "learners", {"learn"});
   config_ = lamarck::loadConfig(config_path);
   private_nh.param("max_in_flight", max_in_flight_, config_.evolution.max_in_flight);
+  // A Learn request's deadline: the measured time of one learning times a factor, so that a
+  // frozen learner is noticed; a dead one fails at once.
+  dispatch_.first_deadline = 3600.0;
+  dispatch_.deadline_floor = 60.0;
+  private_nh.param("learn_deadline_factor", dispatch_.deadline_factor, dispatch_.deadline_factor);
+  private_nh.param("learn_deadline_floor", dispatch_.deadline_floor, dispatch_.deadline_floor);
+  private_nh.param("learn_first_deadline", dispatch_.first_deadline, dispatch_.first_deadline);
+  private_nh.param("probe_period", dispatch_.probe_period, dispatch_.probe_period);
   private_nh.param("progress_min_interval", progress_min_interval_, kDefaultProgressMinInterval);
   private_nh.param("progress_max_interval", progress_max_interval_, kDefaultProgressMaxInterval);
   lamarck::ProgressClock(progress_min_interval_, progress_max_interval_, 0.0);  // throws on bad intervals
@@ -56,9 +64,16 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
     throw std::runtime_error("~seed must be non-negative");
   }
   max_in_flight_ = std::max(1, max_in_flight_);
+  dispatch_.max_in_flight = max_in_flight_;
+  if (!(dispatch_.deadline_factor >= 1.0) || !(dispatch_.deadline_floor > 0.0) || !(dispatch_.first_deadline > 0.0) ||
+      !(dispatch_.probe_period > 0.0)) {
+    throw std::runtime_error("~learn_deadline_factor must be at least 1, the other periods positive");
+  }
   mode_ = lamarck::parseEvolutionMode(mode);
   seed_ = static_cast<std::uint64_t>(seed);
   config_yaml_ = lamarck::configToYaml(config_);
+  settings_ = lamarck::simulationSettingsYaml(config_);
+  settings_digest_ = lamarck::settingsDigest(settings_);
   evolution_ = std::make_unique<lamarck::Evolution>(config_, mode_, seed_);
   progress_ = nh.advertise<lamarck_msgs::Progress>("progress", 10, true);
 
@@ -68,7 +83,14 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
       throw std::runtime_error("the bag " + bag + " holds no run information; not a run of this suite");
     }
     const lamarck_msgs::RunInfo& info = *previous_.info;
-    if (info.mode != mode || info.seed != seed_ || info.config_yaml != config_yaml_) {
+    // Deployment settings (threads, max_in_flight) may differ: they change no result.
+    std::string recorded_experiment;
+    try {
+      recorded_experiment = lamarck::experimentYaml(lamarck::parseConfig(info.config_yaml));
+    } catch (const std::exception& e) {
+      recorded_experiment = "unreadable: " + std::string(e.what());
+    }
+    if (info.mode != mode || info.seed != seed_ || recorded_experiment != lamarck::experimentYaml(config_)) {
       throw std::runtime_error("the bag " + bag + " holds a different run (mode " + info.mode + ", seed " +
                                std::to_string(info.seed) + ", or another configuration); give a new bag path");
     }
@@ -115,114 +137,125 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
     evaluations_total_ += recorded->second.evaluations;
   }
   const auto generation = static_cast<std::uint32_t>(evolution_->completedGenerations());
-  std::mutex mutex;
-  std::condition_variable news;  // a newborn was learned, or a worker ended
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
   std::size_t done = ids.size() - todo.size();
   lamarck::ProgressClock clock(progress_min_interval_, progress_max_interval_, elapsedSeconds());
   publishProgress(generation, done, ids.size());
-  auto worker = [&](std::size_t w) {
-    // Each worker keeps to one learner, spreading the load; on failure it tries the others.
-    for (std::size_t k = next++; k < todo.size() && !failed && ros::ok(); k = next++) {
-      const std::uint32_t id = todo[k];
-      lamarck_msgs::Learn srv;
-      {
-        const std::lock_guard<std::mutex> lock(mutex);
-        const lamarck::Individual& born = evolution_->individual(id);
-        srv.request.body = lamarck_sim::bodyToMsg(born.body);
-        srv.request.inherited = lamarck_sim::weightsToMsg(born.inherited);
-        srv.request.seed = evolution_->learningSeed(id);
-        srv.request.task = lamarck_sim::taskToMsg(config_.task);
-        srv.request.motion_rate = config_.recording.motion_rate;
+  std::vector<LearnJob> jobs;
+  jobs.reserve(todo.size());
+  for (std::uint32_t id : todo) {
+    const lamarck::Individual& born = evolution_->individual(id);
+    auto job = std::make_shared<lamarck_msgs::Learn::Request>();
+    job->settings = settings_;
+    job->settings_digest = settings_digest_;
+    job->body = lamarck_sim::bodyToMsg(born.body);
+    job->inherited = lamarck_sim::weightsToMsg(born.inherited);
+    job->seed = evolution_->learningSeed(id);
+    job->task = lamarck_sim::taskToMsg(config_.task);
+    job->motion_rate = config_.recording.motion_rate;
+    jobs.push_back(job);
+  }
+  bool failed = false;
+  LearnDispatcher::Hooks hooks;
+  hooks.keep_going = [&failed]() { return ros::ok() && !failed; };
+  // Results come in this thread, one at a time: record each at once (the bag is always whole).
+  hooks.on_done = [&](std::size_t k, const lamarck_msgs::Learn::Response& response) {
+    const std::uint32_t id = todo[k];
+    lamarck::LearningResult result;
+    result.learned = response.learned;
+    result.weights = response.weights.weights;
+    result.fitness_before = response.fitness_before;
+    result.fitness_after = response.fitness_after;
+    result.evaluations = static_cast<int>(response.evaluations);
+    result.learning_curve = response.best_fitness_history;
+    try {
+      evolution_->setLearned(id, result);
+      // The motion first: a crash between the two leaves a motion whose individual is learned
+      // again on resume (and recorded again, the same), never an individual without its motion.
+      if (!response.motion.time.empty()) {
+        lamarck_msgs::RecordedMotion motion;
+        motion.id = id;
+        motion.motion = response.motion;
+        recorder_->write(kMotionsTopic, motion);
       }
-      bool answered = false;
-      for (std::size_t attempt = 0; attempt < 3 * learners_.size() && !answered && ros::ok(); ++attempt) {
-        const std::string& name = learners_[(w + attempt) % learners_.size()];
-        if (ros::service::waitForService(name, ros::Duration(30.0)) && ros::service::call(name, srv)) {
-          answered = true;
-        } else {
-          ROS_WARN("evolver: %s did not answer for individual %u; trying again", name.c_str(), id);
-          ros::WallDuration(1.0).sleep();
-        }
-      }
-      if (!answered || !srv.response.success) {
-        ROS_ERROR("evolver: individual %u could not be learned: %s", id,
-                  answered ? srv.response.message.c_str() : "no learner answered");
-        failed = true;
-        return;
-      }
-      lamarck::LearningResult result;
-      result.learned = srv.response.learned;
-      result.weights = srv.response.weights.weights;
-      result.fitness_before = srv.response.fitness_before;
-      result.fitness_after = srv.response.fitness_after;
-      result.evaluations = static_cast<int>(srv.response.evaluations);
-      result.learning_curve = srv.response.best_fitness_history;
-      const std::lock_guard<std::mutex> lock(mutex);
-      try {
-        evolution_->setLearned(id, result);
-        // The motion first: a crash between the two leaves a motion whose individual is learned
-        // again on resume (and recorded again, the same), never an individual without its motion.
-        if (!srv.response.motion.time.empty()) {
-          lamarck_msgs::RecordedMotion motion;
-          motion.id = id;
-          motion.motion = srv.response.motion;
-          recorder_->write(kMotionsTopic, motion);
-        }
-        recorder_->write(kIndividualsTopic, individualToMsg(evolution_->individual(id), srv.response.trajectory));
-      } catch (const std::exception& e) {
-        ROS_ERROR("evolver: individual %u: %s", id, e.what());
-        failed = true;
-        return;
-      }
-      evaluations_total_ += result.evaluations;
-      evaluations_here_ += result.evaluations;
-      ++learned_here_;
-      best_so_far_ = std::max(best_so_far_, result.fitness_after);
-      const lamarck_msgs::Progress progress = publishProgress(generation, ++done, ids.size());
-      // The bag records every newborn; the log only has the throttled progress lines below.
-      ROS_DEBUG("evolver: generation %u: %zu/%zu learned (individual %u: fitness %.4f -> %.4f), %.1f evaluations/s",
-                generation, done, ids.size(), id, result.fitness_before, result.fitness_after,
-                progress.evaluations_per_second);
-      clock.changed();
-      news.notify_one();
+      recorder_->write(kIndividualsTopic, individualToMsg(evolution_->individual(id), response.trajectory));
+    } catch (const std::exception& e) {
+      ROS_ERROR("evolver: individual %u: %s", id, e.what());
+      failed = true;
+      return;
+    }
+    evaluations_total_ += result.evaluations;
+    evaluations_here_ += result.evaluations;
+    ++learned_here_;
+    best_so_far_ = std::max(best_so_far_, result.fitness_after);
+    const lamarck_msgs::Progress progress = publishProgress(generation, ++done, ids.size());
+    // The bag records every newborn; the log only has the throttled progress lines below.
+    ROS_DEBUG("evolver: generation %u: %zu/%zu learned (individual %u: fitness %.4f -> %.4f), %.1f evaluations/s",
+              generation, done, ids.size(), id, result.fitness_before, result.fitness_after,
+              progress.evaluations_per_second);
+    clock.changed();
+  };
+  // The progress lines: after news once the minimum interval has passed, and after the maximum
+  // interval even when no newborn finished.
+  hooks.on_tick = [&]() {
+    const double now = elapsedSeconds();
+    if (done < ids.size() && clock.due(now)) {
+      const lamarck_msgs::Progress progress = publishProgress(generation, done, ids.size());
+      ROS_INFO(
+          "evolver: generation %u/%u: %u/%u newborns learned, %.1f evaluations/s, %s left in the generation, %s "
+          "left in the run",
+          generation, progress.generations - 1, progress.individuals_done, progress.individuals_total,
+          progress.evaluations_per_second, lamarck::formatDuration(progress.eta_generation_seconds).c_str(),
+          lamarck::formatDuration(progress.eta_seconds).c_str());
+      clock.logged(now);
     }
   };
-  std::vector<std::thread> pool;
-  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(max_in_flight_), todo.size());
-  std::size_t running = workers;
-  for (std::size_t w = 0; w < workers; ++w) {
-    pool.emplace_back([&, w] {
-      worker(w);
-      const std::lock_guard<std::mutex> lock(mutex);
-      --running;
-      news.notify_one();
-    });
-  }
-  {
-    // This thread writes the progress lines while the workers learn: after news once the minimum
-    // interval has passed, and after the maximum interval even when no newborn finished.
-    std::unique_lock<std::mutex> lock(mutex);
-    while (running > 0) {
-      news.wait_for(lock, std::chrono::duration<double>(std::max(0.0, clock.nextDue() - elapsedSeconds())));
-      const double now = elapsedSeconds();
-      if (running > 0 && !failed && ros::ok() && clock.due(now)) {
-        const lamarck_msgs::Progress progress = publishProgress(generation, done, ids.size());
-        ROS_INFO(
-            "evolver: generation %u/%u: %u/%u newborns learned, %.1f evaluations/s, %s left in the generation, %s "
-            "left in the run",
-            generation, progress.generations - 1, progress.individuals_done, progress.individuals_total,
-            progress.evaluations_per_second, lamarck::formatDuration(progress.eta_generation_seconds).c_str(),
-            lamarck::formatDuration(progress.eta_seconds).c_str());
-        clock.logged(now);
-      }
+  try {
+    learners().run(jobs, hooks);
+  } catch (const std::exception& e) {
+    if (ros::ok() && !failed) {
+      ROS_ERROR("evolver: generation %u could not be learned: %s", generation, e.what());
     }
-  }
-  for (auto& t : pool) {
-    t.join();
+    return false;
   }
   return !failed && ros::ok();
+}
+
+LearnDispatcher& Evolver::learners() {
+  if (learners_dispatcher_) {
+    return *learners_dispatcher_;
+  }
+  std::vector<LearnDispatcher::Server> servers;
+  for (const std::string& name : learners_) {
+    LearnDispatcher::Server server;
+    server.name = name;
+    server.concurrent_calls = max_in_flight_;
+    const std::string digest = settings_digest_;
+    server.call = [name, digest](const std::vector<LearnJob>& jobs) {
+      std::vector<lamarck_msgs::Learn::Response> responses;
+      for (const LearnJob& job : jobs) {
+        lamarck_msgs::Learn srv;
+        srv.request = *job;
+        if (!ros::service::call(name, srv)) {
+          throw std::runtime_error("the call to " + name + " failed");
+        }
+        if (!srv.response.settings_digest.empty() && srv.response.settings_digest != digest) {
+          throw lamarck::IncompatibleServer("it learned with settings " + srv.response.settings_digest +
+                                            ", not this run's " + digest);
+        }
+        if (!srv.response.success) {
+          // A learner that lost its sim servers says so; anything else is the request's fault.
+          throw lamarck::RejectedWork(srv.response.message);
+        }
+        responses.push_back(srv.response);
+      }
+      return responses;
+    };
+    server.probe = [name]() { return ros::service::exists(name, false); };
+    servers.push_back(std::move(server));
+  }
+  learners_dispatcher_ = std::make_unique<LearnDispatcher>(
+      std::move(servers), dispatch_, [](const std::string& line) { ROS_WARN("evolver: %s", line.c_str()); });
+  return *learners_dispatcher_;
 }
 
 double Evolver::elapsedSeconds() const { return (ros::WallTime::now() - started_).toSec(); }

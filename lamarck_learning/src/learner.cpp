@@ -1,5 +1,8 @@
 #include "lamarck_learning/learner.hpp"
 
+#include <lamarck_msgs/ServerInfo.h>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
@@ -34,93 +37,127 @@ std::vector<lamarck::EvaluationResult> resultsFromResponse(const lamarck_msgs::E
   return results;
 }
 
+std::string infoServiceOf(const std::string& evaluate_service) {
+  const std::size_t slash = evaluate_service.find_last_of('/');
+  return slash == std::string::npos ? "server_info" : evaluate_service.substr(0, slash + 1) + "server_info";
+}
+
+EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int jobs_per_call) {
+  EvaluationDispatcher::Server server;
+  server.name = evaluate_service;
+  server.jobs_per_call = jobs_per_call;
+  server.call = [evaluate_service](const std::vector<EvaluationJob>& jobs) {
+    const EvaluationContext& context = *jobs.front().context;
+    lamarck_msgs::Evaluate srv;
+    srv.request.settings = context.settings;
+    srv.request.settings_digest = context.settings_digest;
+    srv.request.body = context.body;
+    srv.request.task = context.task;
+    srv.request.motion_rate = context.motion_rate;
+    for (const EvaluationJob& job : jobs) {
+      srv.request.brains.push_back(lamarck_sim::weightsToMsg(job.weights));
+    }
+    if (!ros::service::call(evaluate_service, srv)) {
+      throw std::runtime_error("the call to " + evaluate_service + " failed");
+    }
+    const std::string& ran = srv.response.settings_digest;
+    if (!ran.empty() && ran != context.settings_digest) {
+      throw lamarck::IncompatibleServer(
+          srv.response.success ? "it ran settings " + ran + ", not the " + context.settings_digest + " asked for"
+                               : srv.response.message);
+    }
+    if (!srv.response.success) {
+      throw lamarck::RejectedWork(srv.response.message);
+    }
+    return resultsFromResponse(srv.response);
+  };
+  const std::string info = infoServiceOf(evaluate_service);
+  server.probe = [info]() {
+    lamarck_msgs::ServerInfo srv;
+    return ros::service::call(info, srv);
+  };
+  return server;
+}
+
 Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
-  std::string config_path;
-  private_nh.param<std::string>("config", config_path, LAMARCK_DEFAULT_CONFIG);
-  config_ = lamarck::loadConfig(config_path);
   servers_ = lamarck_sim::readNameList(private_nh, "sim_servers", {"evaluate"});
-  private_nh.param("call_timeout", call_timeout_, 60.0);
   if (servers_.empty()) {
     throw std::runtime_error("~sim_servers lists no server");
+  }
+  private_nh.param("startup_timeout", startup_timeout_, startup_timeout_);
+  private_nh.param("deadline_factor", dispatch_.deadline_factor, dispatch_.deadline_factor);
+  private_nh.param("deadline_floor", dispatch_.deadline_floor, dispatch_.deadline_floor);
+  private_nh.param("first_deadline", dispatch_.first_deadline, dispatch_.first_deadline);
+  private_nh.param("probe_period", dispatch_.probe_period, dispatch_.probe_period);
+  private_nh.param("wait_log_period", dispatch_.log_period, dispatch_.log_period);
+  if (!(dispatch_.deadline_factor >= 1.0) || !(dispatch_.deadline_floor > 0.0) || !(dispatch_.first_deadline > 0.0) ||
+      !(dispatch_.probe_period > 0.0) || !(dispatch_.log_period > 0.0)) {
+    throw std::runtime_error("~deadline_factor must be at least 1, the other periods positive");
   }
   service_ = nh.advertiseService("learn", &Learner::learn, this);
   std::string list;
   for (const auto& s : servers_) {
     list += (list.empty() ? "" : ", ") + s;
   }
-  ROS_INFO("learner: RevDE %d x %d, sim servers: %s", config_.revde.population, config_.revde.iterations, list.c_str());
+  ROS_INFO("learner: sim servers %s; deadlines %g x the measured time, at least %g s", list.c_str(),
+           dispatch_.deadline_factor, dispatch_.deadline_floor);
 }
 
-std::vector<lamarck::EvaluationResult> Learner::evaluateBatch(const lamarck_msgs::RobotBody& body,
-                                                              const lamarck_msgs::TaskSettings& task,
-                                                              const std::vector<std::vector<double>>& batch,
-                                                              std::vector<long>& counts, double motion_rate) {
-  const std::size_t n = std::min(servers_.size(), batch.size());
-  std::vector<std::vector<lamarck::EvaluationResult>> shares(n);
-  std::vector<std::string> errors(n);
-  std::vector<std::size_t> served_by(n, 0);
-  std::vector<std::thread> calls;
-  std::size_t begin = 0;
-  for (std::size_t s = 0; s < n; ++s) {
-    const std::size_t size = batch.size() / n + (s < batch.size() % n ? 1 : 0);
-    const std::size_t end = begin + size;
-    calls.emplace_back([&, s, begin, end]() {
-      lamarck_msgs::Evaluate srv;
-      srv.request.body = body;
-      srv.request.task = task;
-      srv.request.motion_rate = motion_rate;
-      for (std::size_t k = begin; k < end; ++k) {
-        srv.request.brains.push_back(lamarck_sim::weightsToMsg(batch[k]));
-      }
-      // Try this share's server first, then the others.
-      for (std::size_t attempt = 0; attempt < servers_.size(); ++attempt) {
-        const std::size_t server = (s + attempt) % servers_.size();
-        const std::string& name = servers_[server];
-        if (!ros::service::waitForService(name, ros::Duration(call_timeout_))) {
-          errors[s] += name + " is not available; ";
-          continue;
-        }
-        if (!ros::service::call(name, srv)) {
-          errors[s] += "the call to " + name + " failed; ";
-          continue;
-        }
-        if (!srv.response.success) {
-          errors[s] = name + " rejected the batch: " + srv.response.message;
-          return;  // a bad request stays bad on every server
-        }
-        shares[s] = resultsFromResponse(srv.response);
-        errors[s].clear();
-        served_by[s] = server;
-        return;
-      }
-    });
-    begin = end;
+EvaluationDispatcher& Learner::dispatcher(double task_duration) {
+  const std::lock_guard<std::mutex> lock(dispatcher_mutex_);
+  if (dispatcher_) {
+    return *dispatcher_;
   }
-  for (auto& c : calls) {
-    c.join();
+  std::vector<EvaluationDispatcher::Server> servers;
+  for (const std::string& name : servers_) {
+    // A piece keeps all of a server's threads busy, within the limits it accepts.
+    int piece = 1;
+    lamarck_msgs::ServerInfo info;
+    const std::string info_name = infoServiceOf(name);
+    if (ros::service::waitForService(info_name, ros::Duration(startup_timeout_)) &&
+        ros::service::call(info_name, info)) {
+      piece = static_cast<int>(std::max<std::uint32_t>(1, std::min(info.response.threads, info.response.max_vectors)));
+      if (task_duration > 0.0) {
+        piece = std::max(1, std::min(piece, static_cast<int>(info.response.max_simulated_seconds / task_duration)));
+      }
+      ROS_INFO("learner: %s: pieces of %d vectors (%u threads)", name.c_str(), piece, info.response.threads);
+    } else {
+      ROS_WARN("learner: %s does not answer %s: pieces of 1 vector for it", name.c_str(), info_name.c_str());
+    }
+    servers.push_back(simServer(name, piece));
   }
-  std::vector<lamarck::EvaluationResult> results;
-  results.reserve(batch.size());
-  for (std::size_t s = 0; s < n; ++s) {
-    if (!errors[s].empty()) {
-      throw std::runtime_error(errors[s]);
-    }
-    counts[served_by[s]] += static_cast<long>(shares[s].size());
-    for (auto& r : shares[s]) {
-      results.push_back(std::move(r));
-    }
+  dispatcher_ = std::make_unique<EvaluationDispatcher>(std::move(servers), dispatch_,
+                                                       [](const std::string& line) { ROS_WARN("learner: %s", line.c_str()); });
+  return *dispatcher_;
+}
+
+std::vector<lamarck::EvaluationResult> Learner::evaluate(const std::shared_ptr<const EvaluationContext>& context,
+                                                         const std::vector<std::vector<double>>& batch,
+                                                         std::vector<long>& counts) {
+  std::vector<EvaluationJob> jobs;
+  jobs.reserve(batch.size());
+  for (const auto& weights : batch) {
+    jobs.push_back(EvaluationJob{context, weights});
+  }
+  std::vector<long> by_server;
+  EvaluationDispatcher::Hooks hooks;
+  hooks.keep_going = []() { return ros::ok(); };
+  hooks.jobs_by_server = &by_server;
+  std::vector<lamarck::EvaluationResult> results = dispatcher(context->task.duration).run(jobs, hooks);
+  for (std::size_t s = 0; s < by_server.size() && s < counts.size(); ++s) {
+    counts[s] += by_server[s];
   }
   return results;
 }
 
-lamarck_msgs::Motion Learner::recordMotion(const lamarck_msgs::RobotBody& body, const lamarck_msgs::TaskSettings& task,
-                                           const lamarck::LearningOutcome& outcome, double motion_rate,
-                                           std::vector<long>& counts) {
+lamarck_msgs::Motion Learner::recordMotion(EvaluationContext context, const lamarck::LearningOutcome& outcome,
+                                           double motion_rate, std::vector<long>& counts) {
   // Learning evaluates its batches without recording the whole state (it would multiply the
   // responses' size for vectors that are thrown away); the best vector is simulated once more
   // with it. Simulation is deterministic, so this is the evaluation learning scored.
+  context.motion_rate = motion_rate;
   const std::vector<lamarck::EvaluationResult> again =
-      evaluateBatch(body, task, {outcome.weights}, counts, motion_rate);
+      evaluate(std::make_shared<const EvaluationContext>(std::move(context)), {outcome.weights}, counts);
   const double fitness = again.front().fitness;
   if (!(fitness == outcome.fitness_after) && !(std::isnan(fitness) && std::isnan(outcome.fitness_after))) {
     throw std::runtime_error("recording the best brain's motion gave fitness " + std::to_string(fitness) +
@@ -132,19 +169,29 @@ lamarck_msgs::Motion Learner::recordMotion(const lamarck_msgs::RobotBody& body, 
 
 bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res) {
   try {
-    const lamarck::Body body = lamarck_sim::bodyFromMsg(req.body, config_.robot.max_modules);
+    if (req.settings.empty()) {
+      throw std::invalid_argument("the request carries no settings");
+    }
+    const lamarck::SettingsCache::Entry settings = settings_.get(req.settings, req.settings_digest);
+    const lamarck::Config& config = *settings.config;
+    const lamarck::Body body = lamarck_sim::bodyFromMsg(req.body, config.robot.max_modules);
     const lamarck::TaskConfig task = lamarck_sim::taskFromMsg(req.task);
     lamarck::validateTask(task);
     if (!std::isfinite(req.motion_rate) || req.motion_rate < 0.0) {
       throw std::invalid_argument("motion_rate must be 0 (none) or positive");
     }
-    const lamarck_msgs::RobotBody body_msg = lamarck_sim::bodyToMsg(body);
+    auto context = std::make_shared<EvaluationContext>();
+    context->body = lamarck_sim::bodyToMsg(body);
+    context->task = req.task;
+    // The servers get the settings as this learner reads them, and must run exactly those.
+    context->settings = lamarck::simulationSettingsYaml(config);
+    context->settings_digest = settings.digest;
     std::vector<long> counts(servers_.size(), 0);
-    const lamarck::LearningOutcome outcome = lamarck::learnBrain(
-        body, req.inherited.weights, req.seed, config_, [&](const std::vector<std::vector<double>>& batch) {
-          return evaluateBatch(body_msg, req.task, batch, counts, 0.0);
-        });
+    const lamarck::LearningOutcome outcome =
+        lamarck::learnBrain(body, req.inherited.weights, req.seed, config,
+                            [&](const std::vector<std::vector<double>>& batch) { return evaluate(context, batch, counts); });
     res.success = true;
+    res.settings_digest = settings.digest;
     res.learned = outcome.learned;
     res.weights = lamarck_sim::weightsToMsg(outcome.weights);
     res.fitness_before = outcome.fitness_before;
@@ -153,7 +200,7 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
     res.best_fitness_history = outcome.best_fitness_history;
     res.trajectory = lamarck_sim::trajectoryToMsg(outcome.best);
     if (outcome.learned && req.motion_rate > 0.0) {
-      res.motion = recordMotion(body_msg, req.task, outcome, req.motion_rate, counts);
+      res.motion = recordMotion(*context, outcome, req.motion_rate, counts);
     }
     for (long c : counts) {
       res.evaluations_per_server.push_back(static_cast<std::uint32_t>(c));

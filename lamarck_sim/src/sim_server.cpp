@@ -10,9 +10,20 @@
 namespace lamarck_sim {
 
 void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_msgs::Evaluate::Request& req,
-                     lamarck_msgs::Evaluate::Response& res) {
+                     lamarck_msgs::Evaluate::Response& res, const RequestLimits& limits) {
   res = lamarck_msgs::Evaluate::Response();
   try {
+    if (req.brains.size() > static_cast<std::size_t>(limits.max_vectors)) {
+      throw std::invalid_argument("the request holds " + std::to_string(req.brains.size()) +
+                                  " brains; this sim server takes at most " + std::to_string(limits.max_vectors) +
+                                  " per request (~max_vectors)");
+    }
+    const double simulated = static_cast<double>(req.brains.size()) * req.task.duration;
+    if (!(simulated <= limits.max_simulated_seconds)) {
+      throw std::invalid_argument("the request asks for " + std::to_string(simulated) +
+                                  " simulated seconds; this sim server takes at most " +
+                                  std::to_string(limits.max_simulated_seconds) + " per request (~max_simulated_seconds)");
+    }
     const lamarck::Body body = bodyFromMsg(req.body, config.robot.max_modules);
     const lamarck::Simulator simulator(body, config);
     std::vector<std::vector<double>> batch;
@@ -47,11 +58,17 @@ void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_m
 }
 
 SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
-  std::string config_path;
-  private_nh.param<std::string>("config", config_path, LAMARCK_DEFAULT_CONFIG);
-  config_ = lamarck::loadConfig(config_path);
-  private_nh.param("threads", threads_, config_.threads);
+  if (private_nh.getParam("config", pinned_path_) && !pinned_path_.empty()) {
+    pinned_ = std::make_shared<const lamarck::Config>(lamarck::loadConfig(pinned_path_));
+    pinned_digest_ = lamarck::settingsDigest(lamarck::simulationSettingsYaml(*pinned_));
+  }
+  private_nh.param("threads", threads_, 0);
   private_nh.param("frame_rate", frame_rate_, 30.0);
+  private_nh.param("max_vectors", limits_.max_vectors, limits_.max_vectors);
+  private_nh.param("max_simulated_seconds", limits_.max_simulated_seconds, limits_.max_simulated_seconds);
+  if (limits_.max_vectors < 1 || !(limits_.max_simulated_seconds > 0.0)) {
+    throw std::runtime_error("~max_vectors and ~max_simulated_seconds must be positive");
+  }
   if (threads_ <= 0) {
     threads_ = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   }
@@ -63,22 +80,66 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   scene_ = std::make_unique<ScenePublisher>(nh, frames);
   evaluate_service_ = nh.advertiseService("evaluate", &SimServer::evaluate, this);
   watch_service_ = nh.advertiseService("watch", &SimServer::watch, this);
-  ROS_INFO("sim_server: %d threads, timestep %g s (%s), config %s", threads_, config_.physics.timestep,
-           config_.physics.integrator.c_str(), config_path.c_str());
+  info_service_ = nh.advertiseService("server_info", &SimServer::info, this);
+  if (pinned_) {
+    ROS_INFO("sim_server: %d threads, pinned to the settings of %s (timestep %g s, %s; digest %s)", threads_,
+             pinned_path_.c_str(), pinned_->physics.timestep, pinned_->physics.integrator.c_str(),
+             pinned_digest_.c_str());
+  } else {
+    ROS_INFO("sim_server: %d threads, settings from each request", threads_);
+  }
+}
+
+std::shared_ptr<const lamarck::Config> SimServer::settingsFor(const std::string& settings,
+                                                              const std::string& claimed_digest, std::string& digest) {
+  if (settings.empty()) {
+    if (!pinned_) {
+      throw std::runtime_error("the request carries no settings, and this sim server has none of its own (~config)");
+    }
+    digest = pinned_digest_;
+    return pinned_;
+  }
+  const lamarck::SettingsCache::Entry entry = settings_.get(settings, claimed_digest);
+  if (pinned_ && entry.digest != pinned_digest_) {
+    digest = pinned_digest_;
+    throw std::runtime_error("this sim server is pinned to the settings of " + pinned_path_ + " (digest " +
+                             pinned_digest_ + "), the request asks for others (digest " + entry.digest + ")");
+  }
+  digest = entry.digest;
+  return entry.config;
 }
 
 bool SimServer::evaluate(lamarck_msgs::Evaluate::Request& req, lamarck_msgs::Evaluate::Response& res) {
-  evaluateRequest(config_, threads_, req, res);
+  std::string digest;
+  try {
+    const std::shared_ptr<const lamarck::Config> config = settingsFor(req.settings, req.settings_digest, digest);
+    evaluateRequest(*config, threads_, req, res, limits_);
+  } catch (const std::exception& e) {
+    res = lamarck_msgs::Evaluate::Response();
+    res.success = false;
+    res.message = e.what();
+  }
+  res.settings_digest = digest;
   if (!res.success) {
     ROS_WARN("sim_server: rejected an Evaluate request: %s", res.message.c_str());
   }
   return true;
 }
 
+bool SimServer::info(lamarck_msgs::ServerInfo::Request& /*req*/, lamarck_msgs::ServerInfo::Response& res) {
+  res.threads = static_cast<std::uint32_t>(threads_);
+  res.max_vectors = static_cast<std::uint32_t>(limits_.max_vectors);
+  res.max_simulated_seconds = limits_.max_simulated_seconds;
+  res.pinned_digest = pinned_digest_;
+  return true;
+}
+
 bool SimServer::watch(lamarck_msgs::Watch::Request& req, lamarck_msgs::Watch::Response& res) {
   try {
-    const lamarck::Body body = bodyFromMsg(req.body, config_.robot.max_modules);
-    const lamarck::Simulator simulator(body, config_);
+    std::string digest;
+    const std::shared_ptr<const lamarck::Config> config = settingsFor(req.settings, "", digest);
+    const lamarck::Body body = bodyFromMsg(req.body, config->robot.max_modules);
+    const lamarck::Simulator simulator(body, *config);
     const lamarck::TaskConfig task = taskFromMsg(req.task);
     if (!std::isfinite(req.speed) || req.speed < 0.0) {
       throw std::invalid_argument("speed must be a non-negative number");

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
     const lamarck::Config config = lamarck::loadConfig(config_path);
     const lamarck::RobotFile robot = lamarck::loadRobotFile(robot_path);
     lamarck_msgs::Watch srv;
+    srv.request.settings = lamarck::simulationSettingsYaml(config);
     srv.request.body = lamarck_sim::bodyToMsg(lamarck::Body::fromSpecs(robot.modules, config.robot.max_modules));
     srv.request.brain = lamarck_sim::weightsToMsg(robot.brain);
     srv.request.task = lamarck_sim::taskToMsg(config.task);

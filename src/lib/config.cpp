@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <set>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -370,42 +371,115 @@ namespace {
 /// Writes the fields that visitConfig reads, with the same names.
 class Writer {
  public:
-  explicit Writer(YAML::Emitter& out) : out_(out) {}
+  /// A disabled writer writes nothing (a section left out).
+  Writer(YAML::Emitter& out, bool enabled) : out_(out), enabled_(enabled) {}
   template <typename T>
   void read(const std::string& key, T& value) {
-    out_ << YAML::Key << key << YAML::Value << value;
+    if (enabled_) {
+      out_ << YAML::Key << key << YAML::Value << value;
+    }
   }
   void read(const std::string& key, std::array<double, 3>& value) {
+    if (!enabled_) {
+      return;
+    }
     out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << value[0] << value[1] << value[2]
          << YAML::EndSeq;
   }
   void read(const std::string& key, std::vector<Vec2>& value) {
+    if (!enabled_) {
+      return;
+    }
     out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
     for (const Vec2& p : value) {
       out_ << YAML::Flow << YAML::BeginSeq << p.x << p.y << YAML::EndSeq;
     }
     out_ << YAML::EndSeq;
   }
-  void finish() { out_ << YAML::EndMap; }
+  void finish() {
+    if (enabled_) {
+      out_ << YAML::EndMap;
+    }
+  }
 
  private:
   YAML::Emitter& out_;
+  bool enabled_;
 };
 
-}  // namespace
-
-std::string configToYaml(const Config& config) {
+/// The configuration as YAML text, with only the sections `keep` accepts.
+template <typename Keep>
+std::string sectionsToYaml(const Config& config, bool with_threads, Keep&& keep) {
   Config copy = config;
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap;
-  out << YAML::Key << "threads" << YAML::Value << copy.threads;
-  visitConfig(copy, [&out](const std::string& key) {
-    out << YAML::Key << key << YAML::Value << YAML::BeginMap;
-    return Writer(out);
+  if (with_threads) {
+    out << YAML::Key << "threads" << YAML::Value << copy.threads;
+  }
+  visitConfig(copy, [&out, &keep](const std::string& key) {
+    const bool enabled = keep(key);
+    if (enabled) {
+      out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    }
+    return Writer(out, enabled);
   });
   out << YAML::EndMap;
   return out.c_str();
+}
+
+/// The sections that decide what a simulation or a learning computes.
+bool isSimulationSection(const std::string& key) {
+  return key == "robot" || key == "physics" || key == "cpg" || key == "revde";
+}
+
+}  // namespace
+
+std::string configToYaml(const Config& config) {
+  return sectionsToYaml(config, true, [](const std::string&) { return true; });
+}
+
+std::string experimentYaml(const Config& config) {
+  Config copy = config;
+  // Deployment, not experiment: neither changes a result.
+  copy.threads = Config().threads;
+  copy.evolution.max_in_flight = EvolutionConfig().max_in_flight;
+  return sectionsToYaml(copy, false, [](const std::string&) { return true; });
+}
+
+std::string simulationSettingsYaml(const Config& config) {
+  return sectionsToYaml(config, false, isSimulationSection);
+}
+
+Config configFromSimulationSettings(const std::string& yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(std::string("settings: not valid YAML: ") + e.what());
+  }
+  if (!root.IsMap()) {
+    throw std::runtime_error("settings: the top level must be a map of sections");
+  }
+  for (const auto& item : root) {
+    const auto key = item.first.as<std::string>();
+    if (!isSimulationSection(key)) {
+      throw std::runtime_error("settings: '" + key + "' is not a simulation section (robot, physics, cpg, revde)");
+    }
+  }
+  return fromNode(root);
+}
+
+std::string settingsDigest(const std::string& text) {
+  // FNV-1a, 64 bits: a fingerprint to tell settings apart, not a defence against forgery.
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (const unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ULL;
+  }
+  std::ostringstream out;
+  out << std::hex << std::setw(16) << std::setfill('0') << hash;
+  return out.str();
 }
 
 }  // namespace lamarck

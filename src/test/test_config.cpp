@@ -93,3 +93,41 @@ TEST(Config, NewKeysRejectUnknownValues) {
   EXPECT_THROW(lamarck::parseConfig("physics: {ground_friction: [-1, 0, 0]}"), std::runtime_error);
   EXPECT_THROW(lamarck::parseConfig("evolution: {fixed_body_lamarckian: true}"), std::runtime_error);
 }
+
+TEST(Config, SimulationSettingsTravelAsTextAndTheirDigestTellsThemApart) {
+  const lamarck::Config paper = lamarck::loadConfig(std::string(LAMARCK_CONFIG_DIR) + "/paper.yaml");
+  const std::string settings = lamarck::simulationSettingsYaml(paper);
+  for (const char* section : {"robot:", "physics:", "cpg:", "revde:"}) {
+    EXPECT_NE(settings.find(section), std::string::npos) << section;
+  }
+  for (const char* section : {"task:", "evolution:", "cppn:", "brain:", "recording:", "threads:"}) {
+    EXPECT_EQ(settings.find(section), std::string::npos) << section;
+  }
+  // Read back, the settings are the same settings: the same text, the same digest.
+  const lamarck::Config back = lamarck::configFromSimulationSettings(settings);
+  EXPECT_EQ(lamarck::simulationSettingsYaml(back), settings);
+  EXPECT_EQ(back.physics.timestep, paper.physics.timestep);
+  EXPECT_EQ(back.revde.population, paper.revde.population);
+  const std::string digest = lamarck::settingsDigest(settings);
+  EXPECT_EQ(digest.size(), 16U);
+  lamarck::Config other = paper;
+  other.physics.timestep = 0.001;
+  EXPECT_NE(lamarck::settingsDigest(lamarck::simulationSettingsYaml(other)), digest);
+  other = paper;
+  other.evolution.population = 7;  // not a simulation setting
+  EXPECT_EQ(lamarck::settingsDigest(lamarck::simulationSettingsYaml(other)), digest);
+  EXPECT_THROW(lamarck::configFromSimulationSettings("evolution: {population: 3}"), std::runtime_error);
+  EXPECT_THROW(lamarck::configFromSimulationSettings("physics: {timestep: -1}"), std::runtime_error);
+  EXPECT_THROW(lamarck::configFromSimulationSettings("[1, 2"), std::runtime_error);
+}
+
+TEST(Config, DeploymentSettingsAreNotPartOfTheExperiment) {
+  const lamarck::Config paper = lamarck::loadConfig(std::string(LAMARCK_CONFIG_DIR) + "/paper.yaml");
+  lamarck::Config deployed = paper;
+  deployed.threads = 7;
+  deployed.evolution.max_in_flight = 3;
+  EXPECT_EQ(lamarck::experimentYaml(deployed), lamarck::experimentYaml(paper));
+  EXPECT_NE(lamarck::configToYaml(deployed), lamarck::configToYaml(paper));
+  deployed.evolution.offspring = 24;
+  EXPECT_NE(lamarck::experimentYaml(deployed), lamarck::experimentYaml(paper));
+}

@@ -76,7 +76,8 @@ struct FakeServer {
     if (frozen) {
       released.wait();
     }
-    return !down;
+    // A killed server does not answer probes either.
+    return !down && !(fail_after >= 0 && calls >= fail_after);
   }
 
   Dispatcher::Server server(int jobs_per_call) {
@@ -307,11 +308,21 @@ TEST(WorkDispatcher, EachResultIsHandedOverOnceInTheCallersThread) {
   std::map<std::size_t, long> seen;
   const std::thread::id caller = std::this_thread::get_id();
   bool other_thread = false;
-  d.run(jobs(25), [&](std::size_t job, const long& result) {
+  int ticks = 0;
+  std::vector<long> by_server;
+  Dispatcher::Hooks hooks;
+  hooks.on_done = [&](std::size_t job, const long& result) {
     other_thread = other_thread || std::this_thread::get_id() != caller;
     EXPECT_TRUE(seen.emplace(job, result).second) << "job " << job << " handed over twice";
-  });
+  };
+  hooks.on_tick = [&]() { ++ticks; };
+  hooks.jobs_by_server = &by_server;
+  d.run(jobs(25), hooks);
   EXPECT_FALSE(other_thread);
+  EXPECT_GT(ticks, 0);
+  ASSERT_EQ(by_server.size(), 2U);
+  EXPECT_EQ(by_server[0] + by_server[1], 25);
+  EXPECT_EQ(by_server[1], jobsDoneBy(d, "b"));
   ASSERT_EQ(seen.size(), 25U);
   for (const auto& [job, result] : seen) {
     EXPECT_EQ(result, square(static_cast<int>(job)));
@@ -323,9 +334,9 @@ TEST(WorkDispatcher, StopsWhenToldAndRefusesBadServers) {
   only.down = true;
   Dispatcher d({only.server(1)}, quickSettings());
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_THROW(d.run(jobs(3), nullptr,
-                     [&]() { return std::chrono::steady_clock::now() - start < std::chrono::milliseconds(100); }),
-               std::runtime_error);
+  Dispatcher::Hooks hooks;
+  hooks.keep_going = [&]() { return std::chrono::steady_clock::now() - start < std::chrono::milliseconds(100); };
+  EXPECT_THROW(d.run(jobs(3), hooks), std::runtime_error);
   EXPECT_THROW(Dispatcher({}, quickSettings()), std::invalid_argument);
   Dispatcher::Server bad = only.server(0);
   EXPECT_THROW(Dispatcher({bad}, quickSettings()), std::invalid_argument);

@@ -12,8 +12,11 @@
 #include <string>
 #include <vector>
 
+#include <lamarck_msgs/Learn.h>
+
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/evolution.hpp"
+#include "lamarck_core/work_dispatcher.hpp"
 #include "lamarck_evolution/run_record.hpp"
 
 namespace lamarck_evolution {
@@ -23,8 +26,14 @@ namespace lamarck_evolution {
 inline constexpr double kDefaultProgressMinInterval = 30.0;
 inline constexpr double kDefaultProgressMaxInterval = 60.0;
 
+/// A newborn's Learn request; the evolver's dispatcher hands them to free learners.
+using LearnJob = std::shared_ptr<const lamarck_msgs::Learn::Request>;
+using LearnDispatcher = lamarck::WorkDispatcher<LearnJob, lamarck_msgs::Learn::Response>;
+
 class Evolver {
  public:
+  /// ~learn_deadline_factor (4), ~learn_deadline_floor (s, 60), ~learn_first_deadline (s, before any learning
+  /// was timed, 3600) and ~probe_period (s, 1) set how a frozen or dead learner is noticed and probed.
   /// Reads ~config, ~mode (lamarckian | darwinian | fixed_body_lamarckian | fixed_body_darwinian), ~seed, ~bag,
   /// ~learners (Learn service names, default ["learn"]) and ~max_in_flight (default: the config's). An existing bag is
   /// resumed: it must hold a run of the same mode, seed and configuration. ~progress_min_interval and
@@ -38,6 +47,9 @@ class Evolver {
  private:
   /// Learns the newborns that the bag does not hold yet, writing each to the bag when done.
   bool learnNewborns(const std::vector<std::uint32_t>& ids);
+  /// The learners as the dispatcher sees them (made at first use): a learner that fails or
+  /// misses its deadline is set aside and probed, and its newborns go to the others.
+  LearnDispatcher& learners();
   /// Publishes the run's progress in generation `generation` and returns what it published.
   lamarck_msgs::Progress publishProgress(std::uint32_t generation, std::size_t done, std::size_t total);
   /// Seconds since this process started.
@@ -45,6 +57,10 @@ class Evolver {
 
   lamarck::Config config_;
   std::string config_yaml_;
+  std::string settings_;         // sent with every Learn request
+  std::string settings_digest_;  // what every response must state it ran
+  lamarck::DispatchSettings dispatch_;
+  std::unique_ptr<LearnDispatcher> learners_dispatcher_;
   lamarck::EvolutionMode mode_;
   std::uint64_t seed_ = 0;
   std::vector<std::string> learners_;

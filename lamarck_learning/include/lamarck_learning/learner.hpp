@@ -1,47 +1,82 @@
-// The learning service: Learn(body, inherited weights, seed) runs RevDE and evaluates each of
-// its batches through Evaluate, split over every configured sim server.
+// The learning service: Learn(settings, body, inherited weights, seed) runs RevDE, and each of
+// its batches is pulled in pieces by whichever sim server is free (lamarck::WorkDispatcher): a
+// piece as large as the server's threads, a deadline from the measured time per evaluation, a
+// failed or late piece sent to another server at once, failed servers probed until they answer.
+// The learner keeps only deployment parameters; the settings come with each request.
 #pragma once
 
 #include <lamarck_msgs/Evaluate.h>
 #include <lamarck_msgs/Learn.h>
 #include <ros/ros.h>
 
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
-#include "lamarck_core/config.hpp"
 #include "lamarck_core/learning.hpp"
+#include "lamarck_core/settings_cache.hpp"
+#include "lamarck_core/work_dispatcher.hpp"
 
 namespace lamarck_learning {
 
+/// What the vectors of one Evaluate request share.
+struct EvaluationContext {
+  lamarck_msgs::RobotBody body;
+  lamarck_msgs::TaskSettings task;
+  std::string settings;
+  std::string settings_digest;
+  double motion_rate = 0.0;
+};
+
+/// One vector to evaluate, and what it is evaluated with.
+struct EvaluationJob {
+  std::shared_ptr<const EvaluationContext> context;
+  std::vector<double> weights;
+};
+
+using EvaluationDispatcher = lamarck::WorkDispatcher<EvaluationJob, lamarck::EvaluationResult>;
+
+/// A sim server as the dispatcher sees it: Evaluate calls (a refusal of the request itself is
+/// RejectedWork; other settings than asked are IncompatibleServer) and ServerInfo probes.
+EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int jobs_per_call);
+
+/// The ServerInfo service beside an Evaluate service ("/a/evaluate" -> "/a/server_info").
+std::string infoServiceOf(const std::string& evaluate_service);
+
 class Learner {
  public:
-  /// Reads ~config (YAML path), ~sim_servers (list of Evaluate service names, default
-  /// ["evaluate"]) and ~call_timeout (s to wait for a server, default 60).
+  /// Deployment parameters: ~sim_servers (Evaluate service names, default ["evaluate"]),
+  /// ~startup_timeout (s to wait for a server's ServerInfo at the first request, default 30),
+  /// ~deadline_factor (4), ~deadline_floor (s, 10), ~first_deadline (s, before any piece was
+  /// timed, 600), ~probe_period (s, 1), ~wait_log_period (s, 30).
   Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
 
  private:
   bool learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res);
-  /// Evaluates a batch by splitting it into one contiguous share per server, in parallel; a
-  /// share whose server fails goes to the next server. Adds to counts[s] the vectors server s
-  /// evaluated. With a positive motion_rate the results carry their motions.
-  std::vector<lamarck::EvaluationResult> evaluateBatch(const lamarck_msgs::RobotBody& body,
-                                                       const lamarck_msgs::TaskSettings& task,
-                                                       const std::vector<std::vector<double>>& batch,
-                                                       std::vector<long>& counts, double motion_rate);
+  /// The dispatcher over the sim servers, made at the first request (pieces are sized by each
+  /// server's threads and limits, asked then).
+  EvaluationDispatcher& dispatcher(double task_duration);
+  /// Evaluates vectors in one context through the dispatcher; adds to counts[s] the vectors
+  /// server s evaluated.
+  std::vector<lamarck::EvaluationResult> evaluate(const std::shared_ptr<const EvaluationContext>& context,
+                                                  const std::vector<std::vector<double>>& batch,
+                                                  std::vector<long>& counts);
   /// The motion of the learned vector, from one more evaluation of it; throws when that
   /// evaluation's fitness differs from the one learning found.
-  lamarck_msgs::Motion recordMotion(const lamarck_msgs::RobotBody& body, const lamarck_msgs::TaskSettings& task,
-                                    const lamarck::LearningOutcome& outcome, double motion_rate,
-                                    std::vector<long>& counts);
+  lamarck_msgs::Motion recordMotion(EvaluationContext context, const lamarck::LearningOutcome& outcome,
+                                    double motion_rate, std::vector<long>& counts);
 
-  lamarck::Config config_;
   std::vector<std::string> servers_;
-  double call_timeout_ = 60.0;
+  double startup_timeout_ = 30.0;
+  lamarck::DispatchSettings dispatch_;
+  lamarck::SettingsCache settings_;
+  std::mutex dispatcher_mutex_;
+  std::unique_ptr<EvaluationDispatcher> dispatcher_;
   ros::ServiceServer service_;
 };
 
-/// The result of one server's Evaluate response as core results (fitness and path).
+/// The result of one server's Evaluate response as core results (fitness, path, motion).
 std::vector<lamarck::EvaluationResult> resultsFromResponse(const lamarck_msgs::Evaluate::Response& res);
 
 }  // namespace lamarck_learning

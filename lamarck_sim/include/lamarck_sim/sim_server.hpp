@@ -1,40 +1,64 @@
-// The simulation service: Evaluate (a batch of brains on one body) and Watch (one brain,
-// published live for rviz). A bad request is answered with success = false and a message.
+// The simulation service: Evaluate (a batch of brains on one body), Watch (one brain, published
+// live for rviz) and ServerInfo (threads and limits, for learners). The settings that decide a
+// result come with each request; the server keeps only deployment parameters. A bad request is
+// answered with success = false and a message.
 #pragma once
 
 #include <lamarck_msgs/Evaluate.h>
+#include <lamarck_msgs/ServerInfo.h>
 #include <lamarck_msgs/Watch.h>
 #include <ros/ros.h>
 
 #include <memory>
 
 #include "lamarck_core/config.hpp"
+#include "lamarck_core/settings_cache.hpp"
 #include "lamarck_sim/scene_publisher.hpp"
 
 namespace lamarck_sim {
 
-/// Evaluates a request without ROS communication (also used by tests and the learner's
-/// in-process mode). Never throws: problems end up in res.success / res.message.
+/// What one Evaluate request may ask for: a request beyond them is refused with a message.
+struct RequestLimits {
+  int max_vectors = 1000;                ///< brains per request
+  double max_simulated_seconds = 40000;  ///< brains times the task's duration
+};
+
+/// Evaluates a request with the given settings, without ROS communication (also used by tests).
+/// Never throws: problems end up in res.success / res.message.
 void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_msgs::Evaluate::Request& req,
-                     lamarck_msgs::Evaluate::Response& res);
+                     lamarck_msgs::Evaluate::Response& res, const RequestLimits& limits = RequestLimits());
 
 class SimServer {
  public:
-  /// Reads ~config (YAML path), ~threads (default: the config's, 0 = all cores),
-  /// ~frame_rate (Hz of live frames, default 30), ~fixed_frame (default "world") and
-  /// ~frame_prefix (before every frame name of a watch; default: the namespace, e.g. "a/").
+  /// Deployment parameters: ~threads (0 = all cores), ~max_vectors and
+  /// ~max_simulated_seconds (RequestLimits), ~frame_rate (Hz of live frames, default 30),
+  /// ~fixed_frame (default "world"), ~frame_prefix (before every frame name of a watch;
+  /// default: the namespace, e.g. "a/"). ~config (a YAML file, optional) pins the server to
+  /// that file's settings: it then refuses requests for other ones, and serves requests that
+  /// carry none (by hand, e.g. rosservice call).
   SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
 
  private:
+  /// The settings a request asks for (or the pinned ones for a request without any); throws
+  /// std::runtime_error with the reason when they cannot be served. `digest` gets the digest
+  /// of the settings the server runs, or is pinned to.
+  std::shared_ptr<const lamarck::Config> settingsFor(const std::string& settings, const std::string& claimed_digest,
+                                                     std::string& digest);
   bool evaluate(lamarck_msgs::Evaluate::Request& req, lamarck_msgs::Evaluate::Response& res);
   bool watch(lamarck_msgs::Watch::Request& req, lamarck_msgs::Watch::Response& res);
+  bool info(lamarck_msgs::ServerInfo::Request& req, lamarck_msgs::ServerInfo::Response& res);
 
-  lamarck::Config config_;
+  std::shared_ptr<const lamarck::Config> pinned_;
+  std::string pinned_digest_;
+  std::string pinned_path_;
+  lamarck::SettingsCache settings_;
+  RequestLimits limits_;
   int threads_ = 0;
   double frame_rate_ = 30.0;
   std::unique_ptr<ScenePublisher> scene_;
   ros::ServiceServer evaluate_service_;
   ros::ServiceServer watch_service_;
+  ros::ServiceServer info_service_;
 };
 
 }  // namespace lamarck_sim

@@ -186,6 +186,18 @@ Config loadConfig(const std::string& path);
 Config parseConfig(const std::string& yaml_text);
 /// The configuration as YAML text (every key), e.g. for recording a run.
 std::string configToYaml(const Config& config);
+/// The experiment without its deployment settings (threads, evolution.max_in_flight): what must
+/// match for a run to be resumed.
+std::string experimentYaml(const Config& config);
+/// The settings that decide what a simulation or a learning computes besides the task (sections
+/// robot, physics, cpg, revde), as sent in every Evaluate and Learn request (the task travels
+/// as a TaskSettings message of its own).
+std::string simulationSettingsYaml(const Config& config);
+/// Parses settings made by simulationSettingsYaml (other sections are refused; sections left
+/// out keep their defaults); throws std::runtime_error naming the problem.
+Config configFromSimulationSettings(const std::string& yaml_text);
+/// A fingerprint of settings text (16 hex digits): a response states the digest of what it ran.
+std::string settingsDigest(const std::string& text);
 
 /// Checks values that the types cannot: positive timestep, known integrator, and so on.
 void validateConfig(const Config& config);

@@ -76,8 +76,18 @@ class WorkDispatcher {
     std::function<bool()> probe;
   };
   using Log = std::function<void(const std::string&)>;
-  /// Called in the thread of run(), outside the dispatcher's lock, as each job's result comes.
-  using OnDone = std::function<void(std::size_t job, const Result& result)>;
+
+  /// What run() calls back, in its own thread and outside the dispatcher's lock.
+  struct Hooks {
+    /// As each job's result comes (once per job).
+    std::function<void(std::size_t job, const Result& result)> on_done;
+    /// At least once a second while the batch runs (e.g. for progress lines).
+    std::function<void()> on_tick;
+    /// The batch stops (run() throws) when this turns false.
+    std::function<bool()> keep_going;
+    /// When given: the jobs each server did for this batch, in the order of the servers.
+    std::vector<long>* jobs_by_server = nullptr;
+  };
 
   WorkDispatcher(std::vector<Server> servers, DispatchSettings settings, Log log = nullptr)
       : state_(std::make_shared<State>()) {
@@ -100,9 +110,8 @@ class WorkDispatcher {
   /// Computes every job's result. Several threads may run batches at once; they share the
   /// servers. Throws RejectedWork when a server refused a job as bad, std::runtime_error when
   /// every server is incompatible or `keep_going` turns false.
-  std::vector<Result> run(const std::vector<Job>& jobs, const OnDone& on_done = nullptr,
-                          const std::function<bool()>& keep_going = nullptr) {
-    auto batch = std::make_shared<Batch>(jobs);
+  std::vector<Result> run(const std::vector<Job>& jobs, const Hooks& hooks = Hooks()) {
+    auto batch = std::make_shared<Batch>(jobs, state_->servers.size());
     const std::shared_ptr<State> state = state_;
     std::unique_lock<std::mutex> lock(state->mutex);
     Clock::time_point last_log = Clock::now();
@@ -112,11 +121,16 @@ class WorkDispatcher {
       while (!batch->finished.empty()) {
         const std::size_t job = batch->finished.front();
         batch->finished.pop_front();
-        if (on_done) {
+        if (hooks.on_done) {
           lock.unlock();
-          on_done(job, *batch->results[job]);
+          hooks.on_done(job, *batch->results[job]);
           lock.lock();
         }
+      }
+      if (hooks.on_tick) {
+        lock.unlock();
+        hooks.on_tick();
+        lock.lock();
       }
       if (!batch->rejection.empty()) {
         throw RejectedWork(batch->rejection);
@@ -124,7 +138,7 @@ class WorkDispatcher {
       if (batch->done == jobs.size()) {
         break;
       }
-      if (keep_going && !keep_going()) {
+      if (hooks.keep_going && !hooks.keep_going()) {
         throw std::runtime_error("stopped with " + std::to_string(jobs.size() - batch->done) + " jobs left");
       }
       const Clock::time_point now = Clock::now();
@@ -148,6 +162,9 @@ class WorkDispatcher {
         waiting = false;
       }
       state->changed.wait_until(lock, wake);
+    }
+    if (hooks.jobs_by_server != nullptr) {
+      *hooks.jobs_by_server = batch->by_server;
     }
     std::vector<Result> results;
     results.reserve(jobs.size());
@@ -198,7 +215,8 @@ class WorkDispatcher {
   };
 
   struct Batch {
-    explicit Batch(const std::vector<Job>& j) : jobs(j), results(j.size()), live(j.size(), 0), queued(j.size(), true) {
+    Batch(const std::vector<Job>& j, std::size_t servers)
+        : jobs(j), results(j.size()), live(j.size(), 0), queued(j.size(), true), by_server(servers, 0) {
       for (std::size_t k = 0; k < j.size(); ++k) {
         pending.push_back(k);
       }
@@ -209,6 +227,7 @@ class WorkDispatcher {
     std::vector<bool> queued;  // in `pending`
     std::deque<std::size_t> pending;
     std::deque<std::size_t> finished;  // done, not yet handed to on_done
+    std::vector<long> by_server;       // jobs each server did
     std::size_t done = 0;
     std::string rejection;
   };
@@ -397,6 +416,7 @@ class WorkDispatcher {
           batch.results[job] = std::move(results[k]);
           ++batch.done;
           ++s.jobs_done;
+          ++batch.by_server[call->server];
           batch.finished.push_back(job);
         }
       }
