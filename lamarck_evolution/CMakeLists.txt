@@ -18,7 +18,6 @@ catkin_package(
   CATKIN_DEPENDS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
-add_definitions(-DLAMARCK_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/paper.yaml")
 
 add_library(lamarck_evolution_ros src/run_record.cpp src/evolver.cpp)
 target_link_libraries(lamarck_evolution_ros ${catkin_LIBRARIES})
@@ -34,7 +33,8 @@ add_executable(body_measures src/body_measures_main.cpp)
 target_link_libraries(body_measures ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
-  catkin_install_python(PROGRAMS scripts/report.py scripts/replay.py scripts/export_robot.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  catkin_install_python(PROGRAMS scripts/report.py scripts/replay.py scripts/export_robot.py scripts/make_test_bags.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # report.py imports its package from beside itself, so it is installed beside it.
   install(DIRECTORY scripts/lamarck_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
           PATTERN "__pycache__" EXCLUDE)
@@ -50,3 +50,7 @@ install(TARGETS lamarck_evolution_ros evolver ted body_measures
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+# The launch files (launch/ of the repository; launch/ here is a link to it, so that
+# `roslaunch lamarck_evolution FILE` finds them in the devel space too).
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../launch/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch)

@@ -18,7 +18,6 @@ catkin_package(
   CATKIN_DEPENDS lamarck_core lamarck_msgs lamarck_sim roscpp)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
-add_definitions(-DLAMARCK_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/paper.yaml")
 
 add_library(lamarck_learning_ros src/learner.cpp)
 target_link_libraries(lamarck_learning_ros ${catkin_LIBRARIES})
@@ -34,6 +33,7 @@ install(TARGETS lamarck_learning_ros learner learn
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_learn_command.py)

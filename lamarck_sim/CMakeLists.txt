@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs roscpp geometry_msgs visualization_msgs tf2_ros)
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs roscpp roslib geometry_msgs visualization_msgs
+  tf2_ros)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
@@ -19,14 +20,15 @@ find_package(PNG REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES lamarck_sim_ros
-  CATKIN_DEPENDS lamarck_core lamarck_msgs roscpp geometry_msgs visualization_msgs tf2_ros
+  CATKIN_DEPENDS lamarck_core lamarck_msgs roscpp roslib geometry_msgs visualization_msgs tf2_ros
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
-add_definitions(-DLAMARCK_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/paper.yaml")
 
-# Message conversions and the server logic, shared by the nodes of the other packages.
-add_library(lamarck_sim_ros src/conversions.cpp src/sim_server.cpp src/scene_publisher.cpp)
+# Message conversions, the server logic and the default configuration's path (found through the
+# package lamarck_core, in the devel and the install space), shared by the nodes and commands of
+# every package.
+add_library(lamarck_sim_ros src/conversions.cpp src/default_config.cpp src/sim_server.cpp src/scene_publisher.cpp)
 target_link_libraries(lamarck_sim_ros ${catkin_LIBRARIES})
 add_dependencies(lamarck_sim_ros ${catkin_EXPORTED_TARGETS})
 
@@ -38,11 +40,11 @@ target_link_libraries(watch lamarck_sim_ros ${catkin_LIBRARIES})
 
 # A command that needs no ROS master.
 add_executable(evaluate src/evaluate_main.cpp)
-target_link_libraries(evaluate ${catkin_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(evaluate lamarck_sim_ros ${catkin_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # Offscreen pictures of a robot with MuJoCo's renderer: needs an X display (or xvfb-run -a).
 add_executable(render src/render_main.cpp src/offscreen_renderer.cpp src/render_scene.cpp)
-target_link_libraries(render ${catkin_LIBRARIES} mujoco::mujoco glfw PNG::PNG nlohmann_json::nlohmann_json
+target_link_libraries(render lamarck_sim_ros ${catkin_LIBRARIES} mujoco::mujoco glfw PNG::PNG nlohmann_json::nlohmann_json
   CLI11::CLI11)
 
 install(TARGETS lamarck_sim_ros sim_server watch evaluate render
@@ -52,8 +54,11 @@ install(TARGETS lamarck_sim_ros sim_server watch evaluate render
 
 # The physics timestep study (README, "Physics timestep"): lamarck_sim/scripts/timestep_study.sh
 add_executable(timestep_study src/timestep_study.cpp)
-target_link_libraries(timestep_study ${catkin_LIBRARIES})
+target_link_libraries(timestep_study lamarck_sim_ros ${catkin_LIBRARIES})
 install(TARGETS timestep_study RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_render.py)

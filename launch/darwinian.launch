@@ -1,10 +1,10 @@
 <launch>
-  <!-- A darwinian run: roslaunch launch/darwinian.launch seed:=3 config:=$(pwd)/config/quick.yaml -->
-  <arg name="config" default="$(dirname)/../config/paper.yaml"/>
+  <!-- A darwinian run: roslaunch lamarck_evolution darwinian.launch seed:=3 config:=$(rospack find lamarck_core)/config/quick.yaml -->
+  <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
   <arg name="seed" default="1"/>
   <arg name="bag" default="$(env PWD)/results/darwinian_$(arg seed).bag"/>
   <arg name="threads" default="0"/>
-  <include file="$(dirname)/experiment.launch">
+  <include file="$(find lamarck_evolution)/launch/experiment.launch">
     <arg name="mode" value="darwinian"/>
     <arg name="config" value="$(arg config)"/>
     <arg name="seed" value="$(arg seed)"/>

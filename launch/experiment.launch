@@ -2,7 +2,7 @@
   <!-- One evolution run: a sim server, a learner and the evolver, in a namespace of their own.
        The mode files (lamarckian, darwinian, fixed_body_lamarckian, fixed_body_darwinian) include this one. -->
   <arg name="mode"/>
-  <arg name="config" default="$(dirname)/../config/paper.yaml"/>
+  <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
   <arg name="seed" default="1"/>
   <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag"/>
   <arg name="threads" default="0"/>        <!-- sim threads; 0: the machine's cores -->

@@ -1,10 +1,10 @@
 <launch>
-  <!-- The fixed-body control of the Lamarckian system (brains evolve on the initial bodies of the main runs with the same seed): roslaunch launch/fixed_body_lamarckian.launch seed:=3 config:=$(pwd)/config/quick.yaml -->
-  <arg name="config" default="$(dirname)/../config/paper.yaml"/>
+  <!-- The fixed-body control of the Lamarckian system (brains evolve on the initial bodies of the main runs with the same seed): roslaunch lamarck_evolution fixed_body_lamarckian.launch seed:=3 config:=$(rospack find lamarck_core)/config/quick.yaml -->
+  <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
   <arg name="seed" default="1"/>
   <arg name="bag" default="$(env PWD)/results/fixed_body_lamarckian_$(arg seed).bag"/>
   <arg name="threads" default="0"/>
-  <include file="$(dirname)/experiment.launch">
+  <include file="$(find lamarck_evolution)/launch/experiment.launch">
     <arg name="mode" value="fixed_body_lamarckian"/>
     <arg name="config" value="$(arg config)"/>
     <arg name="seed" value="$(arg seed)"/>

@@ -1,10 +1,10 @@
 <launch>
-  <!-- A lamarckian run: roslaunch launch/lamarckian.launch seed:=3 config:=$(pwd)/config/quick.yaml -->
-  <arg name="config" default="$(dirname)/../config/paper.yaml"/>
+  <!-- A lamarckian run: roslaunch lamarck_evolution lamarckian.launch seed:=3 config:=$(rospack find lamarck_core)/config/quick.yaml -->
+  <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
   <arg name="seed" default="1"/>
   <arg name="bag" default="$(env PWD)/results/lamarckian_$(arg seed).bag"/>
   <arg name="threads" default="0"/>
-  <include file="$(dirname)/experiment.launch">
+  <include file="$(find lamarck_evolution)/launch/experiment.launch">
     <arg name="mode" value="lamarckian"/>
     <arg name="config" value="$(arg config)"/>
     <arg name="seed" value="$(arg seed)"/>

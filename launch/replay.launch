@@ -1,10 +1,10 @@
 <launch>
   <!-- Replay an individual of a run's bag in rviz:
-       roslaunch launch/replay.launch bag:=$(pwd)/results/quick/lamarckian_1.bag id:=12 config:=$(pwd)/config/quick.yaml
+       roslaunch lamarck_evolution replay.launch bag:=$(pwd)/results/quick/lamarckian_1.bag id:=12 config:=$(rospack find lamarck_core)/config/quick.yaml
        config must be the run's configuration (the physics are the sim server's). -->
   <arg name="bag"/>
   <arg name="id"/>
-  <arg name="config" default="$(dirname)/../config/paper.yaml"/>
+  <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
   <arg name="speed" default="1.0"/>
   <arg name="rviz" default="true"/>
 

@@ -1,8 +1,8 @@
 <launch>
   <!-- Watch a robot walk in rviz:
-       roslaunch launch/watch.launch robot:=$(pwd)/config/robots/spider.yaml speed:=1 -->
-  <arg name="robot" default="$(dirname)/../config/robots/plus.yaml"/>
-  <arg name="config" default="$(dirname)/../config/paper.yaml"/>
+       roslaunch lamarck_evolution watch.launch robot:=$(rospack find lamarck_core)/config/robots/spider.yaml speed:=1 -->
+  <arg name="robot" default="$(find lamarck_core)/config/robots/plus.yaml"/>
+  <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
   <arg name="speed" default="1.0"/>
   <arg name="rviz" default="true"/>
 

@@ -62,5 +62,9 @@ if(catkin_FOUND)
   install(TARGETS lamarck_core
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-  install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+  install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+  # The suite's configurations (config/ of the repository; config/ here is a link to it, so that
+  # $(find lamarck_core)/config resolves in the devel space too). Every package's nodes and
+  # commands find their default configuration here.
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../config/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config)
 endif()

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "lamarck_sim/conversions.hpp"
+#include "lamarck_sim/default_config.hpp"
 
 namespace lamarck_evolution {
 
@@ -33,7 +34,7 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   std::string mode;
   std::string bag;
   int seed = 1;
-  private_nh.param<std::string>("config", config_path, LAMARCK_DEFAULT_CONFIG);
+  if (!private_nh.getParam("config", config_path)) config_path = lamarck_sim::defaultConfigPath();
   private_nh.param<std::string>("mode", mode, "lamarckian");
   private_nh.param("seed", seed, 1);
   private_nh.param<std::string>("bag", bag, "");

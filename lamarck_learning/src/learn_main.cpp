@@ -10,22 +10,23 @@
 
 #include "lamarck_core/learning.hpp"
 #include "lamarck_core/robot_file.hpp"
+#include "lamarck_sim/default_config.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Learn a robot file's brain with RevDE"};
   std::string robot_path;
-  std::string config_path = LAMARCK_DEFAULT_CONFIG;
+  std::string config_path;  // empty: the default configuration
   std::string out_path;
   std::uint64_t seed = 1;
   int threads = 0;
   app.add_option("robot", robot_path, "robot file (YAML: body and inherited brain)")->required();
   app.add_option("--seed", seed, "RevDE's seed");
   app.add_option("--threads", threads, "simulation threads (0: the config's, or all cores)");
-  app.add_option("--config", config_path, "configuration file");
+  app.add_option("--config", config_path, "configuration file (default: config/paper.yaml of lamarck_core)");
   app.add_option("--out", out_path, "write the robot with its learned brain to this file");
   CLI11_PARSE(app, argc, argv);
   try {
-    const lamarck::Config config = lamarck::loadConfig(config_path);
+    const lamarck::Config config = lamarck::loadConfig(lamarck_sim::configPathOrDefault(config_path));
     if (threads == 0) {
       threads = config.threads;
     }

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "lamarck_sim/conversions.hpp"
+#include "lamarck_sim/default_config.hpp"
 
 namespace lamarck_learning {
 
@@ -31,7 +32,7 @@ std::vector<lamarck::EvaluationResult> resultsFromResponse(const lamarck_msgs::E
 
 Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   std::string config_path;
-  private_nh.param<std::string>("config", config_path, LAMARCK_DEFAULT_CONFIG);
+  if (!private_nh.getParam("config", config_path)) config_path = lamarck_sim::defaultConfigPath();
   config_ = lamarck::loadConfig(config_path);
   servers_ = lamarck_sim::readNameList(private_nh, "sim_servers", {"evaluate"});
   private_nh.param("call_timeout", call_timeout_, 60.0);

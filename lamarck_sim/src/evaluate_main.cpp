@@ -10,23 +10,24 @@
 
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/simulator.hpp"
+#include "lamarck_sim/default_config.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Evaluate a robot file on the point-navigation task"};
   std::string robot_path;
-  std::string config_path = LAMARCK_DEFAULT_CONFIG;
+  std::string config_path;  // empty: the default configuration
   std::string mjcf_path;
   int threads = 0;
   int repeat = 1;
   app.add_option("robot", robot_path, "robot file (YAML: body and brain)")->required();
-  app.add_option("--config", config_path, "configuration file");
+  app.add_option("--config", config_path, "configuration file (default: config/paper.yaml of lamarck_core)");
   app.add_option("--threads", threads, "simulation threads (0: all cores)")->check(CLI::NonNegativeNumber);
   app.add_option("--repeat", repeat, "evaluate the brain this many times (for timing)")->check(CLI::PositiveNumber);
   app.add_option("--mjcf", mjcf_path, "write the simulated MJCF model to this file");
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const lamarck::Config config = lamarck::loadConfig(config_path);
+    const lamarck::Config config = lamarck::loadConfig(lamarck_sim::configPathOrDefault(config_path));
     if (threads == 0) {
       threads = config.threads;
     }

@@ -33,6 +33,7 @@
 #include "lamarck_core/mjcf_builder.hpp"
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/simulator.hpp"
+#include "lamarck_sim/default_config.hpp"
 #include "lamarck_sim/offscreen_renderer.hpp"
 #include "lamarck_sim/render_scene.hpp"
 
@@ -173,7 +174,7 @@ int main(int argc, char** argv) {
       "Render a robot file's body with MuJoCo into PNG pictures (offscreen; without a display, run under "
       "xvfb-run -a)"};
   std::string robot_path;
-  std::string config_path = LAMARCK_DEFAULT_CONFIG;
+  std::string config_path;  // empty: the default configuration
   std::string out_path;
   std::string qpos_text;
   std::string frames_path;
@@ -185,7 +186,7 @@ int main(int argc, char** argv) {
   bool print_qpos = false;
   app.add_option("robot", robot_path, "robot file (YAML: body and brain)")->required();
   CLI::Option* out_option = app.add_option("--out", out_path, "write one picture (PNG) of the starting pose or --qpos");
-  app.add_option("--config", config_path, "configuration file");
+  app.add_option("--config", config_path, "configuration file (default: config/paper.yaml of lamarck_core)");
   app.add_option("--width", width, "picture width (pixels)")->check(CLI::Range(16, 8192));
   app.add_option("--height", height, "picture height (pixels)")->check(CLI::Range(16, 8192));
   app.add_option("--qpos", qpos_text, "pose of the --out picture: the model's nq qpos values, comma separated")
@@ -215,7 +216,7 @@ int main(int argc, char** argv) {
       throw std::runtime_error(
           "nothing to do: give --out PICTURE.png, --frames QPOS.csv --out-dir DIR or --print-qpos");
     }
-    const lamarck::Config config = lamarck::loadConfig(config_path);
+    const lamarck::Config config = lamarck::loadConfig(lamarck_sim::configPathOrDefault(config_path));
     const lamarck::RobotFile robot = lamarck::loadRobotFile(robot_path);
     const lamarck::Body body = lamarck::Body::fromSpecs(robot.modules, config.robot.max_modules);
     lamarck::ModelPtr model = lamarck::compileMjcf(lamarck::buildMjcf(body, config.robot, config.physics));

@@ -6,6 +6,7 @@
 #include "lamarck_core/point_navigation.hpp"
 #include "lamarck_core/simulator.hpp"
 #include "lamarck_sim/conversions.hpp"
+#include "lamarck_sim/default_config.hpp"
 
 namespace lamarck_sim {
 
@@ -45,7 +46,7 @@ void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_m
 
 SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   std::string config_path;
-  private_nh.param<std::string>("config", config_path, LAMARCK_DEFAULT_CONFIG);
+  if (!private_nh.getParam("config", config_path)) config_path = lamarck_sim::defaultConfigPath();
   config_ = lamarck::loadConfig(config_path);
   private_nh.param("threads", threads_, config_.threads);
   private_nh.param("frame_rate", frame_rate_, 30.0);

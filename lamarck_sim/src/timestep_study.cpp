@@ -55,10 +55,7 @@
 #include "lamarck_core/random.hpp"
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/simulator.hpp"
-
-#ifndef LAMARCK_DEFAULT_CONFIG
-#define LAMARCK_DEFAULT_CONFIG "config/paper.yaml"  // relative to the workspace root
-#endif
+#include "lamarck_sim/default_config.hpp"
 
 namespace {
 
@@ -429,7 +426,7 @@ int main(int argc, char** argv) {
   int robot_count = 30;
   int threads = 2;
   double duration = 40.0;
-  std::string config_path = LAMARCK_DEFAULT_CONFIG;
+  std::string config_path;  // empty: the default configuration
   std::string robot_dir;
   std::string details_path;
   double screen_timestep = 0.0005;
@@ -449,6 +446,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    config_path = lamarck_sim::configPathOrDefault(config_path);
     lamarck::Config config = lamarck::loadConfig(config_path);
     config.task.duration = duration;
     lamarck::validateTask(config.task);

@@ -8,13 +8,14 @@
 
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_sim/conversions.hpp"
+#include "lamarck_sim/default_config.hpp"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "watch", ros::init_options::AnonymousName);
   std::vector<std::string> args;
   ros::removeROSArgs(argc, argv, args);
   std::string robot_path;
-  std::string config_path = LAMARCK_DEFAULT_CONFIG;
+  std::string config_path;  // empty: the default configuration
   double speed = 1.0;
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--speed" && i + 1 < args.size()) {
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const lamarck::Config config = lamarck::loadConfig(config_path);
+    const lamarck::Config config = lamarck::loadConfig(lamarck_sim::configPathOrDefault(config_path));
     const lamarck::RobotFile robot = lamarck::loadRobotFile(robot_path);
     lamarck_msgs::Watch srv;
     srv.request.body = lamarck_sim::bodyToMsg(lamarck::Body::fromSpecs(robot.modules, config.robot.max_modules));
