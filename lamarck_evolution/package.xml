@@ -12,9 +12,21 @@
   <depend>lamarck_sim</depend>
   <depend>roscpp</depend>
   <depend>rosbag</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
+  <build_depend>cli11</build_depend>
+  <!-- replay.py, report.py, export_robot.py, make_test_bags.py; the report runs the commands
+       render (lamarck_sim) and body_measures through rosrun. -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>genpy</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>rosbash</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>ffmpeg</exec_depend>
   <exec_depend>xvfb</exec_depend>
-  <exec_depend>python3-rosbag</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>
-  <test_depend>rostest</test_depend>
+  <test_depend>python3-nose</test_depend>
+  <test_depend>chromium-browser</test_depend>
 </package>

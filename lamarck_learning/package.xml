@@ -10,5 +10,8 @@
   <depend>lamarck_msgs</depend>
   <depend>lamarck_sim</depend>
   <depend>roscpp</depend>
-  <test_depend>rostest</test_depend>
+  <build_depend>nlohmann-json-dev</build_depend>
+  <build_depend>cli11</build_depend>
+  <test_depend>rosbash</test_depend>
+  <test_depend>python3-nose</test_depend>
 </package>

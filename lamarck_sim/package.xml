@@ -10,13 +10,18 @@
   <depend>lamarck_core</depend>
   <depend>lamarck_msgs</depend>
   <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
-  <build_depend>libmujoco-dev</build_depend>
-  <build_depend>libglfw3-dev</build_depend>
-  <build_depend>libpng-dev</build_depend>
+  <depend>libmujoco-dev</depend>
+  <depend>libglfw3-dev</depend>
+  <depend>libpng-dev</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
+  <build_depend>cli11</build_depend>
   <exec_depend>rviz</exec_depend>
-  <test_depend>rostest</test_depend>
+  <test_depend>rosbash</test_depend>
+  <test_depend>python3-nose</test_depend>
+  <test_depend>python3-numpy</test_depend>
   <test_depend>xvfb</test_depend>
 </package>

@@ -8,7 +8,8 @@
   <license>MIT</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>yaml-cpp</depend>
-  <depend>eigen</depend>
-  <build_depend>libmujoco-dev</build_depend>
+  <!-- MuJoCo 2.2.2: Debian's package (libmujoco-dev); rosdistro has no key for it, so rosdep
+       is told to skip it where MuJoCo is installed otherwise (README, "Installing"). -->
+  <depend>libmujoco-dev</depend>
   <test_depend>gtest</test_depend>
 </package>

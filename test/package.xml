@@ -8,8 +8,17 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>lamarck_msgs</depend>
   <depend>lamarck_sim</depend>
+  <!-- The tests' configurations are lamarck_core's; they start the nodes of these packages. -->
+  <test_depend>lamarck_core</test_depend>
+  <test_depend>lamarck_learning</test_depend>
+  <test_depend>lamarck_evolution</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
+  <test_depend>rosbag</test_depend>
+  <test_depend>python3-yaml</test_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <!-- test_install_space.py: clones the repository and builds its install space. -->
+  <test_depend>git</test_depend>
   <test_depend>tf2_msgs</test_depend>
   <test_depend>visualization_msgs</test_depend>
 </package>
