@@ -10,4 +10,6 @@ if(CATKIN_ENABLE_TESTING)
   foreach(test_file ${LAMARCK_ROSTESTS})
     add_rostest(${test_file})
   endforeach()
+  # A clean clone's install space, built and run on its own (minutes: it builds the whole suite).
+  catkin_add_nosetests(test_install_space.py TIMEOUT 3600)
 endif()
