@@ -11,6 +11,7 @@ No file of the install space may name the source or build tree."""
 import json
 import os
 import shutil
+import signal
 import socket
 import subprocess
 import tempfile
@@ -75,8 +76,16 @@ class InstallSpaceTest(unittest.TestCase):
         full_env = dict(self.base_env, ROS_HOME=str(self.tmp / "ros_home"),
                         ROS_MASTER_URI=f"http://localhost:{self.master_port}")
         script = f'source "{self.install}/setup.bash" && {command}'
-        return subprocess.run(["bash", "-c", script], cwd=self.outside, env=full_env, capture_output=True, text=True,
-                              timeout=timeout)
+        # A session of its own, so that a timeout also ends roslaunch's master and nodes.
+        with subprocess.Popen(["bash", "-c", script], cwd=self.outside, env=full_env, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True, start_new_session=True) as process:
+            try:
+                stdout, stderr = process.communicate(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
+                process.communicate()
+                raise
+        return subprocess.CompletedProcess(process.args, process.returncode, stdout, stderr)
 
     def test_packages_resolve_to_the_install_space(self):
         for package in ("lamarck_core", "lamarck_msgs", "lamarck_sim", "lamarck_learning", "lamarck_evolution"):
@@ -124,7 +133,8 @@ class InstallSpaceTest(unittest.TestCase):
                 self.assertTrue(path.startswith(str(self.install)), f"{name}: {path}")
             params = self.run_installed(f"roslaunch --dump-params lamarck_evolution {name} {args}")
             self.assertEqual(params.returncode, 0, params.stdout + params.stderr)
-            configs = [value for key, value in yaml.safe_load(params.stdout + params.stderr).items() if key.endswith("/config")]
+            dumped = yaml.safe_load(params.stdout)
+            configs = [value for key, value in dumped.items() if key.endswith("/config")]
             self.assertTrue(configs, f"{name} sets no node's config")
             for value in configs:
                 self.assertEqual(value, str(self.install / "share" / "lamarck_core" / "config" / "paper.yaml"), name)
