@@ -8,9 +8,14 @@ cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
 # Show the evolver's progress lines as they come, through the pipe to grep below.
 export ROSCONSOLE_STDOUT_LINE_BUFFERED=1 PYTHONUNBUFFERED=1
+# This repository's devel space when it is the workspace; otherwise the caller's sourced
+# workspace (the repository in the src/ of another one).
 set +u
-source devel/setup.bash
+if [ -f devel/setup.bash ]; then
+  source devel/setup.bash
+fi
 set -u
+rospack find lamarck_evolution > /dev/null || { echo "no workspace with lamarck_evolution is sourced" >&2; exit 1; }
 config="$PWD/config/quick.yaml"
 out="$PWD/results/quick"
 seed="${SEED:-1}"
@@ -19,7 +24,7 @@ start=$(date +%s)
 for mode in lamarckian darwinian; do
   bag="$out/${mode}_${seed}.bag"
   echo "=== $mode run (seed $seed, config $config) -> $bag"
-  roslaunch --skip-log-check launch/$mode.launch config:="$config" seed:="$seed" bag:="$bag" \
+  roslaunch --skip-log-check lamarck_evolution "$mode.launch" config:="$config" seed:="$seed" bag:="$bag" \
     2>&1 | grep --line-buffered -E "evolver: |ERROR|FATAL" || true
   if ! /usr/bin/python3 - "$bag" <<'PY'
 import sys, yaml, rosbag

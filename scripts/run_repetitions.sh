@@ -14,16 +14,21 @@ out="$(realpath -m "${3:-results/repetitions}")"
 shift $(( $# < 3 ? $# : 3 ))
 systems=("$@")
 [ ${#systems[@]} -gt 0 ] || systems=(lamarckian darwinian)
+# This repository's devel space when it is the workspace; otherwise the caller's sourced
+# workspace (the repository in the src/ of another one).
 set +u
-source devel/setup.bash
+if [ -f devel/setup.bash ]; then
+  source devel/setup.bash
+fi
 set -u
+rospack find lamarck_evolution > /dev/null || { echo "no workspace with lamarck_evolution is sourced" >&2; exit 1; }
 mkdir -p "$out"
 bags=()
 for seed in $(seq 1 "$n"); do
   for mode in "${systems[@]}"; do
     bag="$out/${mode}_${seed}.bag"
     echo "=== $mode seed $seed -> $bag"
-    roslaunch --skip-log-check launch/$mode.launch config:="$config" seed:="$seed" bag:="$bag" \
+    roslaunch --skip-log-check lamarck_evolution "$mode.launch" config:="$config" seed:="$seed" bag:="$bag" \
       2>&1 | grep --line-buffered -E "evolver: |ERROR|FATAL" || true
     bags+=("$bag")
   done
