@@ -7,6 +7,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+# Log lines and assertions name their source file relative to the package, so that no binary
+# carries the path of the tree it was built in.
+add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=${PROJECT_NAME}/)
 
 find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs roscpp roslib geometry_msgs visualization_msgs
   tf2_ros)

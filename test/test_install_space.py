@@ -36,6 +36,8 @@ def free_port():
 
 
 class InstallSpaceTest(unittest.TestCase):
+    maxDiff = None  # a failure lists every offending file
+
     @classmethod
     def setUpClass(cls):
         cls.tmp = Path(tempfile.mkdtemp(prefix="lamarck_install_"))
