@@ -119,7 +119,9 @@ class InstallSpaceTest(unittest.TestCase):
         trees = [str(self.ws / name).encode() for name in self.removed] + [str(ROOT).encode()]
         offenders = []
         for path in self.install.rglob("*"):
-            if path.is_file() and not path.is_symlink():
+            # Bytecode records the file it was compiled from, for tracebacks only: genmsg compiles
+            # the messages' Python modules in the devel space before installing them.
+            if path.is_file() and not path.is_symlink() and path.suffix != ".pyc":
                 data = path.read_bytes()
                 offenders += [f"{path}: {tree.decode()}" for tree in trees if tree in data]
         self.assertEqual(offenders, [])
