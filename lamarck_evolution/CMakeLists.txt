@@ -7,6 +7,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+# Log lines and assertions name their source file relative to the package, so that no binary
+# carries the path of the tree it was built in.
+add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=${PROJECT_NAME}/)
 
 find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag tf2_msgs visualization_msgs)
 find_package(nlohmann_json REQUIRED)
@@ -20,7 +23,6 @@ catkin_package(
   CATKIN_DEPENDS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag tf2_msgs visualization_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
-add_definitions(-DLAMARCK_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/paper.yaml")
 
 add_library(lamarck_evolution_ros src/run_record.cpp src/evolver.cpp src/replay_source.cpp src/replay_scene.cpp)
 target_link_libraries(lamarck_evolution_ros ${catkin_LIBRARIES} mujoco::mujoco)
@@ -43,7 +45,7 @@ target_link_libraries(body_measures ${catkin_LIBRARIES} nlohmann_json::nlohmann_
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
   catkin_install_python(PROGRAMS scripts/report.py scripts/export_robot scripts/progress_display.py
-                        DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+                        scripts/make_test_bags.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # report.py imports its package from beside itself, so it is installed beside it.
   install(DIRECTORY scripts/lamarck_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
           PATTERN "__pycache__" EXCLUDE)
@@ -60,3 +62,7 @@ install(TARGETS lamarck_evolution_ros evolver replay export_replay ted body_meas
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+# The launch files (launch/ of the repository; launch/ here is a link to it, so that
+# `roslaunch lamarck_evolution FILE` finds them in the devel space too).
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../launch/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch)

@@ -14,10 +14,23 @@
   <depend>rosbag</depend>
   <depend>tf2_msgs</depend>
   <depend>visualization_msgs</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
+  <build_depend>cli11</build_depend>
+  <build_depend>libmujoco-dev</build_depend>
+  <!-- report.py, export_robot, make_test_bags.py, progress_display.py; the report runs the
+       commands render (lamarck_sim) and body_measures through rosrun. -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>genpy</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>rosbash</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>ffmpeg</exec_depend>
   <exec_depend>xvfb</exec_depend>
-  <exec_depend>python3-rosbag</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>rospy</exec_depend>  <!-- replay.py, progress_display.py -->
-  <test_depend>rostest</test_depend>
+  <exec_depend>rviz</exec_depend>
+  <test_depend>python3-nose</test_depend>
+  <test_depend>chromium-browser</test_depend>
 </package>

@@ -7,6 +7,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+# Log lines and assertions name their source file relative to the package, so that no binary
+# carries the path of the tree it was built in.
+add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=${PROJECT_NAME}/)
 
 find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs lamarck_sim roscpp)
 find_package(nlohmann_json REQUIRED)
@@ -18,7 +21,6 @@ catkin_package(
   CATKIN_DEPENDS lamarck_core lamarck_msgs lamarck_sim roscpp)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
-add_definitions(-DLAMARCK_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/paper.yaml")
 
 add_library(lamarck_learning_ros src/learner.cpp)
 target_link_libraries(lamarck_learning_ros ${catkin_LIBRARIES})
@@ -34,6 +36,7 @@ install(TARGETS lamarck_learning_ros learner learn
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_learn_command.py)

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "lamarck_sim/conversions.hpp"
+#include "lamarck_sim/default_config.hpp"
 
 namespace lamarck_learning {
 

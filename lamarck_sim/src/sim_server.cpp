@@ -6,6 +6,7 @@
 #include "lamarck_core/point_navigation.hpp"
 #include "lamarck_core/simulator.hpp"
 #include "lamarck_sim/conversions.hpp"
+#include "lamarck_sim/default_config.hpp"
 
 namespace lamarck_sim {
 
