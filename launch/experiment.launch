@@ -12,12 +12,13 @@
   <arg name="progress_max_interval" default="60.0"/>
 
   <group ns="$(arg ns)">
-    <node pkg="lamarck_sim" type="sim_server" name="sim_server" output="log">
-      <param name="config" value="$(arg config)"/>
+    <!-- The sim server and the learner keep only deployment parameters: the settings come with
+         each request from the evolver, the only reader of the experiment file. A crashed one is
+         started again (respawn); meanwhile its work goes elsewhere or waits for it. -->
+    <node pkg="lamarck_sim" type="sim_server" name="sim_server" output="log" respawn="true" respawn_delay="1">
       <param name="threads" value="$(arg threads)"/>
     </node>
-    <node pkg="lamarck_learning" type="learner" name="learner" output="log">
-      <param name="config" value="$(arg config)"/>
+    <node pkg="lamarck_learning" type="learner" name="learner" output="log" respawn="true" respawn_delay="1">
       <rosparam param="sim_servers" subst_value="true">[/$(arg ns)/evaluate]</rosparam>
     </node>
     <node pkg="lamarck_evolution" type="evolver" name="evolver" output="screen" required="true">

@@ -6,8 +6,8 @@
   <arg name="speed" default="1.0"/>
   <arg name="rviz" default="true"/>
 
+  <!-- The watch command sends the config's settings with its request. -->
   <node pkg="lamarck_sim" type="sim_server" name="sim_server" output="screen">
-    <param name="config" value="$(arg config)"/>
     <param name="threads" value="1"/>
   </node>
   <node pkg="lamarck_sim" type="watch" name="watch" output="screen" required="true"

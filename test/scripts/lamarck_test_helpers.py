@@ -56,3 +56,36 @@ def load_task(config_path):
     task.steering = merged["steering"]
     task.control_timing = merged["control_timing"]
     return task
+
+
+def merged_config(config_path):
+    """A config file with its `base` files beneath it, section by section."""
+    chain = []
+    path = config_path
+    while path:
+        with open(path) as stream:
+            data = yaml.safe_load(stream) or {}
+        chain.append(data)
+        base = data.get("base")
+        path = os.path.join(os.path.dirname(path), base) if base else None
+    merged = {}
+    for data in reversed(chain):
+        for key, value in data.items():
+            if isinstance(value, dict):
+                merged.setdefault(key, {}).update(value)
+            elif key != "base":
+                merged[key] = value
+    return merged
+
+
+SIMULATION_SECTIONS = ("robot", "physics", "cpg", "revde")
+
+
+def load_settings(config_path, **overrides):
+    """The simulation settings a request carries (Evaluate, Learn), as YAML text; overrides
+    given as section={key: value} replace keys of a section."""
+    merged = merged_config(config_path)
+    settings = {section: dict(merged.get(section, {})) for section in SIMULATION_SECTIONS}
+    for section, values in overrides.items():
+        settings[section].update(values)
+    return yaml.safe_dump(settings)

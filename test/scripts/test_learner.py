@@ -13,7 +13,7 @@ from lamarck_msgs.msg import CpgWeights, RobotBody, Module
 from lamarck_msgs.srv import Learn, LearnRequest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from lamarck_test_helpers import load_robot, load_task  # noqa: E402
+from lamarck_test_helpers import load_robot, load_settings, load_task  # noqa: E402
 
 
 class LearnerTest(unittest.TestCase):
@@ -25,10 +25,12 @@ class LearnerTest(unittest.TestCase):
         cls.two = rospy.ServiceProxy("/two/learn", Learn)
         cls.one = rospy.ServiceProxy("/one/learn", Learn)
         cls.task = load_task(rospy.get_param("~config"))
+        cls.settings = load_settings(rospy.get_param("~config"))
         _, cls.body, cls.brain = load_robot(os.path.join(rospy.get_param("~robots"), "spider.yaml"))
 
     def learn(self, proxy, body=None, brain=None, seed=5):
-        return proxy(LearnRequest(body=body or self.body, inherited=brain or self.brain, seed=seed, task=self.task))
+        return proxy(LearnRequest(settings=self.settings, body=body or self.body, inherited=brain or self.brain,
+                                  seed=seed, task=self.task))
 
     def assert_keeps_serving(self):
         response = self.learn(self.two, seed=9)
@@ -52,6 +54,9 @@ class LearnerTest(unittest.TestCase):
         self.assertEqual(one.fitness_after, two.fitness_after)
         self.assertEqual(one.fitness_before, two.fitness_before)
         self.assertEqual(list(one.best_fitness_history), list(two.best_fitness_history))
+        # Both state the settings they ran: the same ones.
+        self.assertEqual(len(two.settings_digest), 16)
+        self.assertEqual(one.settings_digest, two.settings_digest)
 
     def test_other_seed_other_result(self):
         a = self.learn(self.two, seed=1)
@@ -91,9 +96,19 @@ class LearnerTest(unittest.TestCase):
 
         task = copy.deepcopy(self.task)
         task.duration = -1.0
-        response = self.two(LearnRequest(body=self.body, inherited=self.brain, seed=1, task=task))
+        response = self.two(LearnRequest(settings=self.settings, body=self.body, inherited=self.brain, seed=1,
+                                         task=task))
         self.assertFalse(response.success)
         self.assertIn("duration", response.message)
+        self.assert_keeps_serving()
+
+        # The settings come with the request: none, malformed, or not matching their digest.
+        for settings, digest, expected in (("", "", "no settings"), ("physics: {timestep: -1}", "", "timestep"),
+                                           (self.settings, "0123456789abcdef", "garbled")):
+            response = self.two(LearnRequest(settings=settings, settings_digest=digest, body=self.body,
+                                             inherited=self.brain, seed=1, task=self.task))
+            self.assertFalse(response.success)
+            self.assertIn(expected, response.message)
         self.assert_keeps_serving()
 
 

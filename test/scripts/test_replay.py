@@ -204,12 +204,16 @@ class ReplayTest(unittest.TestCase):
 
     def test_rviz_with_the_shipped_configuration_shows_the_module_colours(self):
         shot = os.path.join(self.dir, "rviz.png")
-        read_end, write_end = os.pipe()
-        xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1280x800x24"],
-                                pass_fds=(write_end,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        os.close(write_end)
-        display = ":" + os.read(read_end, 16).decode().strip()
-        os.close(read_end)
+        number = next(n for n in range(70, 200) if not os.path.exists("/tmp/.X%d-lock" % n)
+                      and not os.path.exists("/tmp/.X11-unix/X%d" % n))
+        display = ":%d" % number
+        xvfb_log = open(os.path.join(self.dir, "xvfb.log"), "w")
+        xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "1280x800x24"], stdout=xvfb_log,
+                                stderr=subprocess.STDOUT)
+        for _ in range(100):  # until it listens
+            if os.path.exists("/tmp/.X11-unix/X%d" % number) or xvfb.poll() is not None:
+                break
+            time.sleep(0.1)
         env = dict(os.environ, DISPLAY=display)
         config = os.path.join(rospkg.RosPack().get_path("lamarck_sim"), "rviz", "watch.rviz")
         # rviz and the replay in one namespace: the configuration's marker topic is relative.
@@ -219,11 +223,16 @@ class ReplayTest(unittest.TestCase):
                                    "__ns:=/viewed"], stdout=subprocess.DEVNULL)
         try:
             colours = {}
+            grab_error = ""
             deadline = time.time() + 90.0
             while time.time() < deadline:
                 time.sleep(3.0)
-                subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-f", "x11grab", "-video_size", "1280x800",
-                                "-i", display, "-frames:v", "1", shot], check=True, timeout=60)
+                grab = subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-f", "x11grab", "-video_size",
+                                       "1280x800", "-i", display, "-frames:v", "1", shot],
+                                      capture_output=True, text=True, timeout=60)
+                if grab.returncode != 0:
+                    grab_error = grab.stderr
+                    continue
                 colours = colour_counts(matplotlib.image.imread(shot))
                 if all(count > 20 for count in colours.values()):
                     break
@@ -232,6 +241,9 @@ class ReplayTest(unittest.TestCase):
                 process.terminate()
                 process.wait(timeout=30)
         best = self.individuals[fittest(self.individuals, self.generations)[0]]
+        xvfb_log.close()
+        with open(xvfb_log.name) as log:
+            self.assertTrue(colours, "no screenshot of %s: %s (Xvfb: %s)" % (display, grab_error, log.read()[-2000:]))
         self.assertGreater(colours["core"], 20, "no core (yellow) in %s: %s" % (shot, colours))
         self.assertGreater(colours["targets"], 20, "no targets (violet) in %s: %s" % (shot, colours))
         if any(m.type == 2 for m in best.body.modules):

@@ -11,12 +11,12 @@ import unittest
 import rospy
 import rostest
 from lamarck_msgs.msg import CpgWeights, Module
-from lamarck_msgs.srv import Evaluate, EvaluateRequest, Watch, WatchRequest
+from lamarck_msgs.srv import Evaluate, EvaluateRequest, ServerInfo, Watch, WatchRequest
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from lamarck_test_helpers import load_robot, load_task  # noqa: E402
+from lamarck_test_helpers import load_robot, load_settings, load_task  # noqa: E402
 
 
 class SimServerTest(unittest.TestCase):
@@ -96,6 +96,52 @@ class SimServerTest(unittest.TestCase):
     def test_empty_batch(self):
         _, body, _ = self.plus
         self.assert_rejected(self.request(body, []), "no weight vectors")
+
+    def test_settings_come_with_the_request_and_the_response_states_them(self):
+        free = rospy.ServiceProxy("/free/evaluate", Evaluate)
+        rospy.wait_for_service("/free/evaluate", timeout=60.0)
+        name, body, brain = self.plus
+        config = rospy.get_param("~config")
+        # Without settings, a server that is not pinned to any cannot know what to simulate.
+        response = free(self.request(body, [brain]))
+        self.assertFalse(response.success)
+        self.assertIn("no settings", response.message)
+        own = free(EvaluateRequest(settings=load_settings(config), body=body, brains=[brain], task=self.task))
+        self.assertTrue(own.success, own.message)
+        pinned = self.evaluate(self.request(body, [brain]))
+        self.assertEqual(own.settings_digest, pinned.settings_digest)
+        self.assertEqual(own.fitness, pinned.fitness)
+        other = load_settings(config, physics={"timestep": 0.001})
+        moved = free(EvaluateRequest(settings=other, body=body, brains=[brain], task=self.task))
+        self.assertTrue(moved.success, moved.message)
+        self.assertNotEqual(moved.settings_digest, own.settings_digest)
+        # The pinned server refuses other settings, and says which ones it is pinned to.
+        refused = self.evaluate(EvaluateRequest(settings=other, body=body, brains=[brain], task=self.task))
+        self.assertFalse(refused.success)
+        self.assertIn("pinned", refused.message)
+        self.assertEqual(refused.settings_digest, pinned.settings_digest)
+        self.assert_good(self.plus)
+
+    def test_requests_beyond_the_limits_are_refused(self):
+        free = rospy.ServiceProxy("/free/evaluate", Evaluate)
+        info = rospy.ServiceProxy("/free/server_info", ServerInfo)
+        rospy.wait_for_service("/free/server_info", timeout=60.0)
+        limits = info()
+        self.assertEqual((limits.threads, limits.max_vectors, limits.max_simulated_seconds, limits.pinned_digest),
+                         (1, 8, 12.0, ""))
+        self.assertEqual(len(rospy.ServiceProxy("server_info", ServerInfo)().pinned_digest), 16)
+        _, body, brain = self.plus
+        settings = load_settings(rospy.get_param("~config"))
+        response = free(EvaluateRequest(settings=settings, body=body, brains=[brain] * 9, task=self.task))
+        self.assertFalse(response.success)
+        self.assertIn("at most 8", response.message)
+        long_task = copy.deepcopy(self.task)
+        long_task.duration = 5.0  # 3 x 5 s > 12 simulated seconds
+        response = free(EvaluateRequest(settings=settings, body=body, brains=[brain] * 3, task=long_task))
+        self.assertFalse(response.success)
+        self.assertIn("simulated seconds", response.message)
+        response = free(EvaluateRequest(settings=settings, body=body, brains=[brain] * 2, task=self.task))
+        self.assertTrue(response.success, response.message)
 
     def test_watch_publishes_frames_and_markers(self):
         frames, arrays = set(), []
