@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Builds the fuzz targets (docs/fuzzing.md) with clang and runs each for SECONDS (default 600),
+# one after the other, starting from test/fuzz/corpus/<target>/. Afterwards the committed corpus
+# is merged with what the run found into a minimal set (-merge=1). A crash, leak, timeout or
+# sanitizer report leaves its input in build/fuzz/artifacts/<target>/ and makes the script exit 1.
+#   test/fuzz/run_fuzzers.sh [SECONDS] [TARGET...]
+# Targets: robot_body_message evaluate_request robot_file config (default: all). Needs a catkin
+# build of the workspace first (the lamarck_msgs headers in devel/include).
+set -uo pipefail
+
+seconds=${1:-600}
+shift || true
+targets=("$@")
+if [ ${#targets[@]} -eq 0 ]; then
+  targets=(robot_body_message evaluate_request robot_file config)
+fi
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+build=$root/build/fuzz
+
+cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER=clang++ >/dev/null || exit 1
+make -C "$build" --no-print-directory -j2 >/dev/null || exit 1
+
+status=0
+for target in "${targets[@]}"; do
+  work=$build/work/$target
+  mkdir -p "$work" "$build/artifacts/$target"
+  cp -n "$here/corpus/$target/"* "$work/" 2>/dev/null
+  echo "== $target: $seconds s"
+  if ! "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="$build/artifacts/$target/" "$work" >"$build/$target.log" 2>&1; then
+    echo "   FINDING: see $build/$target.log and $build/artifacts/$target/"
+    status=1
+  fi
+  grep -E "^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)|Done [0-9]+ runs" "$build/$target.log" |
+    sed 's/^/   /'
+  # Keep the corpus minimal: the committed files and the new ones, merged.
+  merged=$build/merged/$target
+  rm -rf "$merged" && mkdir -p "$merged"
+  if "$build/fuzz_$target" -merge=1 "$merged" "$here/corpus/$target" "$work" >"$build/$target.merge.log" 2>&1; then
+    rm -f "$here/corpus/$target/"*
+    cp "$merged/"* "$here/corpus/$target/"
+    echo "   corpus: $(ls "$here/corpus/$target" | wc -l) files"
+  fi
+done
+exit $status
