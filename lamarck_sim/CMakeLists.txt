@@ -57,4 +57,11 @@ install(TARGETS timestep_study RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINAT
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_render.py)
+  # The fuzz targets over their corpus and past findings, without libFuzzer (docs/fuzzing.md).
+  set(LAMARCK_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../test/fuzz)
+  catkin_add_gtest(test_fuzz_corpus test/test_fuzz_corpus.cpp ${LAMARCK_FUZZ_DIR}/targets/body_checks.cpp
+    ${LAMARCK_FUZZ_DIR}/targets/messages.cpp ${LAMARCK_FUZZ_DIR}/targets/text_files.cpp)
+  target_include_directories(test_fuzz_corpus PRIVATE ${LAMARCK_FUZZ_DIR}/targets)
+  target_link_libraries(test_fuzz_corpus lamarck_sim_ros ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_fuzz_corpus PRIVATE LAMARCK_FUZZ_DIR="${LAMARCK_FUZZ_DIR}")
 endif()
