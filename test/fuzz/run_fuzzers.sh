@@ -34,12 +34,18 @@ for target in "${targets[@]}"; do
   fi
   grep -E "^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)|Done [0-9]+ runs" "$build/$target.log" |
     sed 's/^/   /'
-  # Keep the corpus minimal: the committed files and the new ones, merged.
+  # Keep the corpus minimal: the committed files and the new ones, merged. The hand-made seeds
+  # (named files, make_seeds.py) stay; the merged inputs are named by their SHA-1.
   merged=$build/merged/$target
   rm -rf "$merged" && mkdir -p "$merged"
   if "$build/fuzz_$target" -merge=1 "$merged" "$here/corpus/$target" "$work" >"$build/$target.merge.log" 2>&1; then
-    rm -f "$here/corpus/$target/"*
-    cp "$merged/"* "$here/corpus/$target/"
+    find "$here/corpus/$target" -type f -regextype posix-extended -regex '.*/[0-9a-f]{40}' -delete
+    seeds=$(sha1sum "$here/corpus/$target/"* 2>/dev/null | cut -d' ' -f1)
+    for file in "$merged/"*; do
+      if ! grep -qx "$(basename "$file")" <<<"$seeds"; then
+        cp "$file" "$here/corpus/$target/"
+      fi
+    done
     echo "   corpus: $(ls "$here/corpus/$target" | wc -l) files"
   fi
 done
