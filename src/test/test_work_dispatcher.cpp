@@ -260,7 +260,12 @@ TEST(WorkDispatcher, AnIncompatibleServerIsSetAsideForGood) {
   EXPECT_EQ(jobsDoneBy(d, "other_physics"), 0);
 
   Dispatcher alone({other}, quickSettings());
-  EXPECT_THROW(alone.run(jobs(2)), std::runtime_error);
+  try {
+    alone.run(jobs(2));
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("other_physics: it simulates other physics"), std::string::npos) << e.what();
+  }
 }
 
 TEST(WorkDispatcher, ConcurrentBatchesShareTheServersAndTheCapOnCallsHolds) {

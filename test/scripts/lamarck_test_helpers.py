@@ -89,3 +89,37 @@ def load_settings(config_path, **overrides):
     for section, values in overrides.items():
         settings[section].update(values)
     return yaml.safe_dump(settings)
+
+
+def read_run_bag(path):
+    """(run info, individuals by id, generations by index) of a run's bag."""
+    import rosbag  # only the tests that read bags need it
+
+    info, individuals, generations = None, {}, {}
+    with rosbag.Bag(path) as bag:
+        for topic, msg, _ in bag.read_messages(topics=["/lamarck/run_info", "/lamarck/individuals",
+                                                        "/lamarck/generations"]):
+            if topic == "/lamarck/individuals":
+                individuals.setdefault(msg.id, msg)
+            elif topic == "/lamarck/generations":
+                generations.setdefault(msg.index, msg)
+            else:
+                info = msg
+    return info, individuals, dict(sorted(generations.items()))
+
+
+def essence(individual):
+    """What must be equal between two runs of one seed."""
+    return (
+        individual.generation,
+        tuple(individual.parent_ids),
+        tuple(individual.body_genome.link_innovations),
+        tuple(individual.body_genome.link_weights),
+        tuple((m.type, m.rotation, m.parent, m.slot) for m in individual.body.modules),
+        tuple(individual.brain_genotype),
+        tuple(individual.inherited.weights),
+        tuple(individual.learned.weights),
+        individual.fitness_before,
+        individual.fitness_after,
+        individual.evaluations,
+    )

@@ -98,7 +98,9 @@ class WorkDispatcher {
       if (s.jobs_per_call < 1 || s.concurrent_calls < 1 || !s.call) {
         throw std::invalid_argument("server " + s.name + ": jobs_per_call and concurrent_calls must be >= 1");
       }
-      state_->servers.push_back(ServerState{std::move(s)});
+      ServerState server;
+      server.server = std::move(s);
+      state_->servers.push_back(std::move(server));
     }
     state_->settings = settings;
     state_->log = std::move(log);
@@ -148,7 +150,11 @@ class WorkDispatcher {
       const bool any_usable = std::any_of(state->servers.begin(), state->servers.end(),
                                           [](const ServerState& s) { return !s.incompatible; });
       if (!any_usable) {
-        throw std::runtime_error("no usable server: every server computes something other than asked");
+        std::string reasons;
+        for (const ServerState& s : state->servers) {
+          reasons += (reasons.empty() ? "" : "; ") + s.server.name + ": " + s.reason;
+        }
+        throw std::runtime_error("no usable server, every one computes something other than asked (" + reasons + ")");
       }
       Clock::time_point wake = nextWakeUp(*state, now);
       if (!batch->pending.empty() && noServerAvailable(*state)) {
@@ -197,6 +203,7 @@ class WorkDispatcher {
     int busy = 0;  // open calls, including ones past their deadline
     bool aside = false;
     bool incompatible = false;
+    std::string reason;  // why it is incompatible
     bool probing = false;
     Clock::time_point next_probe{};
     long jobs_done = 0;
@@ -428,6 +435,7 @@ class WorkDispatcher {
           say(state, s.server.name + " set aside for good: " + failure);
         }
         s.incompatible = true;
+        s.reason = failure;
       } else if (!call->expired) {
         setAside(state, call->server, failure);
       }
