@@ -44,6 +44,8 @@ add_executable(body_measures src/body_measures_main.cpp)
 target_link_libraries(body_measures ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
+  # Where cluster.launch finds it: $(find lamarck_evolution)/scripts/env_loader.sh
+  install(PROGRAMS scripts/env_loader.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
   catkin_install_python(PROGRAMS scripts/report.py scripts/export_robot scripts/progress_display.py
                         scripts/make_test_bags.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # report.py imports its package from beside itself, so it is installed beside it.

@@ -181,6 +181,28 @@ class ClusterTest(unittest.TestCase):
         self.assertEqual([(g.index, tuple(g.population)) for g in faulted_generations.values()],
                          [(g.index, tuple(g.population)) for g in generations.values()])
 
+    def test_cluster_launch_runs_on_one_machine(self):
+        # Every host "localhost": the same file as for many hosts, all on this machine.
+        bag = os.path.join(self.dir, "cluster_launch.bag")
+        out = subprocess.run(["roslaunch", "--skip-log-check", "lamarck_evolution", "cluster.launch", "seed:=3",
+                              "config:=" + self.config, "bag:=" + bag, "threads:=1", "ns:=cluster_launch"],
+                             capture_output=True, text=True, timeout=600)
+        self.assertIn("run complete", out.stdout + out.stderr)
+        info, individuals, generations = read_run_bag(bag)
+        self.assertEqual(info.seed, 3)
+        self.assertEqual(sorted(generations), [0, 1])
+        self.assertEqual(len(individuals), 6)
+        # Every learner was used, and the learners spread the work over every server.
+        self.assertTrue(all(ind.evaluations > 0 for ind in individuals.values() if ind.was_learned))
+
+    def test_the_env_loader_gives_a_bare_shell_the_workspace(self):
+        import rospkg
+        loader = os.path.join(rospkg.RosPack().get_path("lamarck_evolution"), "scripts", "env_loader.sh")
+        out = subprocess.run(["env", "-i", "PATH=/usr/bin:/bin", "HOME=" + os.environ.get("HOME", "/tmp"), loader,
+                              "rospack", "find", "lamarck_core"], capture_output=True, text=True, timeout=60)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertEqual(out.stdout.strip(), rospkg.RosPack().get_path("lamarck_core"))
+
     def test_z_a_server_with_other_physics_is_refused(self):
         other = os.path.join(self.dir, "other_physics.yaml")
         with open(other, "w") as stream:

@@ -1,0 +1,71 @@
+<launch>
+  <!-- One run over several hosts under one master: a sim server on every host, a learner on each
+       of the first two, and the evolver here. Every host needs the suite at the same path (the
+       env-loader sources it there), ssh access without a password from this host (roslaunch starts
+       remote nodes over ssh; the host key must be in known_hosts), and ROS_IP or ROS_HOSTNAME
+       set to an address the others reach.
+
+         roslaunch lamarck_evolution cluster.launch mode:=lamarckian seed:=1 \
+             config:=$(rospack find lamarck_core)/config/paper.yaml bag:=$PWD/results/lam_1.bag \
+             host_a:=node01 host_b:=node02 host_c:=node03 host_d:=node04 user:=$USER
+
+       With the defaults (every host "localhost") it runs as four sim servers on this machine.
+       For more hosts, copy a machine entry and its group. Learners share every sim server: each
+       server takes pieces of work when it is free, so a slow host slows only its own share. -->
+  <arg name="mode" default="lamarckian"/>
+  <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
+  <arg name="seed" default="1"/>
+  <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag"/>
+  <arg name="ns" default="$(arg mode)_$(arg seed)"/>
+  <arg name="threads" default="0"/>  <!-- sim threads per host; 0: all of its cores -->
+  <arg name="host_a" default="localhost"/>
+  <arg name="host_b" default="localhost"/>
+  <arg name="host_c" default="localhost"/>
+  <arg name="host_d" default="localhost"/>
+  <arg name="user" default="$(optenv USER root)"/>
+  <arg name="env_loader" default="$(find lamarck_evolution)/scripts/env_loader.sh"/>
+
+  <machine name="host_a" address="$(arg host_a)" user="$(arg user)" env-loader="$(arg env_loader)"/>
+  <machine name="host_b" address="$(arg host_b)" user="$(arg user)" env-loader="$(arg env_loader)"/>
+  <machine name="host_c" address="$(arg host_c)" user="$(arg user)" env-loader="$(arg env_loader)"/>
+  <machine name="host_d" address="$(arg host_d)" user="$(arg user)" env-loader="$(arg env_loader)"/>
+
+  <group ns="$(arg ns)">
+    <!-- Sim servers and learners keep only deployment parameters; a crashed one is started again,
+         and its work meanwhile goes to the others. -->
+    <group ns="host_a">
+      <node machine="host_a" pkg="lamarck_sim" type="sim_server" name="sim_server" respawn="true" respawn_delay="2">
+        <param name="threads" value="$(arg threads)"/>
+      </node>
+      <node machine="host_a" pkg="lamarck_learning" type="learner" name="learner" respawn="true" respawn_delay="2">
+        <rosparam param="sim_servers" subst_value="true">[/$(arg ns)/host_a/evaluate, /$(arg ns)/host_b/evaluate, /$(arg ns)/host_c/evaluate, /$(arg ns)/host_d/evaluate]</rosparam>
+      </node>
+    </group>
+    <group ns="host_b">
+      <node machine="host_b" pkg="lamarck_sim" type="sim_server" name="sim_server" respawn="true" respawn_delay="2">
+        <param name="threads" value="$(arg threads)"/>
+      </node>
+      <node machine="host_b" pkg="lamarck_learning" type="learner" name="learner" respawn="true" respawn_delay="2">
+        <rosparam param="sim_servers" subst_value="true">[/$(arg ns)/host_b/evaluate, /$(arg ns)/host_c/evaluate, /$(arg ns)/host_d/evaluate, /$(arg ns)/host_a/evaluate]</rosparam>
+      </node>
+    </group>
+    <group ns="host_c">
+      <node machine="host_c" pkg="lamarck_sim" type="sim_server" name="sim_server" respawn="true" respawn_delay="2">
+        <param name="threads" value="$(arg threads)"/>
+      </node>
+    </group>
+    <group ns="host_d">
+      <node machine="host_d" pkg="lamarck_sim" type="sim_server" name="sim_server" respawn="true" respawn_delay="2">
+        <param name="threads" value="$(arg threads)"/>
+      </node>
+    </group>
+    <!-- The only reader of the experiment file: it sends the settings with every request. -->
+    <node pkg="lamarck_evolution" type="evolver" name="evolver" output="screen" required="true">
+      <param name="config" value="$(arg config)"/>
+      <param name="mode" value="$(arg mode)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="bag" value="$(arg bag)"/>
+      <rosparam param="learners" subst_value="true">[/$(arg ns)/host_a/learn, /$(arg ns)/host_b/learn]</rosparam>
+    </node>
+  </group>
+</launch>
