@@ -23,6 +23,7 @@ test: build
 bench: build
 	@bash lamarck_sim/scripts/bench.sh
 	@bash lamarck_learning/scripts/bench_learning.sh
+	@bash -c 'set +u; source devel/setup.bash; /usr/bin/python3 lamarck_evolution/scripts/bench_cluster.py'
 
 clean:
 	rm -rf build devel

@@ -48,3 +48,4 @@ echo
 echo "wall time of both runs: $((end - start)) s"
 echo "bags:   $out/lamarckian_${seed}.bag $out/darwinian_${seed}.bag"
 echo "report: $out/report/index.html"
+echo "replay the fittest robot in rviz: roslaunch lamarck_evolution replay.launch bag:=$out/lamarckian_${seed}.bag"

@@ -43,10 +43,11 @@ std::string infoServiceOf(const std::string& evaluate_service) {
   return slash == std::string::npos ? "server_info" : evaluate_service.substr(0, slash + 1) + "server_info";
 }
 
-EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int jobs_per_call) {
+EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int jobs_per_call, int calls) {
   EvaluationDispatcher::Server server;
   server.name = evaluate_service;
   server.jobs_per_call = jobs_per_call;
+  server.concurrent_calls = calls;
   server.call = [evaluate_service](const std::vector<EvaluationJob>& jobs) {
     const EvaluationContext& context = *jobs.front().context;
     lamarck_msgs::Evaluate srv;
@@ -63,9 +64,9 @@ EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int 
     }
     const std::string& ran = srv.response.settings_digest;
     if (!ran.empty() && ran != context.settings_digest) {
-      throw lamarck::IncompatibleServer(
-          srv.response.success ? "it ran settings " + ran + ", not the " + context.settings_digest + " asked for"
-                               : srv.response.message);
+      throw lamarck::IncompatibleServer(srv.response.success ? "it ran settings " + ran + ", not the " +
+                                                                   context.settings_digest + " asked for"
+                                                             : srv.response.message);
     }
     if (!srv.response.success) {
       throw lamarck::RejectedWork(srv.response.message);
@@ -86,6 +87,10 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
     throw std::runtime_error("~sim_servers lists no server");
   }
   private_nh.param("startup_timeout", startup_timeout_, startup_timeout_);
+  private_nh.param("calls_per_server", calls_per_server_, calls_per_server_);
+  if (calls_per_server_ < 1) {
+    throw std::runtime_error("~calls_per_server must be at least 1");
+  }
   private_nh.param("deadline_factor", dispatch_.deadline_factor, dispatch_.deadline_factor);
   private_nh.param("deadline_floor", dispatch_.deadline_floor, dispatch_.deadline_floor);
   private_nh.param("first_deadline", dispatch_.first_deadline, dispatch_.first_deadline);
@@ -125,10 +130,10 @@ EvaluationDispatcher& Learner::dispatcher(double task_duration) {
     } else {
       ROS_WARN("learner: %s does not answer %s: pieces of 1 vector for it", name.c_str(), info_name.c_str());
     }
-    servers.push_back(simServer(name, piece));
+    servers.push_back(simServer(name, piece, calls_per_server_));
   }
-  dispatcher_ = std::make_unique<EvaluationDispatcher>(std::move(servers), dispatch_,
-                                                       [](const std::string& line) { ROS_WARN("learner: %s", line.c_str()); });
+  dispatcher_ = std::make_unique<EvaluationDispatcher>(
+      std::move(servers), dispatch_, [](const std::string& line) { ROS_WARN("learner: %s", line.c_str()); });
   return *dispatcher_;
 }
 
@@ -188,9 +193,9 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
     context->settings = lamarck::simulationSettingsYaml(config);
     context->settings_digest = settings.digest;
     std::vector<long> counts(servers_.size(), 0);
-    const lamarck::LearningOutcome outcome =
-        lamarck::learnBrain(body, req.inherited.weights, req.seed, config,
-                            [&](const std::vector<std::vector<double>>& batch) { return evaluate(context, batch, counts); });
+    const lamarck::LearningOutcome outcome = lamarck::learnBrain(
+        body, req.inherited.weights, req.seed, config,
+        [&](const std::vector<std::vector<double>>& batch) { return evaluate(context, batch, counts); });
     res.success = true;
     res.settings_digest = settings.digest;
     res.learned = outcome.learned;

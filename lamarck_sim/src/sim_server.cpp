@@ -11,7 +11,8 @@
 namespace lamarck_sim {
 
 void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_msgs::Evaluate::Request& req,
-                     lamarck_msgs::Evaluate::Response& res, const RequestLimits& limits) {
+                     lamarck_msgs::Evaluate::Response& res, const RequestLimits& limits,
+                     lamarck::SimulatorCache* models, const std::string& settings_digest) {
   res = lamarck_msgs::Evaluate::Response();
   try {
     if (req.brains.size() > static_cast<std::size_t>(limits.max_vectors)) {
@@ -21,19 +22,21 @@ void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_m
     }
     const double simulated = static_cast<double>(req.brains.size()) * req.task.duration;
     if (!(simulated <= limits.max_simulated_seconds)) {
-      throw std::invalid_argument("the request asks for " + std::to_string(simulated) +
-                                  " simulated seconds; this sim server takes at most " +
-                                  std::to_string(limits.max_simulated_seconds) + " per request (~max_simulated_seconds)");
+      throw std::invalid_argument(
+          "the request asks for " + std::to_string(simulated) + " simulated seconds; this sim server takes at most " +
+          std::to_string(limits.max_simulated_seconds) + " per request (~max_simulated_seconds)");
     }
     const lamarck::Body body = bodyFromMsg(req.body, config.robot.max_modules);
-    const lamarck::Simulator simulator(body, config);
+    const std::shared_ptr<const lamarck::Simulator> simulator =
+        models != nullptr ? models->get(body, config, settings_digest)
+                          : std::make_shared<lamarck::Simulator>(body, config);
     std::vector<std::vector<double>> batch;
     batch.reserve(req.brains.size());
     for (const auto& brain : req.brains) {
       batch.push_back(brain.weights);
     }
     const lamarck::TaskConfig task = taskFromMsg(req.task);
-    const std::vector<lamarck::EvaluationResult> results = simulator.evaluate(batch, task, threads, req.motion_rate);
+    const std::vector<lamarck::EvaluationResult> results = simulator->evaluate(batch, task, threads, req.motion_rate);
     std::string unstable;
     for (std::size_t k = 0; k < results.size(); ++k) {
       const auto& r = results[k];
@@ -81,7 +84,13 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   scene_ = std::make_unique<ScenePublisher>(nh, frames);
   evaluate_service_ = nh.advertiseService("evaluate", &SimServer::evaluate, this);
   watch_service_ = nh.advertiseService("watch", &SimServer::watch, this);
-  info_service_ = nh.advertiseService("server_info", &SimServer::info, this);
+  // ServerInfo on a queue and thread of its own: a learner's probe is answered at once even
+  // while every spinner thread simulates.
+  ros::NodeHandle info_nh(nh);
+  info_nh.setCallbackQueue(&info_queue_);
+  info_service_ = info_nh.advertiseService("server_info", &SimServer::info, this);
+  info_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &info_queue_);
+  info_spinner_->start();
   if (pinned_) {
     ROS_INFO("sim_server: %d threads, pinned to the settings of %s (timestep %g s, %s; digest %s)", threads_,
              pinned_path_.c_str(), pinned_->physics.timestep, pinned_->physics.integrator.c_str(),
@@ -114,7 +123,24 @@ bool SimServer::evaluate(lamarck_msgs::Evaluate::Request& req, lamarck_msgs::Eva
   std::string digest;
   try {
     const std::shared_ptr<const lamarck::Config> config = settingsFor(req.settings, req.settings_digest, digest);
-    evaluateRequest(*config, threads_, req, res, limits_);
+    // One request simulates at a time with all the threads; the others wait here, already
+    // received, so that the server goes from one piece to the next without waiting on the network.
+    {
+      std::unique_lock<std::mutex> turn(simulating_mutex_);
+      simulating_turn_.wait(turn, [this]() { return !simulating_; });
+      simulating_ = true;
+    }
+    struct EndOfTurn {
+      SimServer& server;
+      ~EndOfTurn() {
+        {
+          const std::lock_guard<std::mutex> lock(server.simulating_mutex_);
+          server.simulating_ = false;
+        }
+        server.simulating_turn_.notify_one();
+      }
+    } end_of_turn{*this};
+    evaluateRequest(*config, threads_, req, res, limits_, &models_, digest);
   } catch (const std::exception& e) {
     res = lamarck_msgs::Evaluate::Response();
     res.success = false;

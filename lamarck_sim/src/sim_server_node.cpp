@@ -1,6 +1,8 @@
 // Serves Evaluate and Watch; see lamarck_sim/sim_server.hpp.
 #include <ros/ros.h>
 
+#include <algorithm>
+
 #include "lamarck_sim/sim_server.hpp"
 
 int main(int argc, char** argv) {
@@ -9,8 +11,11 @@ int main(int argc, char** argv) {
   ros::NodeHandle private_nh("~");
   try {
     lamarck_sim::SimServer server(nh, private_nh);
-    // Two threads, so that a long Watch does not hold up Evaluate.
-    ros::AsyncSpinner spinner(2);
+    // Several requests at once: a long Watch does not hold up Evaluate, and the pieces of several
+    // learners (each keeps two open per server) run side by side instead of waiting in line.
+    int parallel = 4;
+    private_nh.param("parallel_requests", parallel, parallel);
+    ros::AsyncSpinner spinner(static_cast<std::uint32_t>(std::max(1, parallel)));
     spinner.start();
     ros::waitForShutdown();
   } catch (const std::exception& e) {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <set>
 #include <iomanip>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -447,9 +447,7 @@ std::string experimentYaml(const Config& config) {
   return sectionsToYaml(copy, false, [](const std::string&) { return true; });
 }
 
-std::string simulationSettingsYaml(const Config& config) {
-  return sectionsToYaml(config, false, isSimulationSection);
-}
+std::string simulationSettingsYaml(const Config& config) { return sectionsToYaml(config, false, isSimulationSection); }
 
 Config configFromSimulationSettings(const std::string& yaml_text) {
   YAML::Node root;

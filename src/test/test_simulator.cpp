@@ -6,6 +6,7 @@
 #include "lamarck_core/random.hpp"
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/simulator.hpp"
+#include "lamarck_core/simulator_cache.hpp"
 
 using lamarck::Body;
 using lamarck::Config;
@@ -228,4 +229,27 @@ TEST(Simulator, RootBodyMassFollowsTheKey) {
   const Simulator sim(body, config);
   const int core = mj_name2id(sim.model(), mjOBJ_BODY, "core");
   EXPECT_NEAR(sim.model()->body_mass[core], modules, 1e-12);
+}
+
+TEST(SimulatorCache, OneCompiledModelPerBodyAndSettingsGivingTheSameResults) {
+  const Config config = paperConfig();
+  lamarck::SimulatorCache cache(2);
+  const lamarck::RobotFile spider = example("spider");
+  const lamarck::RobotFile snake = example("snake");
+  const Body spider_body = Body::fromSpecs(spider.modules, config.robot.max_modules);
+  const Body snake_body = Body::fromSpecs(snake.modules, config.robot.max_modules);
+  const auto first = cache.get(spider_body, config, "d1");
+  EXPECT_EQ(cache.get(spider_body, config, "d1"), first);
+  EXPECT_EQ(cache.compiled(), 1U);
+  EXPECT_NE(cache.get(spider_body, config, "d2"), first);  // other settings: another model
+  EXPECT_EQ(cache.compiled(), 2U);
+  cache.get(snake_body, config, "d1");  // a third entry pushes out the least recent
+  EXPECT_EQ(cache.compiled(), 3U);
+  EXPECT_NE(cache.get(spider_body, config, "d1"), first);
+  EXPECT_EQ(cache.compiled(), 4U);
+  lamarck::TaskConfig task = config.task;
+  task.duration = 1.0;
+  const Simulator fresh(spider_body, config);
+  EXPECT_EQ(cache.get(spider_body, config, "d1")->evaluate({spider.brain}, task, 1).front().fitness,
+            fresh.evaluate({spider.brain}, task, 1).front().fitness);
 }

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""rostest: a tiny run over three sim server "hosts" survives one killed and one frozen for good.
+"""rostest: a tiny run over three sim server "hosts" survives one killed and one frozen for good,
+and one of its two learners killed.
 
 Each sim server runs in a network namespace of its own, joined to this host by a veth pair with
 addresses of the test's own (10.211.K.1 here, 10.211.K.2 there), and reaches the master over it;
 where namespaces cannot be made (not root, no netns support) the servers are separate processes
 on loopback instead, and the test says so. A learner and an evolver run here. A run with the
 servers undisturbed, then one with the same seed in which, once its first individual is
-recorded, one server is killed and another frozen: the second run completes, and its bag holds
+recorded, one server is killed, another frozen and one learner killed: the second run completes, and its bag holds
 the same individuals and generations as the first. A sim server pinned to other physics is
 refused: a run with only that server fails and says why, and next to a good one it gets no work."""
 import os
@@ -120,10 +121,15 @@ class ClusterTest(unittest.TestCase):
         cls.processes = []
         cls.servers = [cls.start_server(k) for k in range(1, HOSTS + 1)]
         servers = ",".join("/host%d/evaluate" % k for k in range(1, HOSTS + 1))
-        cls.processes.append(subprocess.Popen(
-            [node_binary("lamarck_learning", "learner"), "__name:=learner", "__ns:=/cluster",
-             "_sim_servers:=" + servers, *DEADLINES], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
-        rospy.wait_for_service("/cluster/learn", timeout=60.0)
+        # Two learners sharing every server; the evolver hands newborns to both.
+        cls.learners = []
+        for ns in ("cluster", "cluster_b"):
+            learner = subprocess.Popen(
+                [node_binary("lamarck_learning", "learner"), "__name:=learner", "__ns:=/" + ns,
+                 "_sim_servers:=" + servers, *DEADLINES], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            cls.processes.append(learner)
+            cls.learners.append(learner)
+            rospy.wait_for_service("/%s/learn" % ns, timeout=60.0)
 
     @classmethod
     def tearDownClass(cls):
@@ -145,7 +151,7 @@ class ClusterTest(unittest.TestCase):
         rospy.wait_for_service("/host%d/server_info" % k, timeout=60.0)
         return process
 
-    def evolver(self, bag, learner="/cluster/learn", seed=7):
+    def evolver(self, bag, learner="/cluster/learn,/cluster_b/learn", seed=7):
         return subprocess.Popen(
             [node_binary("lamarck_evolution", "evolver"), "__name:=evolver_%d" % (int(time.time() * 1000) % 100000),
              "_config:=" + self.config, "_mode:=lamarckian", "_seed:=%d" % seed, "_bag:=" + bag,
@@ -170,6 +176,7 @@ class ClusterTest(unittest.TestCase):
             time.sleep(0.05)
         self.servers[0].kill()
         self.servers[1].send_signal(signal.SIGSTOP)
+        self.learners[1].kill()  # a learner dies too: its newborns go to the other one
         _, errors = process.communicate(timeout=600)
         self.assertEqual(process.returncode, 0, errors[-2000:])
 

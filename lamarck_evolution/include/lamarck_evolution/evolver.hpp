@@ -3,6 +3,7 @@
 // run to a rosbag, publishes progress, and resumes from its bag after a crash.
 #pragma once
 
+#include <lamarck_msgs/Learn.h>
 #include <lamarck_msgs/Progress.h>
 #include <lamarck_msgs/Trajectory.h>
 #include <ros/ros.h>
@@ -11,8 +12,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <lamarck_msgs/Learn.h>
 
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/evolution.hpp"

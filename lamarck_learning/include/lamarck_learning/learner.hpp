@@ -38,8 +38,9 @@ struct EvaluationJob {
 using EvaluationDispatcher = lamarck::WorkDispatcher<EvaluationJob, lamarck::EvaluationResult>;
 
 /// A sim server as the dispatcher sees it: Evaluate calls (a refusal of the request itself is
-/// RejectedWork; other settings than asked are IncompatibleServer) and ServerInfo probes.
-EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int jobs_per_call);
+/// RejectedWork; other settings than asked are IncompatibleServer) and ServerInfo probes, with
+/// up to `calls` calls open at once.
+EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int jobs_per_call, int calls);
 
 /// The ServerInfo service beside an Evaluate service ("/a/evaluate" -> "/a/server_info").
 std::string infoServiceOf(const std::string& evaluate_service);
@@ -48,6 +49,8 @@ class Learner {
  public:
   /// Deployment parameters: ~sim_servers (Evaluate service names, default ["evaluate"]),
   /// ~startup_timeout (s to wait for a server's ServerInfo at the first request, default 30),
+  /// ~calls_per_server (pieces a server holds at once, default 2: the next one is already there
+  /// when it finishes one, so it never waits for the learner),
   /// ~deadline_factor (4), ~deadline_floor (s, 10), ~first_deadline (s, before any piece was
   /// timed, 600), ~probe_period (s, 1), ~wait_log_period (s, 30).
   Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
@@ -69,6 +72,7 @@ class Learner {
 
   std::vector<std::string> servers_;
   double startup_timeout_ = 30.0;
+  int calls_per_server_ = 2;
   lamarck::DispatchSettings dispatch_;
   lamarck::SettingsCache settings_;
   std::mutex dispatcher_mutex_;

@@ -7,12 +7,16 @@
 #include <lamarck_msgs/Evaluate.h>
 #include <lamarck_msgs/ServerInfo.h>
 #include <lamarck_msgs/Watch.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/settings_cache.hpp"
+#include "lamarck_core/simulator_cache.hpp"
 #include "lamarck_sim/scene_publisher.hpp"
 
 namespace lamarck_sim {
@@ -23,10 +27,12 @@ struct RequestLimits {
   double max_simulated_seconds = 40000;  ///< brains times the task's duration
 };
 
-/// Evaluates a request with the given settings, without ROS communication (also used by tests).
+/// Evaluates a request with the given settings, without ROS communication (also used by tests),
+/// taking the body's compiled model from `models` when given (keyed by `settings_digest`).
 /// Never throws: problems end up in res.success / res.message.
 void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_msgs::Evaluate::Request& req,
-                     lamarck_msgs::Evaluate::Response& res, const RequestLimits& limits = RequestLimits());
+                     lamarck_msgs::Evaluate::Response& res, const RequestLimits& limits = RequestLimits(),
+                     lamarck::SimulatorCache* models = nullptr, const std::string& settings_digest = "");
 
 class SimServer {
  public:
@@ -52,13 +58,19 @@ class SimServer {
   std::string pinned_digest_;
   std::string pinned_path_;
   lamarck::SettingsCache settings_;
+  lamarck::SimulatorCache models_;
   RequestLimits limits_;
   int threads_ = 0;
   double frame_rate_ = 30.0;
   std::unique_ptr<ScenePublisher> scene_;
   ros::ServiceServer evaluate_service_;
   ros::ServiceServer watch_service_;
+  std::mutex simulating_mutex_;
+  std::condition_variable simulating_turn_;
+  bool simulating_ = false;  // an Evaluate request is simulating
+  ros::CallbackQueue info_queue_;
   ros::ServiceServer info_service_;
+  std::unique_ptr<ros::AsyncSpinner> info_spinner_;
 };
 
 }  // namespace lamarck_sim
