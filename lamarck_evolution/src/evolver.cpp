@@ -244,8 +244,14 @@ LearnDispatcher& Evolver::learners() {
                                             ", not this run's " + digest);
         }
         if (!srv.response.success) {
-          // A learner that lost its sim servers says so; anything else is the request's fault.
-          throw lamarck::RejectedWork(srv.response.message);
+          switch (srv.response.failure) {
+            case lamarck_msgs::Learn::Response::INCOMPATIBLE:
+              throw lamarck::IncompatibleServer(srv.response.message);
+            case lamarck_msgs::Learn::Response::FAULT:
+              throw std::runtime_error(srv.response.message);  // another learner may manage
+            default:
+              throw lamarck::RejectedWork(srv.response.message);
+          }
         }
         responses.push_back(srv.response);
       }

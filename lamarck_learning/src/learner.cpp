@@ -173,12 +173,29 @@ lamarck_msgs::Motion Learner::recordMotion(EvaluationContext context, const lama
   return lamarck_sim::motionToMsg(again.front().motion);
 }
 
+namespace {
+
+void fail(lamarck_msgs::Learn::Response& res, std::uint8_t failure, const std::string& message) {
+  res = lamarck_msgs::Learn::Response();
+  res.success = false;
+  res.failure = failure;
+  res.message = message;
+  ROS_WARN("learner: could not learn a newborn: %s", message.c_str());
+}
+
+}  // namespace
+
 bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res) {
   try {
     if (req.settings.empty()) {
       throw std::invalid_argument("the request carries no settings");
     }
-    const lamarck::SettingsCache::Entry settings = settings_.get(req.settings, req.settings_digest);
+    lamarck::SettingsCache::Entry settings;
+    try {
+      settings = settings_.get(req.settings, req.settings_digest);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(e.what());  // settings that do not parse are the request's fault
+    }
     const lamarck::Config& config = *settings.config;
     const lamarck::Body body = lamarck_sim::bodyFromMsg(req.body, config.robot.max_modules);
     const lamarck::TaskConfig task = lamarck_sim::taskFromMsg(req.task);
@@ -213,11 +230,14 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
     }
     res.message = outcome.learned ? "learned with " + std::to_string(outcome.evaluations) + " evaluations"
                                   : "a body without hinges cannot move: fitness 0, not learned";
+  } catch (const lamarck::RejectedWork& e) {
+    fail(res, lamarck_msgs::Learn::Response::BAD_REQUEST, e.what());
+  } catch (const std::invalid_argument& e) {
+    fail(res, lamarck_msgs::Learn::Response::BAD_REQUEST, e.what());
+  } catch (const lamarck::IncompatibleServer& e) {
+    fail(res, lamarck_msgs::Learn::Response::INCOMPATIBLE, e.what());
   } catch (const std::exception& e) {
-    res = lamarck_msgs::Learn::Response();
-    res.success = false;
-    res.message = e.what();
-    ROS_WARN("learner: rejected a Learn request: %s", res.message.c_str());
+    fail(res, lamarck_msgs::Learn::Response::FAULT, e.what());
   }
   return true;
 }

@@ -109,6 +109,7 @@ class LearnerTest(unittest.TestCase):
                                              inherited=self.brain, seed=1, task=self.task))
             self.assertFalse(response.success)
             self.assertIn(expected, response.message)
+            self.assertEqual(response.failure, response.BAD_REQUEST)
         self.assert_keeps_serving()
 
 

@@ -110,8 +110,8 @@ class WorkDispatcher {
   WorkDispatcher& operator=(const WorkDispatcher&) = delete;
 
   /// Computes every job's result. Several threads may run batches at once; they share the
-  /// servers. Throws RejectedWork when a server refused a job as bad, std::runtime_error when
-  /// every server is incompatible or `keep_going` turns false.
+  /// servers. Throws RejectedWork when a server refused a job as bad, IncompatibleServer when
+  /// every server is incompatible, std::runtime_error when `keep_going` turns false.
   std::vector<Result> run(const std::vector<Job>& jobs, const Hooks& hooks = Hooks()) {
     auto batch = std::make_shared<Batch>(jobs, state_->servers.size());
     const std::shared_ptr<State> state = state_;
@@ -154,7 +154,7 @@ class WorkDispatcher {
         for (const ServerState& s : state->servers) {
           reasons += (reasons.empty() ? "" : "; ") + s.server.name + ": " + s.reason;
         }
-        throw std::runtime_error("no usable server, every one computes something other than asked (" + reasons + ")");
+        throw IncompatibleServer("no usable server, every one computes something other than asked (" + reasons + ")");
       }
       Clock::time_point wake = nextWakeUp(*state, now);
       if (!batch->pending.empty() && noServerAvailable(*state)) {
