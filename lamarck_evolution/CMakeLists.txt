@@ -11,7 +11,7 @@ add_compile_options(-Wall -Wextra)
 # carries the path of the tree it was built in.
 add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=${PROJECT_NAME}/)
 
-find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag tf2_msgs visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_conversions lamarck_msgs roscpp rosbag tf2_msgs visualization_msgs)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
@@ -20,7 +20,7 @@ find_package(mujoco REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES lamarck_evolution_ros
-  CATKIN_DEPENDS lamarck_core lamarck_msgs lamarck_sim roscpp rosbag tf2_msgs visualization_msgs)
+  CATKIN_DEPENDS lamarck_core lamarck_conversions lamarck_msgs roscpp rosbag tf2_msgs visualization_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 

@@ -8,8 +8,8 @@
   <license>MIT</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>lamarck_core</depend>
+  <depend>lamarck_conversions</depend>
   <depend>lamarck_msgs</depend>
-  <depend>lamarck_sim</depend>
   <depend>roscpp</depend>
   <depend>rosbag</depend>
   <depend>tf2_msgs</depend>
@@ -18,7 +18,9 @@
   <build_depend>cli11</build_depend>
   <build_depend>libmujoco-dev</build_depend>
   <!-- report.py, export_robot, make_test_bags.py, progress_display.py; the report runs the
-       commands render (lamarck_sim) and body_measures through rosrun. -->
+       commands render (lamarck_sim) and body_measures through rosrun, and replay.launch opens
+       lamarck_sim's rviz file: lamarck_sim is needed at run time only. -->
+  <exec_depend>lamarck_sim</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>genpy</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>

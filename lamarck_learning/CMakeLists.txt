@@ -11,14 +11,14 @@ add_compile_options(-Wall -Wextra)
 # carries the path of the tree it was built in.
 add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=${PROJECT_NAME}/)
 
-find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs lamarck_sim roscpp)
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_conversions lamarck_msgs roscpp)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES lamarck_learning_ros
-  CATKIN_DEPENDS lamarck_core lamarck_msgs lamarck_sim roscpp)
+  CATKIN_DEPENDS lamarck_core lamarck_conversions lamarck_msgs roscpp)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 

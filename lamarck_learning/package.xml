@@ -7,8 +7,8 @@
   <license>MIT</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>lamarck_core</depend>
+  <depend>lamarck_conversions</depend>
   <depend>lamarck_msgs</depend>
-  <depend>lamarck_sim</depend>
   <depend>roscpp</depend>
   <build_depend>nlohmann-json-dev</build_depend>
   <build_depend>cli11</build_depend>

@@ -11,8 +11,7 @@ add_compile_options(-Wall -Wextra)
 # carries the path of the tree it was built in.
 add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=${PROJECT_NAME}/)
 
-find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs roscpp roslib geometry_msgs visualization_msgs
-  tf2_ros)
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_conversions lamarck_msgs roscpp)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
@@ -23,16 +22,14 @@ find_package(PNG REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES lamarck_sim_ros
-  CATKIN_DEPENDS lamarck_core lamarck_msgs roscpp roslib geometry_msgs visualization_msgs tf2_ros
+  CATKIN_DEPENDS lamarck_core lamarck_conversions lamarck_msgs roscpp
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-# Message conversions, the server logic, the scene messages and the default configuration's path
-# (found through the package lamarck_core, in the devel and the install space), shared by the
-# nodes and commands of every package.
-add_library(lamarck_sim_ros src/conversions.cpp src/default_config.cpp src/sim_server.cpp src/scene_messages.cpp
-  src/scene_publisher.cpp)
+# The server logic (the message conversions, the scene messages and the default configuration's
+# path are lamarck_conversions').
+add_library(lamarck_sim_ros src/sim_server.cpp)
 target_link_libraries(lamarck_sim_ros ${catkin_LIBRARIES})
 add_dependencies(lamarck_sim_ros ${catkin_EXPORTED_TARGETS})
 

@@ -8,12 +8,9 @@
   <license>MIT</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>lamarck_core</depend>
+  <depend>lamarck_conversions</depend>
   <depend>lamarck_msgs</depend>
   <depend>roscpp</depend>
-  <depend>roslib</depend>
-  <depend>geometry_msgs</depend>
-  <depend>visualization_msgs</depend>
-  <depend>tf2_ros</depend>
   <depend>libmujoco-dev</depend>
   <depend>libglfw3-dev</depend>
   <depend>libpng-dev</depend>

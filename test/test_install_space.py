@@ -90,7 +90,8 @@ class InstallSpaceTest(unittest.TestCase):
         return subprocess.CompletedProcess(process.args, process.returncode, stdout, stderr)
 
     def test_packages_resolve_to_the_install_space(self):
-        for package in ("lamarck_core", "lamarck_msgs", "lamarck_sim", "lamarck_learning", "lamarck_evolution"):
+        for package in ("lamarck_core", "lamarck_msgs", "lamarck_conversions", "lamarck_sim", "lamarck_learning",
+                        "lamarck_evolution"):
             found = self.run_installed(f"rospack find {package}")
             self.assertEqual(found.returncode, 0, found.stdout + found.stderr)
             self.assertEqual(found.stdout.strip(), str(self.install / "share" / package))
@@ -103,7 +104,8 @@ class InstallSpaceTest(unittest.TestCase):
             self.assertTrue((share / "lamarck_core" / "config" / name).is_file(), name)
         self.assertTrue((share / "lamarck_sim" / "rviz" / "watch.rviz").is_file())
         include = self.install / "include"
-        for header in ("lamarck_core/config.hpp", "lamarck_sim/default_config.hpp", "lamarck_learning/learner.hpp",
+        for header in ("lamarck_core/config.hpp", "lamarck_conversions/default_config.hpp",
+                       "lamarck_conversions/conversions.hpp", "lamarck_sim/sim_server.hpp", "lamarck_learning/learner.hpp",
                        "lamarck_evolution/evolver.hpp"):
             self.assertTrue((include / header).is_file(), header)
         lib = self.install / "lib"

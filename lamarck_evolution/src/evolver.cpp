@@ -13,9 +13,9 @@
 #include <mutex>
 #include <thread>
 
+#include "lamarck_conversions/conversions.hpp"
+#include "lamarck_conversions/default_config.hpp"
 #include "lamarck_core/progress.hpp"
-#include "lamarck_sim/conversions.hpp"
-#include "lamarck_sim/default_config.hpp"
 
 namespace lamarck_evolution {
 
@@ -37,11 +37,11 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   std::string mode;
   std::string bag;
   int seed = 1;
-  if (!private_nh.getParam("config", config_path)) config_path = lamarck_sim::defaultConfigPath();
+  if (!private_nh.getParam("config", config_path)) config_path = lamarck_conversions::defaultConfigPath();
   private_nh.param<std::string>("mode", mode, "lamarckian");
   private_nh.param("seed", seed, 1);
   private_nh.param<std::string>("bag", bag, "");
-  learners_ = lamarck_sim::readNameList(private_nh, "learners", {"learn"});
+  learners_ = lamarck_conversions::readNameList(private_nh, "learners", {"learn"});
   config_ = lamarck::loadConfig(config_path);
   private_nh.param("max_in_flight", max_in_flight_, config_.evolution.max_in_flight);
   // A Learn request's deadline: the measured time of one learning times a factor, so that a
@@ -148,10 +148,10 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
     auto job = std::make_shared<lamarck_msgs::Learn::Request>();
     job->settings = settings_;
     job->settings_digest = settings_digest_;
-    job->body = lamarck_sim::bodyToMsg(born.body);
-    job->inherited = lamarck_sim::weightsToMsg(born.inherited);
+    job->body = lamarck_conversions::bodyToMsg(born.body);
+    job->inherited = lamarck_conversions::weightsToMsg(born.inherited);
     job->seed = evolution_->learningSeed(id);
-    job->task = lamarck_sim::taskToMsg(config_.task);
+    job->task = lamarck_conversions::taskToMsg(config_.task);
     job->motion_rate = config_.recording.motion_rate;
     jobs.push_back(job);
   }

@@ -12,9 +12,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "lamarck_conversions/conversions.hpp"
 #include "lamarck_evolution/replay_scene.hpp"
 #include "lamarck_evolution/replay_source.hpp"
-#include "lamarck_sim/conversions.hpp"
 
 namespace {
 
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   double gap = 1.0;
   bool inherited = false;
   bool force = false;
-  lamarck_sim::SceneFrames frames;
+  lamarck_conversions::SceneFrames frames;
   CLI::App app{"Write a replay bag (/tf and /robot_markers in simulated time) of individuals of a run's bag"};
   app.add_option("bag", bag_path, "the run's bag")->required();
   auto* best_option = app.add_option("--best", best, "the K fittest of the last generation, fittest first (default 1)")
@@ -67,14 +67,14 @@ int main(int argc, char** argv) {
           source.individual(source.select(lamarck_evolution::Selection::id(id)));
       const lamarck_evolution::ReplayPlan plan = lamarck_evolution::planReplay(
           individual, source.motion(id), source.config(), inherited, source.config().recording.motion_rate);
-      const lamarck::Body body = lamarck_sim::bodyFromMsg(individual.body, source.config().robot.max_modules);
+      const lamarck::Body body = lamarck_conversions::bodyFromMsg(individual.body, source.config().robot.max_modules);
       lamarck_evolution::ReplayScene scene(body, source.config(), plan.motion);
       const auto count = static_cast<long>(std::floor(scene.duration() * frame_rate + 1e-9));
       for (long f = 0; f <= count; ++f) {
         const double t = static_cast<double>(f) / frame_rate;
         const ros::Time stamp(offset + t);
         scene.poseAt(t);
-        const lamarck_sim::SceneMessages messages = scene.messages(stamp, frames);
+        const lamarck_conversions::SceneMessages messages = scene.messages(stamp, frames);
         tf2_msgs::TFMessage tf;
         tf.transforms = messages.frames;
         out.write(kTfTopic, stamp, tf);

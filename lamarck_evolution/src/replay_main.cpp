@@ -9,10 +9,10 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "lamarck_conversions/conversions.hpp"
+#include "lamarck_conversions/scene_publisher.hpp"
 #include "lamarck_evolution/replay_scene.hpp"
 #include "lamarck_evolution/replay_source.hpp"
-#include "lamarck_sim/conversions.hpp"
-#include "lamarck_sim/scene_publisher.hpp"
 
 namespace {
 
@@ -28,7 +28,8 @@ struct Options {
 };
 
 /// Plays the scene once from t = 0 to its end; false when ROS shut down on the way.
-bool playOnce(lamarck_evolution::ReplayScene& scene, lamarck_sim::ScenePublisher& publisher, const Options& options) {
+bool playOnce(lamarck_evolution::ReplayScene& scene, lamarck_conversions::ScenePublisher& publisher,
+              const Options& options) {
   const ros::Time start = ros::Time::now();
   const ros::WallTime wall_start = ros::WallTime::now();
   const double speed = options.rate > 0.0 ? options.rate : 1.0;
@@ -43,7 +44,8 @@ bool playOnce(lamarck_evolution::ReplayScene& scene, lamarck_sim::ScenePublisher
     }
     scene.poseAt(t);
     // Stamped on the replay's own schedule: simulated time t shows at start + t / rate.
-    const lamarck_sim::SceneMessages messages = scene.messages(start + ros::Duration(t / speed), publisher.frames());
+    const lamarck_conversions::SceneMessages messages =
+        scene.messages(start + ros::Duration(t / speed), publisher.frames());
     publisher.publish(messages);
   }
   return ros::ok();
@@ -90,14 +92,14 @@ int main(int argc, char** argv) {
         individual, source.motion(chosen), source.config(), options.inherited, source.config().recording.motion_rate);
     std::cout << "replay: " << selection.describe() << ": individual " << individual.id << " of generation "
               << individual.generation << ", recorded fitness " << plan.fitness << "; " << plan.note << std::endl;
-    const lamarck::Body body = lamarck_sim::bodyFromMsg(individual.body, source.config().robot.max_modules);
+    const lamarck::Body body = lamarck_conversions::bodyFromMsg(individual.body, source.config().robot.max_modules);
     lamarck_evolution::ReplayScene scene(body, source.config(), plan.motion);
     ros::NodeHandle nh;
     ros::NodeHandle private_nh("~");
-    lamarck_sim::SceneFrames frames;
+    lamarck_conversions::SceneFrames frames;
     private_nh.param<std::string>("fixed_frame", frames.fixed_frame, frames.fixed_frame);
-    private_nh.param<std::string>("frame_prefix", frames.prefix, lamarck_sim::framePrefixOf(nh.getNamespace()));
-    lamarck_sim::ScenePublisher publisher(nh, frames);
+    private_nh.param<std::string>("frame_prefix", frames.prefix, lamarck_conversions::framePrefixOf(nh.getNamespace()));
+    lamarck_conversions::ScenePublisher publisher(nh, frames);
     // Give rviz and tf listeners a moment to connect before the first frame.
     ros::WallDuration(0.5).sleep();
     while (playOnce(scene, publisher, options) && options.loop) {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "lamarck_sim/conversions.hpp"
+#include "lamarck_conversions/conversions.hpp"
 
 namespace lamarck_evolution {
 
@@ -34,7 +34,7 @@ ReplayPlan planReplay(const lamarck_msgs::Individual& individual, const std::opt
   const double recorded_fitness = inherited ? individual.fitness_before : individual.fitness_after;
   plan.fitness = recorded_fitness;
   if (recorded && !inherited) {
-    plan.motion = lamarck_sim::motionFromMsg(*recorded);
+    plan.motion = lamarck_conversions::motionFromMsg(*recorded);
     const std::string problem = plan.motion.problem();
     if (problem.empty()) {
       plan.note = "its recorded motion (" + shortNumber(plan.motion.rate) + " Hz), no simulation";
@@ -46,7 +46,7 @@ ReplayPlan planReplay(const lamarck_msgs::Individual& individual, const std::opt
                     ? "the bag holds no motion of it (recorded before motions were, or with recording.motion_rate 0): "
                     : "it was not learned (a body without hinges), so no motion was recorded: ";
   }
-  const lamarck::Body body = lamarck_sim::bodyFromMsg(individual.body, config.robot.max_modules);
+  const lamarck::Body body = lamarck_conversions::bodyFromMsg(individual.body, config.robot.max_modules);
   const lamarck::Simulator simulator(body, config);
   const std::vector<double>& weights = inherited ? individual.inherited.weights : individual.learned.weights;
   const lamarck::EvaluationResult result = simulator.evaluateOne(weights, config.task, nullptr, 0.0, rate);
@@ -86,15 +86,16 @@ void ReplayScene::poseAt(double t) {
 
 lamarck::Vec2 ReplayScene::core() const { return lamarck::corePosition(data_.get()); }
 
-lamarck_sim::SceneMessages ReplayScene::messages(const ros::Time& stamp, const lamarck_sim::SceneFrames& frames) const {
+lamarck_conversions::SceneMessages ReplayScene::messages(const ros::Time& stamp,
+                                                         const lamarck_conversions::SceneFrames& frames) const {
   std::vector<lamarck::Vec2> path;
   const auto width = static_cast<std::size_t>(motion_.qpos_width);
   for (std::size_t k = 0; k < motion_.samples() && motion_.times[k] < time_; ++k) {
     path.push_back(lamarck::Vec2{motion_.qpos[k * width], motion_.qpos[k * width + 1]});
   }
   path.push_back(core());
-  return lamarck_sim::sceneMessages(simulator_.model(), data_.get(), path, task_.targets, task_.target_tolerance, stamp,
-                                    frames);
+  return lamarck_conversions::sceneMessages(simulator_.model(), data_.get(), path, task_.targets,
+                                            task_.target_tolerance, stamp, frames);
 }
 
 }  // namespace lamarck_evolution

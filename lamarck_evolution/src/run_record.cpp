@@ -7,7 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "lamarck_sim/conversions.hpp"
+#include "lamarck_conversions/conversions.hpp"
 
 namespace lamarck_evolution {
 
@@ -122,10 +122,10 @@ lamarck_msgs::Individual individualToMsg(const lamarck::Individual& individual,
   msg.body_genome = genomeToMsg(individual.body_genome);
   msg.brain_grid_size = static_cast<std::uint32_t>(individual.brain.gridSize());
   msg.brain_genotype = individual.brain.values();
-  msg.body = lamarck_sim::bodyToMsg(individual.body);
-  msg.inherited = lamarck_sim::weightsToMsg(individual.inherited);
+  msg.body = lamarck_conversions::bodyToMsg(individual.body);
+  msg.inherited = lamarck_conversions::weightsToMsg(individual.inherited);
   const lamarck::LearningResult& r = individual.result;
-  msg.learned = lamarck_sim::weightsToMsg(r.weights);
+  msg.learned = lamarck_conversions::weightsToMsg(r.weights);
   msg.was_learned = r.learned;
   msg.fitness_before = r.fitness_before;
   msg.fitness_after = r.fitness_after;

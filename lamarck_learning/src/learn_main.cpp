@@ -8,9 +8,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "lamarck_conversions/default_config.hpp"
 #include "lamarck_core/learning.hpp"
 #include "lamarck_core/robot_file.hpp"
-#include "lamarck_sim/default_config.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Learn a robot file's brain with RevDE"};
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_path, "write the robot with its learned brain to this file");
   CLI11_PARSE(app, argc, argv);
   try {
-    const lamarck::Config config = lamarck::loadConfig(lamarck_sim::configPathOrDefault(config_path));
+    const lamarck::Config config = lamarck::loadConfig(lamarck_conversions::configPathOrDefault(config_path));
     if (threads == 0) {
       threads = config.threads;
     }

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "lamarck_sim/conversions.hpp"
-#include "lamarck_sim/default_config.hpp"
+#include "lamarck_conversions/conversions.hpp"
+#include "lamarck_conversions/default_config.hpp"
 
 namespace lamarck_learning {
 
@@ -32,7 +32,7 @@ std::vector<lamarck::EvaluationResult> resultsFromResponse(const lamarck_msgs::E
       }
     }
     if (k < res.motions.size()) {
-      r.motion = lamarck_sim::motionFromMsg(res.motions[k]);
+      r.motion = lamarck_conversions::motionFromMsg(res.motions[k]);
     }
   }
   return results;
@@ -56,7 +56,7 @@ EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int 
     srv.request.task = context.task;
     srv.request.motion_rate = context.motion_rate;
     for (const EvaluationJob& job : jobs) {
-      srv.request.brains.push_back(lamarck_sim::weightsToMsg(job.weights));
+      srv.request.brains.push_back(lamarck_conversions::weightsToMsg(job.weights));
     }
     if (!ros::service::call(evaluate_service, srv)) {
       throw std::runtime_error("the call to " + evaluate_service + " failed");
@@ -81,7 +81,7 @@ EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int 
 }
 
 Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
-  servers_ = lamarck_sim::readNameList(private_nh, "sim_servers", {"evaluate"});
+  servers_ = lamarck_conversions::readNameList(private_nh, "sim_servers", {"evaluate"});
   if (servers_.empty()) {
     throw std::runtime_error("~sim_servers lists no server");
   }
@@ -165,7 +165,7 @@ lamarck_msgs::Motion Learner::recordMotion(EvaluationContext context, const lama
                              ", learning found " + std::to_string(outcome.fitness_after) +
                              ": the sim servers do not simulate alike");
   }
-  return lamarck_sim::motionToMsg(again.front().motion);
+  return lamarck_conversions::motionToMsg(again.front().motion);
 }
 
 bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res) {
@@ -175,14 +175,14 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
     }
     const lamarck::SettingsCache::Entry settings = settings_.get(req.settings, req.settings_digest);
     const lamarck::Config& config = *settings.config;
-    const lamarck::Body body = lamarck_sim::bodyFromMsg(req.body, config.robot.max_modules);
-    const lamarck::TaskConfig task = lamarck_sim::taskFromMsg(req.task);
+    const lamarck::Body body = lamarck_conversions::bodyFromMsg(req.body, config.robot.max_modules);
+    const lamarck::TaskConfig task = lamarck_conversions::taskFromMsg(req.task);
     lamarck::validateTask(task);
     if (!std::isfinite(req.motion_rate) || req.motion_rate < 0.0) {
       throw std::invalid_argument("motion_rate must be 0 (none) or positive");
     }
     auto context = std::make_shared<EvaluationContext>();
-    context->body = lamarck_sim::bodyToMsg(body);
+    context->body = lamarck_conversions::bodyToMsg(body);
     context->task = req.task;
     // The servers get the settings as this learner reads them, and must run exactly those.
     context->settings = lamarck::simulationSettingsYaml(config);
@@ -194,12 +194,12 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
     res.success = true;
     res.settings_digest = settings.digest;
     res.learned = outcome.learned;
-    res.weights = lamarck_sim::weightsToMsg(outcome.weights);
+    res.weights = lamarck_conversions::weightsToMsg(outcome.weights);
     res.fitness_before = outcome.fitness_before;
     res.fitness_after = outcome.fitness_after;
     res.evaluations = static_cast<std::uint32_t>(outcome.evaluations);
     res.best_fitness_history = outcome.best_fitness_history;
-    res.trajectory = lamarck_sim::trajectoryToMsg(outcome.best);
+    res.trajectory = lamarck_conversions::trajectoryToMsg(outcome.best);
     if (outcome.learned && req.motion_rate > 0.0) {
       res.motion = recordMotion(*context, outcome, req.motion_rate, counts);
     }

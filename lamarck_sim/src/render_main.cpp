@@ -28,12 +28,12 @@
 #include <string>
 #include <vector>
 
+#include "lamarck_conversions/default_config.hpp"
 #include "lamarck_core/body.hpp"
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/mjcf_builder.hpp"
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/simulator.hpp"
-#include "lamarck_sim/default_config.hpp"
 #include "lamarck_sim/offscreen_renderer.hpp"
 #include "lamarck_sim/render_scene.hpp"
 
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
       throw std::runtime_error(
           "nothing to do: give --out PICTURE.png, --frames QPOS.csv --out-dir DIR or --print-qpos");
     }
-    const lamarck::Config config = lamarck::loadConfig(lamarck_sim::configPathOrDefault(config_path));
+    const lamarck::Config config = lamarck::loadConfig(lamarck_conversions::configPathOrDefault(config_path));
     const lamarck::RobotFile robot = lamarck::loadRobotFile(robot_path);
     const lamarck::Body body = lamarck::Body::fromSpecs(robot.modules, config.robot.max_modules);
     lamarck::ModelPtr model = lamarck::compileMjcf(lamarck::buildMjcf(body, config.robot, config.physics));

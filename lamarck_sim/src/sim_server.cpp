@@ -3,10 +3,9 @@
 #include <cmath>
 #include <thread>
 
+#include "lamarck_conversions/conversions.hpp"
 #include "lamarck_core/point_navigation.hpp"
 #include "lamarck_core/simulator.hpp"
-#include "lamarck_sim/conversions.hpp"
-#include "lamarck_sim/default_config.hpp"
 
 namespace lamarck_sim {
 
@@ -25,14 +24,14 @@ void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_m
                                   " simulated seconds; this sim server takes at most " +
                                   std::to_string(limits.max_simulated_seconds) + " per request (~max_simulated_seconds)");
     }
-    const lamarck::Body body = bodyFromMsg(req.body, config.robot.max_modules);
+    const lamarck::Body body = lamarck_conversions::bodyFromMsg(req.body, config.robot.max_modules);
     const lamarck::Simulator simulator(body, config);
     std::vector<std::vector<double>> batch;
     batch.reserve(req.brains.size());
     for (const auto& brain : req.brains) {
       batch.push_back(brain.weights);
     }
-    const lamarck::TaskConfig task = taskFromMsg(req.task);
+    const lamarck::TaskConfig task = lamarck_conversions::taskFromMsg(req.task);
     const std::vector<lamarck::EvaluationResult> results = simulator.evaluate(batch, task, threads, req.motion_rate);
     std::string unstable;
     for (std::size_t k = 0; k < results.size(); ++k) {
@@ -40,9 +39,9 @@ void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_m
       res.fitness.push_back(r.fitness);
       res.targets_reached.push_back(static_cast<std::uint32_t>(r.targets_reached));
       res.stable.push_back(r.stable);
-      res.trajectories.push_back(trajectoryToMsg(r));
+      res.trajectories.push_back(lamarck_conversions::trajectoryToMsg(r));
       if (req.motion_rate > 0.0) {
-        res.motions.push_back(motionToMsg(r.motion));
+        res.motions.push_back(lamarck_conversions::motionToMsg(r.motion));
       }
       if (!r.stable) {
         unstable += (unstable.empty() ? "" : "; ") + ("vector " + std::to_string(k) + ": " + r.problem);
@@ -75,10 +74,10 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   }
   // Frame names carry a prefix (by default the namespace), so that the watch sessions of several
   // sim servers can share one ROS graph.
-  SceneFrames frames;
+  lamarck_conversions::SceneFrames frames;
   private_nh.param<std::string>("fixed_frame", frames.fixed_frame, frames.fixed_frame);
-  private_nh.param<std::string>("frame_prefix", frames.prefix, framePrefixOf(nh.getNamespace()));
-  scene_ = std::make_unique<ScenePublisher>(nh, frames);
+  private_nh.param<std::string>("frame_prefix", frames.prefix, lamarck_conversions::framePrefixOf(nh.getNamespace()));
+  scene_ = std::make_unique<lamarck_conversions::ScenePublisher>(nh, frames);
   evaluate_service_ = nh.advertiseService("evaluate", &SimServer::evaluate, this);
   watch_service_ = nh.advertiseService("watch", &SimServer::watch, this);
   info_service_ = nh.advertiseService("server_info", &SimServer::info, this);
@@ -139,9 +138,9 @@ bool SimServer::watch(lamarck_msgs::Watch::Request& req, lamarck_msgs::Watch::Re
   try {
     std::string digest;
     const std::shared_ptr<const lamarck::Config> config = settingsFor(req.settings, "", digest);
-    const lamarck::Body body = bodyFromMsg(req.body, config->robot.max_modules);
+    const lamarck::Body body = lamarck_conversions::bodyFromMsg(req.body, config->robot.max_modules);
     const lamarck::Simulator simulator(body, *config);
-    const lamarck::TaskConfig task = taskFromMsg(req.task);
+    const lamarck::TaskConfig task = lamarck_conversions::taskFromMsg(req.task);
     if (!std::isfinite(req.speed) || req.speed < 0.0) {
       throw std::invalid_argument("speed must be a non-negative number");
     }

@@ -55,7 +55,7 @@
 #include "lamarck_core/random.hpp"
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/simulator.hpp"
-#include "lamarck_sim/default_config.hpp"
+#include "lamarck_conversions/default_config.hpp"
 
 namespace {
 
@@ -446,7 +446,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    config_path = lamarck_sim::configPathOrDefault(config_path);
+    config_path = lamarck_conversions::configPathOrDefault(config_path);
     lamarck::Config config = lamarck::loadConfig(config_path);
     config.task.duration = duration;
     lamarck::validateTask(config.task);

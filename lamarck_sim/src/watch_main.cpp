@@ -6,9 +6,9 @@
 
 #include <iostream>
 
+#include "lamarck_conversions/conversions.hpp"
+#include "lamarck_conversions/default_config.hpp"
 #include "lamarck_core/robot_file.hpp"
-#include "lamarck_sim/conversions.hpp"
-#include "lamarck_sim/default_config.hpp"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "watch", ros::init_options::AnonymousName);
@@ -34,13 +34,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const lamarck::Config config = lamarck::loadConfig(lamarck_sim::configPathOrDefault(config_path));
+    const lamarck::Config config = lamarck::loadConfig(lamarck_conversions::configPathOrDefault(config_path));
     const lamarck::RobotFile robot = lamarck::loadRobotFile(robot_path);
     lamarck_msgs::Watch srv;
     srv.request.settings = lamarck::simulationSettingsYaml(config);
-    srv.request.body = lamarck_sim::bodyToMsg(lamarck::Body::fromSpecs(robot.modules, config.robot.max_modules));
-    srv.request.brain = lamarck_sim::weightsToMsg(robot.brain);
-    srv.request.task = lamarck_sim::taskToMsg(config.task);
+    srv.request.body =
+        lamarck_conversions::bodyToMsg(lamarck::Body::fromSpecs(robot.modules, config.robot.max_modules));
+    srv.request.brain = lamarck_conversions::weightsToMsg(robot.brain);
+    srv.request.task = lamarck_conversions::taskToMsg(config.task);
     srv.request.speed = speed;
     ros::NodeHandle nh;
     if (!ros::service::waitForService("watch", ros::Duration(30.0))) {

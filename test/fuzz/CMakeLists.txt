@@ -32,12 +32,12 @@ add_library(fuzz_core STATIC
   ${LAMARCK_ROOT}/src/lib/morphology.cpp
   ${LAMARCK_ROOT}/src/lib/robot_file.cpp
   ${LAMARCK_ROOT}/src/lib/tree_edit_distance.cpp
-  ${LAMARCK_ROOT}/lamarck_sim/src/conversions.cpp
+  ${LAMARCK_ROOT}/lamarck_conversions/src/conversions.cpp
   targets/body_checks.cpp
   targets/messages.cpp
   targets/text_files.cpp)
-target_include_directories(fuzz_core PUBLIC targets ${LAMARCK_ROOT}/src/include ${LAMARCK_ROOT}/lamarck_sim/include
-  ${LAMARCK_MSGS_INCLUDE})
+target_include_directories(fuzz_core PUBLIC targets ${LAMARCK_ROOT}/src/include
+  ${LAMARCK_ROOT}/lamarck_conversions/include ${LAMARCK_MSGS_INCLUDE})
 target_compile_options(fuzz_core PUBLIC ${FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_core PUBLIC -fsanitize=address,undefined)
 target_link_libraries(fuzz_core PUBLIC mujoco::mujoco yaml-cpp roscpp roscpp_serialization rostime cpp_common)

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "lamarck_conversions/scene_messages.hpp"
 #include "lamarck_core/body.hpp"
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/motion.hpp"
 #include "lamarck_core/simulator.hpp"
-#include "lamarck_sim/scene_messages.hpp"
 
 namespace lamarck_evolution {
 
@@ -45,7 +45,8 @@ class ReplayScene {
   /// Poses the robot as it was at simulated time t (clamped to the motion's span).
   void poseAt(double t);
   /// The scene of the current pose: frames, boxes, the path up to the current time, targets.
-  lamarck_sim::SceneMessages messages(const ros::Time& stamp, const lamarck_sim::SceneFrames& frames) const;
+  lamarck_conversions::SceneMessages messages(const ros::Time& stamp,
+                                              const lamarck_conversions::SceneFrames& frames) const;
   /// The core's position of the current pose.
   lamarck::Vec2 core() const;
 

@@ -11,9 +11,9 @@
 
 #include <memory>
 
+#include "lamarck_conversions/scene_publisher.hpp"
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/settings_cache.hpp"
-#include "lamarck_sim/scene_publisher.hpp"
 
 namespace lamarck_sim {
 
@@ -55,7 +55,7 @@ class SimServer {
   RequestLimits limits_;
   int threads_ = 0;
   double frame_rate_ = 30.0;
-  std::unique_ptr<ScenePublisher> scene_;
+  std::unique_ptr<lamarck_conversions::ScenePublisher> scene_;
   ros::ServiceServer evaluate_service_;
   ros::ServiceServer watch_service_;
   ros::ServiceServer info_service_;

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "body_checks.hpp"
+#include "lamarck_conversions/conversions.hpp"
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/cpg.hpp"
-#include "lamarck_sim/conversions.hpp"
 
 namespace lamarck_fuzz {
 
@@ -141,10 +141,10 @@ int fuzzRobotBodyMessage(const std::uint8_t* data, std::size_t size) {
     return 0;
   }
   try {
-    const lamarck::Body body = lamarck_sim::bodyFromMsg(msg, kMaxModules);
+    const lamarck::Body body = lamarck_conversions::bodyFromMsg(msg, kMaxModules);
     exerciseBody(body, {});
     // What the server sends back must decode to the same body.
-    const lamarck::Body back = lamarck_sim::bodyFromMsg(lamarck_sim::bodyToMsg(body), kMaxModules);
+    const lamarck::Body back = lamarck_conversions::bodyFromMsg(lamarck_conversions::bodyToMsg(body), kMaxModules);
     require(sameSpecs(back, body), "bodyToMsg does not round-trip");
   } catch (const std::invalid_argument&) {
     // The documented rejection of an invalid body.
@@ -158,13 +158,13 @@ int fuzzEvaluateRequest(const std::uint8_t* data, std::size_t size) {
     return 0;
   }
   try {
-    const lamarck::TaskConfig task = lamarck_sim::taskFromMsg(req.task);
+    const lamarck::TaskConfig task = lamarck_conversions::taskFromMsg(req.task);
     lamarck::validateTask(task);
   } catch (const std::runtime_error&) {
     // validateTask's documented rejection.
   }
   try {
-    const lamarck::Body body = lamarck_sim::bodyFromMsg(req.body, kMaxModules);
+    const lamarck::Body body = lamarck_conversions::bodyFromMsg(req.body, kMaxModules);
     const lamarck::CpgLayout layout = lamarck::CpgLayout::fromBody(body, lamarck::CpgConfig{}.neighbour_distance);
     for (const auto& brain : req.brains) {
       // The server refuses a batch with any problem; a vector without one must drive a CPG.

@@ -7,10 +7,10 @@
 
 #include <vector>
 
+#include "lamarck_conversions/scene_messages.hpp"
 #include "lamarck_core/config.hpp"
-#include "lamarck_sim/scene_messages.hpp"
 
-namespace lamarck_sim {
+namespace lamarck_conversions {
 
 class ScenePublisher {
  public:
@@ -32,4 +32,4 @@ class ScenePublisher {
   SceneFrames frames_;
 };
 
-}  // namespace lamarck_sim
+}  // namespace lamarck_conversions

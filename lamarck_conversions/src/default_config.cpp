@@ -1,10 +1,10 @@
-#include "lamarck_sim/default_config.hpp"
+#include "lamarck_conversions/default_config.hpp"
 
 #include <ros/package.h>
 
 #include <stdexcept>
 
-namespace lamarck_sim {
+namespace lamarck_conversions {
 
 std::string defaultConfigPath() {
   const std::string package_path = ros::package::getPath(kConfigPackage);
@@ -18,4 +18,4 @@ std::string defaultConfigPath() {
 
 std::string configPathOrDefault(const std::string& path) { return path.empty() ? defaultConfigPath() : path; }
 
-}  // namespace lamarck_sim
+}  // namespace lamarck_conversions

@@ -14,7 +14,7 @@
 #include "lamarck_core/motion.hpp"
 #include "lamarck_core/simulator.hpp"
 
-namespace lamarck_sim {
+namespace lamarck_conversions {
 
 /// Throws std::invalid_argument (from Body::fromSpecs) for a body that is not valid.
 lamarck::Body bodyFromMsg(const lamarck_msgs::RobotBody& msg, int max_modules);
@@ -30,17 +30,17 @@ lamarck_msgs::Trajectory trajectoryToMsg(const lamarck::EvaluationResult& result
 lamarck_msgs::Motion motionToMsg(const lamarck::Motion& motion);
 lamarck::Motion motionFromMsg(const lamarck_msgs::Motion& msg);
 
-}  // namespace lamarck_sim
+}  // namespace lamarck_conversions
 
 #include <ros/node_handle.h>
 
 #include <string>
 
-namespace lamarck_sim {
+namespace lamarck_conversions {
 
 /// Reads a list of names from a parameter given either as a list (launch files, rosparam) or
 /// as one string "a,b" / "[a, b]" (the _param:=value form of the command line).
 std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::string& key,
                                       const std::vector<std::string>& fallback);
 
-}  // namespace lamarck_sim
+}  // namespace lamarck_conversions

@@ -1,10 +1,10 @@
-#include "lamarck_sim/scene_messages.hpp"
+#include "lamarck_conversions/scene_messages.hpp"
 
 #include <mujoco/mujoco.h>
 
 #include <cstring>
 
-namespace lamarck_sim {
+namespace lamarck_conversions {
 
 namespace {
 
@@ -127,4 +127,4 @@ SceneMessages sceneMessages(const mjModel* m, const mjData* d, const std::vector
   return scene;
 }
 
-}  // namespace lamarck_sim
+}  // namespace lamarck_conversions

@@ -1,6 +1,6 @@
-#include "lamarck_sim/conversions.hpp"
+#include "lamarck_conversions/conversions.hpp"
 
-namespace lamarck_sim {
+namespace lamarck_conversions {
 
 lamarck::Body bodyFromMsg(const lamarck_msgs::RobotBody& msg, int max_modules) {
   std::vector<lamarck::ModuleSpec> specs;
@@ -103,9 +103,9 @@ lamarck::Motion motionFromMsg(const lamarck_msgs::Motion& msg) {
   return motion;
 }
 
-}  // namespace lamarck_sim
+}  // namespace lamarck_conversions
 
-namespace lamarck_sim {
+namespace lamarck_conversions {
 
 std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::string& key,
                                       const std::vector<std::string>& fallback) {
@@ -131,4 +131,4 @@ std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::stri
   return names;
 }
 
-}  // namespace lamarck_sim
+}  // namespace lamarck_conversions

@@ -1,8 +1,8 @@
-#include "lamarck_sim/scene_publisher.hpp"
+#include "lamarck_conversions/scene_publisher.hpp"
 
 #include <utility>
 
-namespace lamarck_sim {
+namespace lamarck_conversions {
 
 ScenePublisher::ScenePublisher(ros::NodeHandle& nh, SceneFrames frames)
     : markers_(nh.advertise<visualization_msgs::MarkerArray>("robot_markers", 10, true)), frames_(std::move(frames)) {}
@@ -20,4 +20,4 @@ void ScenePublisher::publish(const SceneMessages& scene) {
   markers_.publish(scene.markers);
 }
 
-}  // namespace lamarck_sim
+}  // namespace lamarck_conversions

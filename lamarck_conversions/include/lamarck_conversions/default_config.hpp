@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace lamarck_sim {
+namespace lamarck_conversions {
 
 /// The package that carries config/ (paper.yaml, the test configurations, robots/).
 inline constexpr const char* kConfigPackage = "lamarck_core";
@@ -17,4 +17,4 @@ std::string defaultConfigPath();
 /// `path`, or defaultConfigPath() when `path` is empty (no configuration was given).
 std::string configPathOrDefault(const std::string& path);
 
-}  // namespace lamarck_sim
+}  // namespace lamarck_conversions

@@ -16,7 +16,7 @@
 struct mjModel_;
 struct mjData_;
 
-namespace lamarck_sim {
+namespace lamarck_conversions {
 
 struct SceneMessages {
   std::vector<geometry_msgs::TransformStamped> frames;
@@ -39,4 +39,4 @@ SceneMessages sceneMessages(const mjModel_* model, const mjData_* data, const st
 /// its leading slash and with a trailing one ("/lamarckian_1" gives "lamarckian_1/").
 std::string framePrefixOf(const std::string& ns);
 
-}  // namespace lamarck_sim
+}  // namespace lamarck_conversions
