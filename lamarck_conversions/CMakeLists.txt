@@ -39,3 +39,10 @@ install(TARGETS lamarck_conversions
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
+if(CATKIN_ENABLE_TESTING)
+  # To and from messages, without a ROS master; the example robots are read from config/robots/.
+  catkin_add_gtest(test_conversions test/test_conversions.cpp)
+  target_link_libraries(test_conversions lamarck_conversions ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_conversions PRIVATE
+    LAMARCK_ROBOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/robots")
+endif()

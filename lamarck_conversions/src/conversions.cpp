@@ -117,6 +117,11 @@ std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::stri
   if (!nh.getParam(key, text)) {
     return fallback;
   }
+  return splitNameList(text);
+}
+
+std::vector<std::string> splitNameList(const std::string& text) {
+  std::vector<std::string> names;
   std::string current;
   for (char c : text + ",") {
     if (c == ',') {

@@ -1,4 +1,5 @@
-// Conversions between lamarck_msgs and the core's types.
+// Conversions between lamarck_msgs and the core's types, and name lists read from ROS
+// parameters.
 #pragma once
 
 #include <lamarck_msgs/CpgWeights.h>
@@ -42,5 +43,9 @@ namespace lamarck_conversions {
 /// as one string "a,b" / "[a, b]" (the _param:=value form of the command line).
 std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::string& key,
                                       const std::vector<std::string>& fallback);
+
+/// The names of one string "a,b" / "[a, b]" (readNameList's string form): split at commas, with
+/// brackets, spaces and quotes dropped and empty names left out.
+std::vector<std::string> splitNameList(const std::string& text);
 
 }  // namespace lamarck_conversions
