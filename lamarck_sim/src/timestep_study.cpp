@@ -26,7 +26,6 @@
 // configuration and robot files the robot set (and so every fitness in the table) is the
 // same on every rerun and for any --threads; only the timings vary.
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -35,7 +34,6 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -46,16 +44,16 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "lamarck_conversions/default_config.hpp"
 #include "lamarck_core/body.hpp"
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/cpg.hpp"
 #include "lamarck_core/random.hpp"
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/simulator.hpp"
-#include "lamarck_conversions/default_config.hpp"
+#include "lamarck_core/worker_pool.hpp"
 
 namespace {
 
@@ -129,36 +127,6 @@ Outcome simulate(const Robot& robot, const lamarck::Config& config) {
     out.problem = e.what();
   }
   return out;
-}
-
-/// Runs job(0..count-1) over `threads` workers; each job runs entirely in one thread.
-void parallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& job) {
-  std::atomic<std::size_t> next{0};
-  std::mutex error_mutex;
-  std::exception_ptr error;
-  auto worker = [&]() {
-    for (std::size_t k = next++; k < count; k = next++) {
-      try {
-        job(k);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) {
-          error = std::current_exception();
-        }
-      }
-    }
-  };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(count)));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < n; ++t) {
-    pool.emplace_back(worker);
-  }
-  for (auto& t : pool) {
-    t.join();
-  }
-  if (error) {
-    std::rethrow_exception(error);
-  }
 }
 
 /// A random tree of 2..max modules: the core, then bricks and hinges at random open slots with
@@ -288,7 +256,7 @@ std::vector<Robot> movingRandomRobots(std::size_t wanted, std::uint64_t seed, co
       throw std::runtime_error(out.str());
     }
     std::vector<Outcome> outcomes(round.size() * kBrainsPerBody);
-    parallelFor(outcomes.size(), threads, [&](std::size_t k) {
+    lamarck::parallelFor(outcomes.size(), threads, [&](std::size_t k, int /*worker*/) {
       outcomes[k] = simulate(round[k / kBrainsPerBody].tries[k % kBrainsPerBody], screen);
     });
     for (std::size_t c = 0; c < round.size() && robots.size() < wanted; ++c) {
@@ -512,7 +480,7 @@ int main(int argc, char** argv) {
     std::atomic<std::size_t> done{0};
     std::mutex print_mutex;
     const auto study_start = std::chrono::steady_clock::now();
-    parallelFor(order.size(), threads, [&](std::size_t k) {
+    lamarck::parallelFor(order.size(), threads, [&](std::size_t k, int /*worker*/) {
       const auto job = static_cast<std::size_t>(order[k]);
       const std::size_t s = job / n_robots;
       const std::size_t r = job % n_robots;

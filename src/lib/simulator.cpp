@@ -3,7 +3,6 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -11,9 +10,9 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "lamarck_core/point_navigation.hpp"
+#include "lamarck_core/worker_pool.hpp"
 
 namespace lamarck {
 
@@ -146,30 +145,16 @@ std::vector<EvaluationResult> Simulator::evaluate(const std::vector<std::vector<
   if (!problem.empty()) {
     throw std::invalid_argument(problem);
   }
-  if (threads <= 0) {
-    threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  }
-  threads = std::min<int>(threads, static_cast<int>(batch.size()));
   std::vector<EvaluationResult> results(batch.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&]() {
-    DataPtr data(mj_makeData(model_.get()));
-    for (std::size_t k = next++; k < batch.size(); k = next++) {
-      results[k] = run(data.get(), batch[k], task, nullptr, 0.0, motion_rate);
+  // One mjData per worker, made by the worker for its first vector; run() resets it for each.
+  std::vector<DataPtr> data(static_cast<std::size_t>(workerCount(batch.size(), threads)));
+  parallelFor(batch.size(), threads, [&](std::size_t k, int worker) {
+    DataPtr& d = data[static_cast<std::size_t>(worker)];
+    if (!d) {
+      d.reset(mj_makeData(model_.get()));
     }
-  };
-  if (threads == 1) {
-    worker();
-    return results;
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t) {
-    pool.emplace_back(worker);
-  }
-  for (auto& t : pool) {
-    t.join();
-  }
+    results[k] = run(d.get(), batch[k], task, nullptr, 0.0, motion_rate);
+  });
   return results;
 }
 
