@@ -144,14 +144,14 @@ TEST(Conversions, Trajectory) {
 TEST(Conversions, MotionRoundTrip) {
   lamarck::Motion motion;
   motion.rate = 10.0;
-  motion.qpos_width = 3;
+  motion.qpos_width = lamarck::kFreeJointWidth + 1;  // the free joint and one hinge
   motion.times = {0.0, 0.1};
-  motion.qpos = {0.5, 0.25, 0.125, -0.5, -0.25, -0.125};
+  motion.qpos = {0.0, 0.0, 0.1, 1.0, 0.0, 0.0, 0.0, 0.5, 0.01, -0.02, 0.1, 0.0, 0.0, 0.0, 1.0, -0.5};
 
   const lamarck_msgs::Motion msg = lamarck_conversions::motionToMsg(motion);
   EXPECT_EQ(msg.rate, motion.rate);
   EXPECT_EQ(msg.time, motion.times);
-  EXPECT_EQ(msg.qpos_width, 3U);
+  EXPECT_EQ(msg.qpos_width, static_cast<std::uint32_t>(motion.qpos_width));
   EXPECT_EQ(msg.qpos, motion.qpos);
 
   const lamarck::Motion back = lamarck_conversions::motionFromMsg(msg);
