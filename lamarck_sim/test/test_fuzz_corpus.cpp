@@ -79,10 +79,17 @@ TEST(FuzzLengths, DeclaredModulesMustFitTheBytes) {
 }
 
 TEST(FuzzLengths, DeclaredBrainsMustFitTheBytes) {
-  // An empty body, then 2^32 - 1 weight vectors.
-  const std::vector<std::uint8_t> bytes{0, 0, 0, 0, 0xff, 0xff, 0xff, 0xff};
+  // Empty settings and digest, an empty body, then 2^32 - 1 weight vectors.
+  const std::vector<std::uint8_t> bytes{0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0xff, 0xff, 0xff, 0xff};
   EXPECT_FALSE(lamarck_fuzz::evaluateRequestLengthsFit(bytes.data(), bytes.size()));
-  EXPECT_TRUE(lamarck_fuzz::evaluateRequestLengthsFit(bytes.data(), 4));
+  EXPECT_TRUE(lamarck_fuzz::evaluateRequestLengthsFit(bytes.data(), 12));
+}
+
+TEST(FuzzLengths, DeclaredSettingsMustFitTheBytes) {
+  // A settings string of 2^32 - 1 bytes in four bytes.
+  const std::vector<std::uint8_t> bytes{0xff, 0xff, 0xff, 0xff};
+  EXPECT_FALSE(lamarck_fuzz::evaluateRequestLengthsFit(bytes.data(), bytes.size()));
+  EXPECT_EQ(lamarck_fuzz::fuzzEvaluateRequest(bytes.data(), bytes.size()), 0);
 }
 
 }  // namespace

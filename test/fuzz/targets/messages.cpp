@@ -73,7 +73,8 @@ bool fixedVectorFits(LengthWalker& walker, std::uint64_t element_bytes) {
 bool robotBodyFits(LengthWalker& walker) { return fixedVectorFits(walker, kModuleBytes); }
 
 bool evaluateRequestFits(LengthWalker& walker) {
-  if (!robotBodyFits(walker)) {
+  // settings and settings_digest (strings) come first, then the body.
+  if (!fixedVectorFits(walker, 1) || !fixedVectorFits(walker, 1) || !robotBodyFits(walker)) {
     return false;
   }
   std::uint32_t brains = 0;
