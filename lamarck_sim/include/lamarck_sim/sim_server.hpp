@@ -14,10 +14,10 @@
 #include <memory>
 #include <mutex>
 
+#include "lamarck_conversions/scene_publisher.hpp"
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/settings_cache.hpp"
 #include "lamarck_core/simulator_cache.hpp"
-#include "lamarck_sim/scene_publisher.hpp"
 
 namespace lamarck_sim {
 
@@ -62,7 +62,7 @@ class SimServer {
   RequestLimits limits_;
   int threads_ = 0;
   double frame_rate_ = 30.0;
-  std::unique_ptr<ScenePublisher> scene_;
+  std::unique_ptr<lamarck_conversions::ScenePublisher> scene_;
   ros::ServiceServer evaluate_service_;
   ros::ServiceServer watch_service_;
   std::mutex simulating_mutex_;
