@@ -26,7 +26,10 @@ BUILD_TIMEOUT = 3600  # seconds: the whole suite, built on two cores
 RUN_TIMEOUT = 900  # seconds: the tiny evolution of config/test_evolution.yaml
 LAUNCH_FILES = sorted(p.name for p in (ROOT / "launch").glob("*.launch"))
 # Launch arguments without a default.
-REQUIRED_ARGS = {"experiment.launch": ["mode:=lamarckian"], "replay.launch": ["bag:=none.bag", "id:=0"]}
+REQUIRED_ARGS = {"experiment.launch": ["mode:=lamarckian"], "replay.launch": ["bag:=none.bag"]}
+# Launch files whose nodes read no experiment file: replay takes the run's settings from its bag,
+# and watch's command sends its --config's settings with its request.
+WITHOUT_CONFIG = {"replay.launch", "watch.launch"}
 
 
 def free_port():
@@ -112,10 +115,13 @@ class InstallSpaceTest(unittest.TestCase):
         for program in ("lamarck_sim/sim_server", "lamarck_sim/evaluate", "lamarck_sim/render", "lamarck_sim/watch",
                         "lamarck_sim/timestep_study", "lamarck_learning/learner", "lamarck_learning/learn",
                         "lamarck_evolution/evolver", "lamarck_evolution/ted", "lamarck_evolution/body_measures",
-                        "lamarck_evolution/report.py", "lamarck_evolution/replay.py",
-                        "lamarck_evolution/export_robot.py", "lamarck_evolution/make_test_bags.py"):
+                        "lamarck_evolution/replay", "lamarck_evolution/export_replay", "lamarck_evolution/report.py",
+                        "lamarck_evolution/export_robot", "lamarck_evolution/progress_display.py",
+                        "lamarck_evolution/make_test_bags.py"):
             self.assertTrue(os.access(lib / program, os.X_OK), program)
         self.assertTrue((lib / "lamarck_evolution" / "lamarck_report" / "command.py").is_file())
+        loader = self.install / "share" / "lamarck_evolution" / "scripts" / "env_loader.sh"
+        self.assertTrue(os.access(loader, os.X_OK), loader)
 
     def test_no_file_names_the_source_or_build_tree(self):
         trees = [str(self.ws / name).encode() for name in self.removed] + [str(ROOT).encode()]
@@ -141,6 +147,9 @@ class InstallSpaceTest(unittest.TestCase):
             self.assertEqual(params.returncode, 0, params.stdout + params.stderr)
             dumped = yaml.safe_load(params.stdout)
             configs = [value for key, value in dumped.items() if key.endswith("/config")]
+            if name in WITHOUT_CONFIG:
+                self.assertEqual(configs, [], name)
+                continue
             self.assertTrue(configs, f"{name} sets no node's config")
             for value in configs:
                 self.assertEqual(value, str(self.install / "share" / "lamarck_core" / "config" / "paper.yaml"), name)
