@@ -161,13 +161,7 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
   // Results come in this thread, one at a time: record each at once (the bag is always whole).
   hooks.on_done = [&](std::size_t k, const lamarck_msgs::Learn::Response& response) {
     const std::uint32_t id = todo[k];
-    lamarck::LearningResult result;
-    result.learned = response.learned;
-    result.weights = response.weights.weights;
-    result.fitness_before = response.fitness_before;
-    result.fitness_after = response.fitness_after;
-    result.evaluations = static_cast<int>(response.evaluations);
-    result.learning_curve = response.best_fitness_history;
+    const lamarck::LearningResult result = learningFromResponse(response);
     try {
       evolution_->setLearned(id, result);
       // The motion first: a crash between the two leaves a motion whose individual is learned

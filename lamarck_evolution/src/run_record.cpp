@@ -137,6 +137,17 @@ lamarck_msgs::Individual individualToMsg(const lamarck::Individual& individual,
   return msg;
 }
 
+lamarck::LearningResult learningFromResponse(const lamarck_msgs::Learn::Response& msg) {
+  lamarck::LearningResult r;
+  r.learned = msg.learned;
+  r.weights = msg.weights.weights;
+  r.fitness_before = msg.fitness_before;
+  r.fitness_after = msg.fitness_after;
+  r.evaluations = static_cast<int>(msg.evaluations);
+  r.learning_curve = msg.best_fitness_history;
+  return r;
+}
+
 lamarck::LearningResult learningFromMsg(const lamarck_msgs::Individual& msg) {
   lamarck::LearningResult r;
   r.learned = msg.was_learned;

@@ -34,17 +34,7 @@ def load_robot(path):
 
 def load_task(config_path):
     """The task section of a config file (following its `base` files) as TaskSettings."""
-    merged = {}
-    chain = []
-    path = config_path
-    while path:
-        with open(path) as stream:
-            data = yaml.safe_load(stream) or {}
-        chain.append(data)
-        base = data.get("base")
-        path = os.path.join(os.path.dirname(path), base) if base else None
-    for data in reversed(chain):
-        merged.update(data.get("task", {}))
+    merged = merged_config(config_path).get("task", {})
     task = TaskSettings()
     task.duration = merged["duration"]
     task.control_rate = merged["control_rate"]

@@ -7,6 +7,7 @@ import json
 import os
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -15,29 +16,15 @@ import rosbag
 import rospy
 import rostest
 import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lamarck_test_helpers import essence, merged_config  # noqa: E402
 from lamarck_msgs.msg import Progress
 
 INDIVIDUALS = "/lamarck/individuals"
 # Where the evolvers started by this test publish their progress (rosrun, no namespace).
 PROGRESS = "/progress"
 GENERATIONS = "/lamarck/generations"
-
-
-def merged_config(path):
-    chain = []
-    while path:
-        with open(path) as stream:
-            data = yaml.safe_load(stream) or {}
-        chain.append(data)
-        path = os.path.join(os.path.dirname(path), data["base"]) if data.get("base") else None
-    merged = {}
-    for data in reversed(chain):
-        for key, value in data.items():
-            if isinstance(value, dict):
-                merged.setdefault(key, {}).update(value)
-            else:
-                merged[key] = value
-    return merged
 
 
 def read_bag(path):
@@ -51,23 +38,6 @@ def read_bag(path):
             else:
                 info = msg
     return info, individuals, generations
-
-
-def essence(individual):
-    """What must be equal between two runs of one seed."""
-    return (
-        individual.generation,
-        tuple(individual.parent_ids),
-        tuple(individual.body_genome.link_innovations),
-        tuple(individual.body_genome.link_weights),
-        tuple((m.type, m.rotation, m.parent, m.slot) for m in individual.body.modules),
-        tuple(individual.brain_genotype),
-        tuple(individual.inherited.weights),
-        tuple(individual.learned.weights),
-        individual.fitness_before,
-        individual.fitness_after,
-        individual.evaluations,
-    )
 
 
 class EvolutionTest(unittest.TestCase):

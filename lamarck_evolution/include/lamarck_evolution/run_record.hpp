@@ -10,6 +10,7 @@
 
 #include <lamarck_msgs/Generation.h>
 #include <lamarck_msgs/Individual.h>
+#include <lamarck_msgs/Learn.h>
 #include <lamarck_msgs/MorphologicalTraits.h>
 #include <lamarck_msgs/RecordedMotion.h>
 #include <lamarck_msgs/RunInfo.h>
@@ -62,6 +63,8 @@ lamarck_msgs::MorphologicalTraits traitsToMsg(const lamarck::MorphologicalTraits
 lamarck_msgs::Individual individualToMsg(const lamarck::Individual& individual,
                                          const lamarck_msgs::Trajectory& trajectory);
 lamarck::LearningResult learningFromMsg(const lamarck_msgs::Individual& msg);
+/// What a Learn response says of a newborn's learning.
+lamarck::LearningResult learningFromResponse(const lamarck_msgs::Learn::Response& msg);
 lamarck_msgs::CppnGenome genomeToMsg(const lamarck::CppnGenome& genome);
 lamarck::CppnGenome genomeFromMsg(const lamarck_msgs::CppnGenome& msg);
 lamarck_msgs::Generation generationToMsg(const lamarck::GenerationSummary& summary, std::uint64_t evaluations,
