@@ -11,7 +11,8 @@ namespace lamarck_sim {
 
 void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_msgs::Evaluate::Request& req,
                      lamarck_msgs::Evaluate::Response& res, const RequestLimits& limits,
-                     lamarck::SimulatorCache* models, const std::string& settings_digest) {
+                     lamarck::SimulatorCache* models, const std::string& settings_digest,
+                     lamarck::EvaluationQueue* queue) {
   res = lamarck_msgs::Evaluate::Response();
   try {
     if (req.brains.size() > static_cast<std::size_t>(limits.max_vectors)) {
@@ -35,7 +36,9 @@ void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_m
       batch.push_back(brain.weights);
     }
     const lamarck::TaskConfig task = lamarck_conversions::taskFromMsg(req.task);
-    const std::vector<lamarck::EvaluationResult> results = simulator->evaluate(batch, task, threads, req.motion_rate);
+    const std::vector<lamarck::EvaluationResult> results =
+        queue != nullptr ? queue->evaluate(simulator, batch, task, req.motion_rate)
+                         : simulator->evaluate(batch, task, threads, req.motion_rate);
     std::string unstable;
     for (std::size_t k = 0; k < results.size(); ++k) {
       const auto& r = results[k];
@@ -69,6 +72,7 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   private_nh.param("frame_rate", frame_rate_, 30.0);
   private_nh.param("max_vectors", limits_.max_vectors, limits_.max_vectors);
   private_nh.param("max_simulated_seconds", limits_.max_simulated_seconds, limits_.max_simulated_seconds);
+  queue_ = std::make_unique<lamarck::EvaluationQueue>(threads_);
   if (limits_.max_vectors < 1 || !(limits_.max_simulated_seconds > 0.0)) {
     throw std::runtime_error("~max_vectors and ~max_simulated_seconds must be positive");
   }
@@ -122,24 +126,7 @@ bool SimServer::evaluate(lamarck_msgs::Evaluate::Request& req, lamarck_msgs::Eva
   std::string digest;
   try {
     const std::shared_ptr<const lamarck::Config> config = settingsFor(req.settings, req.settings_digest, digest);
-    // One request simulates at a time with all the threads; the others wait here, already
-    // received, so that the server goes from one piece to the next without waiting on the network.
-    {
-      std::unique_lock<std::mutex> turn(simulating_mutex_);
-      simulating_turn_.wait(turn, [this]() { return !simulating_; });
-      simulating_ = true;
-    }
-    struct EndOfTurn {
-      SimServer& server;
-      ~EndOfTurn() {
-        {
-          const std::lock_guard<std::mutex> lock(server.simulating_mutex_);
-          server.simulating_ = false;
-        }
-        server.simulating_turn_.notify_one();
-      }
-    } end_of_turn{*this};
-    evaluateRequest(*config, threads_, req, res, limits_, &models_, digest);
+    evaluateRequest(*config, threads_, req, res, limits_, &models_, digest, queue_.get());
   } catch (const std::exception& e) {
     res = lamarck_msgs::Evaluate::Response();
     res.success = false;

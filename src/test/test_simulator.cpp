@@ -2,7 +2,9 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <thread>
 
+#include "lamarck_core/evaluation_queue.hpp"
 #include "lamarck_core/random.hpp"
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/simulator.hpp"
@@ -252,4 +254,37 @@ TEST(SimulatorCache, OneCompiledModelPerBodyAndSettingsGivingTheSameResults) {
   const Simulator fresh(spider_body, config);
   EXPECT_EQ(cache.get(spider_body, config, "d1")->evaluate({spider.brain}, task, 1).front().fitness,
             fresh.evaluate({spider.brain}, task, 1).front().fitness);
+}
+
+TEST(EvaluationQueue, SharedThreadsGiveEachCallerTheResultsOfItsOwnBatch) {
+  Config config = paperConfig();
+  config.task.duration = 1.0;
+  const lamarck::RobotFile spider = example("spider");
+  const lamarck::RobotFile snake = example("snake");
+  auto spider_sim = std::make_shared<const Simulator>(Body::fromSpecs(spider.modules, 10), config);
+  auto snake_sim = std::make_shared<const Simulator>(Body::fromSpecs(snake.modules, 10), config);
+  const auto spider_batch = randomBatch(*spider_sim, 5, 3);
+  const auto snake_batch = randomBatch(*snake_sim, 4, 4);
+  const auto spider_alone = spider_sim->evaluate(spider_batch, config.task, 1);
+  const auto snake_alone = snake_sim->evaluate(snake_batch, config.task, 1);
+  lamarck::EvaluationQueue queue(2);
+  EXPECT_EQ(queue.threads(), 2);
+  std::vector<lamarck::EvaluationResult> spider_shared;
+  std::thread other([&]() { spider_shared = queue.evaluate(spider_sim, spider_batch, config.task); });
+  const auto snake_shared = queue.evaluate(snake_sim, snake_batch, config.task, 25.0);
+  other.join();
+  ASSERT_EQ(spider_shared.size(), spider_alone.size());
+  ASSERT_EQ(snake_shared.size(), snake_alone.size());
+  for (std::size_t k = 0; k < spider_alone.size(); ++k) {
+    EXPECT_EQ(spider_shared[k].fitness, spider_alone[k].fitness) << k;
+    EXPECT_EQ(spider_shared[k].qpos, spider_alone[k].qpos) << k;
+  }
+  for (std::size_t k = 0; k < snake_alone.size(); ++k) {
+    EXPECT_EQ(snake_shared[k].fitness, snake_alone[k].fitness) << k;
+    EXPECT_EQ(snake_shared[k].motion.samples(), 26U) << k;  // 0 to 1 s at 25 Hz
+  }
+  // A bad batch is refused before anything is queued, and the queue keeps serving.
+  EXPECT_THROW(queue.evaluate(snake_sim, {{1.0, 2.0}}, config.task), std::invalid_argument);
+  EXPECT_EQ(queue.evaluate(snake_sim, snake_batch, config.task).front().fitness, snake_alone.front().fitness);
+  EXPECT_THROW(queue.evaluate(snake_sim, {}, config.task), std::invalid_argument);  // as Simulator::evaluate
 }

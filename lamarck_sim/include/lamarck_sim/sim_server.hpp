@@ -16,6 +16,7 @@
 
 #include "lamarck_conversions/scene_publisher.hpp"
 #include "lamarck_core/config.hpp"
+#include "lamarck_core/evaluation_queue.hpp"
 #include "lamarck_core/settings_cache.hpp"
 #include "lamarck_core/simulator_cache.hpp"
 
@@ -28,11 +29,13 @@ struct RequestLimits {
 };
 
 /// Evaluates a request with the given settings, without ROS communication (also used by tests),
-/// taking the body's compiled model from `models` when given (keyed by `settings_digest`).
+/// taking the body's compiled model from `models` when given (keyed by `settings_digest`) and
+/// simulating on `queue`'s threads when given (else on `threads` threads of its own).
 /// Never throws: problems end up in res.success / res.message.
 void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_msgs::Evaluate::Request& req,
                      lamarck_msgs::Evaluate::Response& res, const RequestLimits& limits = RequestLimits(),
-                     lamarck::SimulatorCache* models = nullptr, const std::string& settings_digest = "");
+                     lamarck::SimulatorCache* models = nullptr, const std::string& settings_digest = "",
+                     lamarck::EvaluationQueue* queue = nullptr);
 
 class SimServer {
  public:
@@ -65,9 +68,7 @@ class SimServer {
   std::unique_ptr<lamarck_conversions::ScenePublisher> scene_;
   ros::ServiceServer evaluate_service_;
   ros::ServiceServer watch_service_;
-  std::mutex simulating_mutex_;
-  std::condition_variable simulating_turn_;
-  bool simulating_ = false;  // an Evaluate request is simulating
+  std::unique_ptr<lamarck::EvaluationQueue> queue_;  // the simulation threads, shared by all requests
   ros::CallbackQueue info_queue_;
   ros::ServiceServer info_service_;
   std::unique_ptr<ros::AsyncSpinner> info_spinner_;
