@@ -347,3 +347,24 @@ TEST(WorkDispatcher, StopsWhenToldAndRefusesBadServers) {
   EXPECT_THROW(Dispatcher({bad}, quickSettings()), std::invalid_argument);
   EXPECT_EQ(Dispatcher({only.server(1)}, quickSettings()).run({}), std::vector<long>{});
 }
+
+TEST(WorkDispatcher, QuickJobsDoNotShortenTheDeadlinesOfSlowOnes) {
+  // Like the learning of a body without hinges among real learnings: job 0 ends at once.
+  Dispatcher::Server mixed;
+  mixed.name = "mixed";
+  mixed.concurrent_calls = 4;
+  mixed.call = [](const std::vector<int>& work) {
+    if (work.front() != 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    }
+    return std::vector<long>{square(work.front())};
+  };
+  mixed.probe = []() { return true; };
+  DispatchSettings settings = quickSettings();
+  settings.deadline_floor = 0.01;
+  settings.deadline_factor = 2.0;
+  Dispatcher d({mixed}, settings);
+  EXPECT_EQ(d.run(jobs(12)), expected(12));
+  EXPECT_EQ(reportOf(d, "mixed").failures, 0);
+  EXPECT_GE(d.secondsPerJob(), 0.1);  // the slow jobs' time, not the quick one's
+}

@@ -47,7 +47,7 @@ class IncompatibleServer : public std::runtime_error {
 struct DispatchSettings {
   double deadline_factor = 4.0;   ///< a call's deadline: this many times its expected duration
   double deadline_floor = 10.0;   ///< s: no call's deadline is shorter
-  double first_deadline = 600.0;  ///< s: the deadline before any call has been timed
+  double first_deadline = 600.0;  ///< s: the deadline until three calls have been timed
   double probe_period = 1.0;      ///< s between two probes of a server set aside
   double log_period = 30.0;       ///< s between two "waiting for a server" lines
   int max_in_flight = 0;          ///< calls open at once over all servers; 0: only the servers' own limits
@@ -217,7 +217,6 @@ class WorkDispatcher {
     std::size_t server = 0;
     std::vector<std::size_t> jobs;
     Clock::time_point started;
-    Clock::time_point deadline;
     bool expired = false;
   };
 
@@ -247,7 +246,19 @@ class WorkDispatcher {
     DispatchSettings settings;
     Log log;
     double seconds_per_job = 0.0;
+    std::deque<double> recent_seconds;  // per job, of the last kRecentCalls calls
   };
+
+  static constexpr std::size_t kRecentCalls = 16;
+  // Calls timed before the measured time replaces first_deadline: one quick job (a learning of a
+  // body without hinges) alone says little about the others.
+  static constexpr std::size_t kMinimumTimedCalls = 3;
+
+  /// A call's deadline, from what is measured now: calls already open get the benefit of later
+  /// measurements too.
+  static Clock::time_point deadlineOf(const State& state, const Call& call) {
+    return call.started + seconds(deadlineFor(state, state.servers[call.server], call.jobs.size()));
+  }
 
   static double secondsBetween(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
@@ -269,7 +280,7 @@ class WorkDispatcher {
   }
 
   static double deadlineFor(const State& state, const ServerState& s, std::size_t jobs) {
-    if (state.seconds_per_job <= 0.0) {
+    if (state.recent_seconds.size() < kMinimumTimedCalls) {
       return state.settings.first_deadline;
     }
     const auto rounds = static_cast<double>((jobs + static_cast<std::size_t>(s.server.jobs_per_call) - 1) /
@@ -298,7 +309,8 @@ class WorkDispatcher {
 
   static void expireCalls(State& state, Clock::time_point now) {
     for (const auto& call : state.calls) {
-      if (call->expired || now < call->deadline) {
+      const Clock::time_point deadline = deadlineOf(state, *call);
+      if (call->expired || now < deadline) {
         continue;
       }
       call->expired = true;
@@ -306,9 +318,8 @@ class WorkDispatcher {
         --call->batch->live[job];
         requeue(*call->batch, job);
       }
-      setAside(
-          state, call->server,
-          "no answer within its deadline of " + std::to_string(secondsBetween(call->started, call->deadline)) + " s");
+      setAside(state, call->server,
+               "no answer within its deadline of " + std::to_string(secondsBetween(call->started, deadline)) + " s");
     }
   }
 
@@ -362,7 +373,6 @@ class WorkDispatcher {
           call->jobs.push_back(job);
         }
         call->started = now;
-        call->deadline = now + seconds(deadlineFor(*state, s, call->jobs.size()));
         ++s.busy;
         state->calls.push_back(call);
         std::vector<Job> work;
@@ -411,11 +421,16 @@ class WorkDispatcher {
     }
     if (failure.empty()) {
       if (!call->expired) {
-        // The time one job takes on one slot, smoothed over calls.
+        // The time one job takes on one slot.
         const auto per_call = static_cast<std::size_t>(s.server.jobs_per_call);
         const double rounds = static_cast<double>((call->jobs.size() + per_call - 1) / per_call);
-        const double measured = secondsBetween(call->started, now) / rounds;
-        state.seconds_per_job = state.seconds_per_job <= 0.0 ? measured : 0.5 * (state.seconds_per_job + measured);
+        // The slowest of the recent calls: jobs differ (a learning of a body without hinges ends
+        // at once), and a deadline must hold for the slow ones.
+        state.recent_seconds.push_back(secondsBetween(call->started, now) / rounds);
+        if (state.recent_seconds.size() > kRecentCalls) {
+          state.recent_seconds.pop_front();
+        }
+        state.seconds_per_job = *std::max_element(state.recent_seconds.begin(), state.recent_seconds.end());
       }
       for (std::size_t k = 0; k < call->jobs.size(); ++k) {
         const std::size_t job = call->jobs[k];
@@ -450,7 +465,7 @@ class WorkDispatcher {
     Clock::time_point wake = now + std::chrono::seconds(1);
     for (const auto& call : state.calls) {
       if (!call->expired) {
-        wake = std::min(wake, call->deadline);
+        wake = std::min(wake, deadlineOf(state, *call));
       }
     }
     for (const ServerState& s : state.servers) {
