@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include "lamarck_conversions/conversions.hpp"
 #include "lamarck_evolution/replay_scene.hpp"
 #include "lamarck_evolution/replay_source.hpp"
 
@@ -65,13 +64,8 @@ int main(int argc, char** argv) {
     for (std::uint32_t id : ids) {
       const lamarck_msgs::Individual& individual =
           source.individual(source.select(lamarck_evolution::Selection::id(id)));
-      const lamarck_evolution::ReplayPlan plan = lamarck_evolution::planReplay(
-          individual, source.motion(id), source.config(), inherited, source.config().recording.motion_rate);
-      const lamarck::Body body = lamarck_conversions::bodyFromMsg(individual.body, source.config().robot.max_modules);
-      lamarck_evolution::ReplayScene scene(body, source.config(), plan.motion);
-      const auto count = static_cast<long>(std::floor(scene.duration() * frame_rate + 1e-9));
-      for (long f = 0; f <= count; ++f) {
-        const double t = static_cast<double>(f) / frame_rate;
+      lamarck_evolution::ReplayScene scene(individual, source.motion(id), source.config(), inherited);
+      for (const double t : scene.frameTimes(frame_rate)) {
         const ros::Time stamp(offset + t);
         scene.poseAt(t);
         const lamarck_conversions::SceneMessages messages = scene.messages(stamp, frames);
@@ -81,8 +75,8 @@ int main(int argc, char** argv) {
         out.write(kMarkersTopic, stamp, messages.markers);
       }
       std::cout << "export_replay: individual " << individual.id << " (generation " << individual.generation
-                << ", fitness " << plan.fitness << ") at " << offset << " to " << offset + scene.duration() << " s; "
-                << plan.note << std::endl;
+                << ", fitness " << scene.recordedFitness() << ") at " << offset << " to " << offset + scene.duration()
+                << " s; " << scene.note() << std::endl;
       offset += scene.duration() + gap;
     }
     out.close();

@@ -9,7 +9,6 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "lamarck_conversions/conversions.hpp"
 #include "lamarck_conversions/scene_publisher.hpp"
 #include "lamarck_evolution/replay_scene.hpp"
 #include "lamarck_evolution/replay_source.hpp"
@@ -33,9 +32,10 @@ bool playOnce(lamarck_evolution::ReplayScene& scene, lamarck_conversions::SceneP
   const ros::Time start = ros::Time::now();
   const ros::WallTime wall_start = ros::WallTime::now();
   const double speed = options.rate > 0.0 ? options.rate : 1.0;
-  const auto frames = static_cast<long>(std::floor(scene.duration() * options.frame_rate + 1e-9));
-  for (long f = 0; f <= frames && ros::ok(); ++f) {
-    const double t = static_cast<double>(f) / options.frame_rate;
+  for (const double t : scene.frameTimes(options.frame_rate)) {
+    if (!ros::ok()) {
+      break;
+    }
     if (options.rate > 0.0) {
       const ros::WallDuration wait = wall_start + ros::WallDuration(t / options.rate) - ros::WallTime::now();
       if (wait > ros::WallDuration(0)) {
@@ -88,12 +88,10 @@ int main(int argc, char** argv) {
                         : lamarck_evolution::Selection::rank(options.rank > 0 ? options.rank : 1);
     const std::uint32_t chosen = source.select(selection);
     const lamarck_msgs::Individual& individual = source.individual(chosen);
-    const lamarck_evolution::ReplayPlan plan = lamarck_evolution::planReplay(
-        individual, source.motion(chosen), source.config(), options.inherited, source.config().recording.motion_rate);
+    lamarck_evolution::ReplayScene scene(individual, source.motion(chosen), source.config(), options.inherited);
     std::cout << "replay: " << selection.describe() << ": individual " << individual.id << " of generation "
-              << individual.generation << ", recorded fitness " << plan.fitness << "; " << plan.note << std::endl;
-    const lamarck::Body body = lamarck_conversions::bodyFromMsg(individual.body, source.config().robot.max_modules);
-    lamarck_evolution::ReplayScene scene(body, source.config(), plan.motion);
+              << individual.generation << ", recorded fitness " << scene.recordedFitness() << "; " << scene.note()
+              << std::endl;
     ros::NodeHandle nh;
     ros::NodeHandle private_nh("~");
     lamarck_conversions::SceneFrames frames;

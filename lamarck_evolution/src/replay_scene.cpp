@@ -28,40 +28,15 @@ std::string fitnessText(double fitness) {
 
 }  // namespace
 
-ReplayPlan planReplay(const lamarck_msgs::Individual& individual, const std::optional<lamarck_msgs::Motion>& recorded,
-                      const lamarck::Config& config, bool inherited, double rate) {
-  ReplayPlan plan;
-  const double recorded_fitness = inherited ? individual.fitness_before : individual.fitness_after;
-  plan.fitness = recorded_fitness;
-  if (recorded && !inherited) {
-    plan.motion = lamarck_conversions::motionFromMsg(*recorded);
-    const std::string problem = plan.motion.problem();
-    if (problem.empty()) {
-      plan.note = "its recorded motion (" + shortNumber(plan.motion.rate) + " Hz), no simulation";
-      return plan;
-    }
-    plan.note = "the recorded motion is unusable (" + problem + "): ";
-  } else if (!inherited) {
-    plan.note = individual.was_learned
-                    ? "the bag holds no motion of it (recorded before motions were, or with recording.motion_rate 0): "
-                    : "it was not learned (a body without hinges), so no motion was recorded: ";
-  }
-  const lamarck::Body body = lamarck_conversions::bodyFromMsg(individual.body, config.robot.max_modules);
-  const lamarck::Simulator simulator(body, config);
-  const std::vector<double>& weights = inherited ? individual.inherited.weights : individual.learned.weights;
-  const lamarck::EvaluationResult result = simulator.evaluateOne(weights, config.task, nullptr, 0.0, rate);
-  plan.motion = result.motion;
-  plan.simulated = true;
-  plan.simulated_fitness = result.fitness;
-  plan.note += "simulated again with the run's recorded configuration: fitness " + fitnessText(result.fitness) +
-               " (recorded " + fitnessText(recorded_fitness) + ")";
-  return plan;
-}
-
 void ReplayScene::DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
 
-ReplayScene::ReplayScene(const lamarck::Body& body, const lamarck::Config& config, lamarck::Motion motion)
-    : simulator_(body, config), motion_(std::move(motion)), task_(config.task) {
+ReplayScene::ReplayScene(const lamarck_msgs::Individual& individual,
+                         const std::optional<lamarck_msgs::Motion>& recorded, const lamarck::Config& config,
+                         bool inherited)
+    : simulator_(lamarck_conversions::bodyFromMsg(individual.body, config.robot.max_modules), config),
+      recorded_fitness_(inherited ? individual.fitness_before : individual.fitness_after),
+      motion_(chooseMotion(individual, recorded, config, inherited)),
+      task_(config.task) {
   const std::string problem = motion_.problem();
   if (!problem.empty()) {
     throw std::runtime_error(problem);
@@ -73,6 +48,42 @@ ReplayScene::ReplayScene(const lamarck::Body& body, const lamarck::Config& confi
   }
   data_.reset(mj_makeData(simulator_.model()));
   poseAt(0.0);
+}
+
+lamarck::Motion ReplayScene::chooseMotion(const lamarck_msgs::Individual& individual,
+                                          const std::optional<lamarck_msgs::Motion>& recorded,
+                                          const lamarck::Config& config, bool inherited) {
+  if (recorded && !inherited) {
+    lamarck::Motion motion = lamarck_conversions::motionFromMsg(*recorded);
+    const std::string problem = motion.problem();
+    if (problem.empty()) {
+      note_ = "its recorded motion (" + shortNumber(motion.rate) + " Hz), no simulation";
+      return motion;
+    }
+    note_ = "the recorded motion is unusable (" + problem + "): ";
+  } else if (!inherited) {
+    note_ = individual.was_learned
+                ? "the bag holds no motion of it (recorded before motions were, or with recording.motion_rate 0): "
+                : "it was not learned (a body without hinges), so no motion was recorded: ";
+  }
+  // A run that recorded no motions still replays at the usual rate.
+  const double rate =
+      config.recording.motion_rate > 0.0 ? config.recording.motion_rate : lamarck::RecordingConfig().motion_rate;
+  const std::vector<double>& weights = inherited ? individual.inherited.weights : individual.learned.weights;
+  const lamarck::EvaluationResult result = simulator_.evaluateOne(weights, config.task, nullptr, 0.0, rate);
+  note_ += "simulated again with the run's recorded configuration: fitness " + fitnessText(result.fitness) +
+           " (recorded " + fitnessText(recorded_fitness_) + ")";
+  return result.motion;
+}
+
+std::vector<double> ReplayScene::frameTimes(double frame_rate) const {
+  const auto last = static_cast<long>(std::floor(duration() * frame_rate + 1e-9));
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(last + 1));
+  for (long f = 0; f <= last; ++f) {
+    times.push_back(static_cast<double>(f) / frame_rate);
+  }
+  return times;
 }
 
 ReplayScene::~ReplayScene() = default;

@@ -11,37 +11,34 @@
 #include <vector>
 
 #include "lamarck_conversions/scene_messages.hpp"
-#include "lamarck_core/body.hpp"
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/motion.hpp"
 #include "lamarck_core/simulator.hpp"
 
 namespace lamarck_evolution {
 
-/// What a replay plays and where it came from.
-struct ReplayPlan {
-  lamarck::Motion motion;
-  bool simulated = false;          ///< true: simulated again here (the bag holds no motion for it)
-  double fitness = 0.0;            ///< the played brain's recorded fitness
-  double simulated_fitness = 0.0;  ///< of the new simulation, when simulated
-  std::string note;                ///< for the user: where the motion came from
-};
-
-/// The motion to play for an individual: the recorded one when given, else (or for the
-/// inherited brain) one simulation of the brain with the run's configuration, recording its
-/// motion at `rate`. Throws std::runtime_error when neither works.
-ReplayPlan planReplay(const lamarck_msgs::Individual& individual, const std::optional<lamarck_msgs::Motion>& recorded,
-                      const lamarck::Config& config, bool inherited, double rate);
-
+/// An individual of a run's bag made ready to play: the body's compiled model (with the run's
+/// physics) and the motion it plays, the one the bag recorded or, where the bag holds none or for
+/// the brain as born, one simulation of the brain on that same model.
 class ReplayScene {
  public:
-  /// Compiles the body's model; throws for a motion that does not fit it.
-  ReplayScene(const lamarck::Body& body, const lamarck::Config& config, lamarck::Motion motion);
+  /// Throws std::invalid_argument for a body that does not decode and std::runtime_error when
+  /// neither a usable motion nor a simulation is to be had.
+  ReplayScene(const lamarck_msgs::Individual& individual, const std::optional<lamarck_msgs::Motion>& recorded,
+              const lamarck::Config& config, bool inherited);
   ~ReplayScene();
   ReplayScene(const ReplayScene&) = delete;
   ReplayScene& operator=(const ReplayScene&) = delete;
 
+  /// The played brain's recorded fitness (after learning, or before it for the brain as born).
+  double recordedFitness() const { return recorded_fitness_; }
+  /// For the user: where the motion came from.
+  const std::string& note() const { return note_; }
+
   double duration() const { return motion_.duration(); }
+  /// The simulated times of a replay at `frame_rate` frames per second: 0, 1 / rate, ... up to
+  /// the end of the motion.
+  std::vector<double> frameTimes(double frame_rate) const;
   /// Poses the robot as it was at simulated time t (clamped to the motion's span).
   void poseAt(double t);
   /// The scene of the current pose: frames, boxes, the path up to the current time, targets.
@@ -51,7 +48,14 @@ class ReplayScene {
   lamarck::Vec2 core() const;
 
  private:
+  /// The recorded motion when usable, else a simulation's; sets note_.
+  lamarck::Motion chooseMotion(const lamarck_msgs::Individual& individual,
+                               const std::optional<lamarck_msgs::Motion>& recorded, const lamarck::Config& config,
+                               bool inherited);
+
   lamarck::Simulator simulator_;  // owns the compiled model
+  double recorded_fitness_ = 0.0;
+  std::string note_;
   lamarck::Motion motion_;
   lamarck::TaskConfig task_;
   struct DataDeleter {
