@@ -3,15 +3,10 @@
 #include <lamarck_msgs/Learn.h>
 #include <lamarck_msgs/Progress.h>
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
-#include <thread>
 
 #include "lamarck_conversions/conversions.hpp"
 #include "lamarck_conversions/default_config.hpp"

@@ -5,10 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include "lamarck_conversions/conversions.hpp"
-#include "lamarck_conversions/default_config.hpp"
 
 namespace lamarck_learning {
 

@@ -1,7 +1,6 @@
 #include "lamarck_sim/sim_server.hpp"
 
 #include <cmath>
-#include <thread>
 
 #include "lamarck_conversions/conversions.hpp"
 #include "lamarck_core/point_navigation.hpp"
@@ -9,10 +8,9 @@
 
 namespace lamarck_sim {
 
-void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_msgs::Evaluate::Request& req,
-                     lamarck_msgs::Evaluate::Response& res, const RequestLimits& limits,
-                     lamarck::SimulatorCache* models, const std::string& settings_digest,
-                     lamarck::EvaluationQueue* queue) {
+void evaluateRequest(const lamarck::Config& config, const std::string& settings_digest,
+                     const lamarck_msgs::Evaluate::Request& req, lamarck_msgs::Evaluate::Response& res,
+                     const RequestLimits& limits, lamarck::SimulatorCache& models, lamarck::EvaluationQueue& queue) {
   res = lamarck_msgs::Evaluate::Response();
   try {
     if (req.brains.size() > static_cast<std::size_t>(limits.max_vectors)) {
@@ -27,18 +25,14 @@ void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_m
           std::to_string(limits.max_simulated_seconds) + " per request (~max_simulated_seconds)");
     }
     const lamarck::Body body = lamarck_conversions::bodyFromMsg(req.body, config.robot.max_modules);
-    const std::shared_ptr<const lamarck::Simulator> simulator =
-        models != nullptr ? models->get(body, config, settings_digest)
-                          : std::make_shared<lamarck::Simulator>(body, config);
+    const std::shared_ptr<const lamarck::Simulator> simulator = models.get(body, config, settings_digest);
     std::vector<std::vector<double>> batch;
     batch.reserve(req.brains.size());
     for (const auto& brain : req.brains) {
       batch.push_back(brain.weights);
     }
     const lamarck::TaskConfig task = lamarck_conversions::taskFromMsg(req.task);
-    const std::vector<lamarck::EvaluationResult> results =
-        queue != nullptr ? queue->evaluate(simulator, batch, task, req.motion_rate)
-                         : simulator->evaluate(batch, task, threads, req.motion_rate);
+    const std::vector<lamarck::EvaluationResult> results = queue.evaluate(simulator, batch, task, req.motion_rate);
     std::string unstable;
     for (std::size_t k = 0; k < results.size(); ++k) {
       const auto& r = results[k];
@@ -68,17 +62,15 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
     pinned_ = std::make_shared<const lamarck::Config>(lamarck::loadConfig(pinned_path_));
     pinned_digest_ = lamarck::settingsDigest(lamarck::simulationSettingsYaml(*pinned_));
   }
-  private_nh.param("threads", threads_, 0);
+  int threads = 0;
+  private_nh.param("threads", threads, threads);
   private_nh.param("frame_rate", frame_rate_, 30.0);
   private_nh.param("max_vectors", limits_.max_vectors, limits_.max_vectors);
   private_nh.param("max_simulated_seconds", limits_.max_simulated_seconds, limits_.max_simulated_seconds);
-  queue_ = std::make_unique<lamarck::EvaluationQueue>(threads_);
   if (limits_.max_vectors < 1 || !(limits_.max_simulated_seconds > 0.0)) {
     throw std::runtime_error("~max_vectors and ~max_simulated_seconds must be positive");
   }
-  if (threads_ <= 0) {
-    threads_ = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  }
+  queue_ = std::make_unique<lamarck::EvaluationQueue>(threads);  // 0: every core
   // Frame names carry a prefix (by default the namespace), so that the watch sessions of several
   // sim servers can share one ROS graph.
   lamarck_conversions::SceneFrames frames;
@@ -95,11 +87,11 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   info_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &info_queue_);
   info_spinner_->start();
   if (pinned_) {
-    ROS_INFO("sim_server: %d threads, pinned to the settings of %s (timestep %g s, %s; digest %s)", threads_,
+    ROS_INFO("sim_server: %d threads, pinned to the settings of %s (timestep %g s, %s; digest %s)", queue_->threads(),
              pinned_path_.c_str(), pinned_->physics.timestep, pinned_->physics.integrator.c_str(),
              pinned_digest_.c_str());
   } else {
-    ROS_INFO("sim_server: %d threads, settings from each request", threads_);
+    ROS_INFO("sim_server: %d threads, settings from each request", queue_->threads());
   }
 }
 
@@ -126,7 +118,7 @@ bool SimServer::evaluate(lamarck_msgs::Evaluate::Request& req, lamarck_msgs::Eva
   std::string digest;
   try {
     const std::shared_ptr<const lamarck::Config> config = settingsFor(req.settings, req.settings_digest, digest);
-    evaluateRequest(*config, threads_, req, res, limits_, &models_, digest, queue_.get());
+    evaluateRequest(*config, digest, req, res, limits_, models_, *queue_);
   } catch (const std::exception& e) {
     res = lamarck_msgs::Evaluate::Response();
     res.success = false;
@@ -140,7 +132,7 @@ bool SimServer::evaluate(lamarck_msgs::Evaluate::Request& req, lamarck_msgs::Eva
 }
 
 bool SimServer::info(lamarck_msgs::ServerInfo::Request& /*req*/, lamarck_msgs::ServerInfo::Response& res) {
-  res.threads = static_cast<std::uint32_t>(threads_);
+  res.threads = static_cast<std::uint32_t>(queue_->threads());
   res.max_vectors = static_cast<std::uint32_t>(limits_.max_vectors);
   res.max_simulated_seconds = limits_.max_simulated_seconds;
   res.pinned_digest = pinned_digest_;

@@ -28,14 +28,12 @@ struct RequestLimits {
   double max_simulated_seconds = 40000;  ///< brains times the task's duration
 };
 
-/// Evaluates a request with the given settings, without ROS communication (also used by tests),
-/// taking the body's compiled model from `models` when given (keyed by `settings_digest`) and
-/// simulating on `queue`'s threads when given (else on `threads` threads of its own).
-/// Never throws: problems end up in res.success / res.message.
-void evaluateRequest(const lamarck::Config& config, int threads, const lamarck_msgs::Evaluate::Request& req,
-                     lamarck_msgs::Evaluate::Response& res, const RequestLimits& limits = RequestLimits(),
-                     lamarck::SimulatorCache* models = nullptr, const std::string& settings_digest = "",
-                     lamarck::EvaluationQueue* queue = nullptr);
+/// Evaluates a request with the given settings (whose digest keys the body's compiled model in
+/// `models`) on `queue`'s threads, within `limits`. Never throws: problems end up in
+/// res.success / res.message.
+void evaluateRequest(const lamarck::Config& config, const std::string& settings_digest,
+                     const lamarck_msgs::Evaluate::Request& req, lamarck_msgs::Evaluate::Response& res,
+                     const RequestLimits& limits, lamarck::SimulatorCache& models, lamarck::EvaluationQueue& queue);
 
 class SimServer {
  public:
@@ -63,7 +61,6 @@ class SimServer {
   lamarck::SettingsCache settings_;
   lamarck::SimulatorCache models_;
   RequestLimits limits_;
-  int threads_ = 0;
   double frame_rate_ = 30.0;
   std::unique_ptr<lamarck_conversions::ScenePublisher> scene_;
   ros::ServiceServer evaluate_service_;
