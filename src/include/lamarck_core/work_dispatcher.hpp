@@ -192,7 +192,7 @@ class WorkDispatcher {
   /// The measured seconds one job takes on one of a server's slots (0 before any call).
   double secondsPerJob() const {
     const std::lock_guard<std::mutex> lock(state_->mutex);
-    return state_->seconds_per_job;
+    return measuredSecondsPerJob(*state_);
   }
 
  private:
@@ -245,7 +245,6 @@ class WorkDispatcher {
     std::vector<std::shared_ptr<Call>> calls;  // open calls of every batch
     DispatchSettings settings;
     Log log;
-    double seconds_per_job = 0.0;
     std::deque<double> recent_seconds;  // per job, of the last kRecentCalls calls
   };
 
@@ -279,13 +278,21 @@ class WorkDispatcher {
                         [](const ServerState& s) { return !s.aside && !s.incompatible; });
   }
 
+  /// The slowest time per job of the recent calls (0 before any): jobs differ (a learning of a
+  /// body without hinges ends at once), and a deadline must hold for the slow ones.
+  static double measuredSecondsPerJob(const State& state) {
+    return state.recent_seconds.empty() ? 0.0
+                                        : *std::max_element(state.recent_seconds.begin(), state.recent_seconds.end());
+  }
+
   static double deadlineFor(const State& state, const ServerState& s, std::size_t jobs) {
     if (state.recent_seconds.size() < kMinimumTimedCalls) {
       return state.settings.first_deadline;
     }
     const auto rounds = static_cast<double>((jobs + static_cast<std::size_t>(s.server.jobs_per_call) - 1) /
                                             static_cast<std::size_t>(s.server.jobs_per_call));
-    return std::max(state.settings.deadline_floor, state.settings.deadline_factor * state.seconds_per_job * rounds);
+    return std::max(state.settings.deadline_floor,
+                    state.settings.deadline_factor * measuredSecondsPerJob(state) * rounds);
   }
 
   /// Puts a job back at the front of the queue unless it is done, queued or still held by a
@@ -424,13 +431,10 @@ class WorkDispatcher {
         // The time one job takes on one slot.
         const auto per_call = static_cast<std::size_t>(s.server.jobs_per_call);
         const double rounds = static_cast<double>((call->jobs.size() + per_call - 1) / per_call);
-        // The slowest of the recent calls: jobs differ (a learning of a body without hinges ends
-        // at once), and a deadline must hold for the slow ones.
         state.recent_seconds.push_back(secondsBetween(call->started, now) / rounds);
         if (state.recent_seconds.size() > kRecentCalls) {
           state.recent_seconds.pop_front();
         }
-        state.seconds_per_job = *std::max_element(state.recent_seconds.begin(), state.recent_seconds.end());
       }
       for (std::size_t k = 0; k < call->jobs.size(); ++k) {
         const std::size_t job = call->jobs[k];
