@@ -23,12 +23,13 @@ make -C "$build" --no-print-directory -j2 >/dev/null || exit 1
 
 status=0
 for target in "${targets[@]}"; do
-  work=$build/work/$target
-  mkdir -p "$work" "$build/artifacts/$target"
-  cp -n "$here/corpus/$target/"* "$work/" 2>/dev/null
+  # The corpus the fuzzer grows while it runs: the committed one, copied.
+  growing=$build/growing/$target
+  mkdir -p "$growing" "$build/artifacts/$target"
+  cp -n "$here/corpus/$target/"* "$growing/" 2>/dev/null
   echo "== $target: $seconds s"
   if ! "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-      -artifact_prefix="$build/artifacts/$target/" "$work" >"$build/$target.log" 2>&1; then
+      -artifact_prefix="$build/artifacts/$target/" "$growing" >"$build/$target.log" 2>&1; then
     echo "   FINDING: see $build/$target.log and $build/artifacts/$target/"
     status=1
   fi
@@ -38,7 +39,7 @@ for target in "${targets[@]}"; do
   # (named files, make_seeds.py) stay; the merged inputs are named by their SHA-1.
   merged=$build/merged/$target
   rm -rf "$merged" && mkdir -p "$merged"
-  if "$build/fuzz_$target" -merge=1 "$merged" "$here/corpus/$target" "$work" >"$build/$target.merge.log" 2>&1; then
+  if "$build/fuzz_$target" -merge=1 "$merged" "$here/corpus/$target" "$growing" >"$build/$target.merge.log" 2>&1; then
     find "$here/corpus/$target" -type f -regextype posix-extended -regex '.*/[0-9a-f]{40}' -delete
     seeds=$(sha1sum "$here/corpus/$target/"* 2>/dev/null | cut -d' ' -f1)
     for file in "$merged/"*; do
