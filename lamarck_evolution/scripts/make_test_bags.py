@@ -4,13 +4,17 @@ testing report.py without running a simulation.
 
     make_test_bags.py --out DIR [--runs 2] [--population 8] [--offspring 4]
                       [--generations 5] [--seed 1] [--systems lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian]
+                      [--no-effect] [--trait-shift TRAIT=VALUE ...]
 
 Writes DIR/<mode>_<run>.bag. The numbers come from a small seeded model, not from physics:
 each body has a learning potential (the fitness that learning adds) and a number of hinges
 (none: not learned, fitness 0); a Lamarckian newborn starts from a share of its parents'
 learned fitness, a Darwinian one only from its parents' inherited fitness; fixed-body runs
 copy a parent's body unchanged. Parents are chosen by binary tournament and the best
-`population` of parents and offspring survive. Messages are written in the evolver's layout:
+`population` of parents and offspring survive. Effects can be planted or taken away, to test
+the report's findings: `--no-effect` makes Lamarckian newborns start as Darwinian ones do (the
+two systems then differ only by chance), `--trait-shift branching=0.3` adds 0.3 to a trait of
+every Lamarckian body. Messages are written in the evolver's layout:
 RunInfo first, then per generation its individuals (in a shuffled completion order) and its
 Generation record.
 """
@@ -33,6 +37,9 @@ TARGETS = [[1.0, -1.0], [0.0, -2.0]]
 SAMPLE_RATE = 5.0
 GRID_SIZE = 3
 CORE_SLOT_CELLS = ((1, 0), (0, -1), (-1, 0), (0, 1))   # core slots front, right, back, left
+# The order of MorphologicalTraits (and of lamarck_report.morphology.TRAITS).
+TRAIT_NAMES = ("branching", "limbs", "length_of_limbs", "coverage", "joints", "proportion", "size",
+               "symmetry")
 
 
 @dataclass
@@ -43,6 +50,10 @@ class Settings:
     revde_population: int = 10
     revde_iterations: int = 3
     samples: int = 20             # trajectory samples per robot
+    # The planted effects: Lamarckian newborns start from their parents' learned fitness (off:
+    # from their inherited fitness, as Darwinian ones), and shifts added to Lamarckian traits.
+    lamarckian_advantage: bool = True
+    trait_shift: dict = field(default_factory=dict)
 
     @property
     def evaluations_per_learning(self):
@@ -95,29 +106,35 @@ def config_yaml(settings, mode):
     return yaml.safe_dump(config, sort_keys=False)
 
 
-def synthetic_traits(rng, hinges):
-    """Eight traits in the order of lamarck_report.morphology.TRAITS: size and joints follow the body
-    (a core with `hinges` hinges), the others are random in [0, 1]."""
+def synthetic_traits(rng, hinges, mode="", settings=None):
+    """Eight traits in the order of TRAIT_NAMES: size and joints follow the body (a core with
+    `hinges` hinges), the others are random in [0, 1]; a Lamarckian body gets the planted
+    shifts of `settings.trait_shift` on top."""
     modules = 1 + hinges
-    return (rng.random(), rng.random(), rng.random(), rng.random(), hinges / modules,
-            rng.random(), float(modules), rng.random())
+    traits = [rng.random(), rng.random(), rng.random(), rng.random(), hinges / modules,
+              rng.random(), float(modules), rng.random()]
+    if mode == "lamarckian" and settings is not None:
+        for name, shift in settings.trait_shift.items():
+            traits[TRAIT_NAMES.index(name)] += shift
+    return tuple(traits)
 
 
-def random_robot(rng, robot_id):
+def random_robot(rng, robot_id, mode="", settings=None):
     hinges = 0 if rng.random() < 0.1 else rng.randint(1, 4)
     return Robot(id=robot_id, generation=0, parents=(), hinges=hinges,
                  potential=rng.uniform(0.2, 1.0), fitness_before=abs(rng.gauss(0.0, 0.1)),
-                 traits=synthetic_traits(rng, hinges))
+                 traits=synthetic_traits(rng, hinges, mode, settings))
 
 
-def child_robot(rng, mode, robot_id, generation, first, second):
+def child_robot(rng, mode, robot_id, generation, first, second, settings=None):
     """A newborn of two parents, before learning."""
     if mode.startswith("fixed_body"):
         hinges, potential = first.hinges, first.potential
     else:
         hinges = max(0, min(4, first.hinges + rng.choice((-1, 0, 0, 1))))
         potential = max(0.05, (first.potential + second.potential) / 2 + rng.gauss(0.0, 0.1))
-    if mode in ("lamarckian", "fixed_body_lamarckian"):
+    advantage = settings is None or settings.lamarckian_advantage
+    if mode in ("lamarckian", "fixed_body_lamarckian") and advantage:
         start = 0.6 * (first.fitness_after + second.fitness_after) / 2
     else:
         start = 0.9 * (first.fitness_before + second.fitness_before) / 2
@@ -125,7 +142,8 @@ def child_robot(rng, mode, robot_id, generation, first, second):
     return Robot(id=robot_id, generation=generation, parents=(first.id, second.id),
                  hinges=hinges, potential=potential,
                  fitness_before=max(0.0, start + rng.gauss(0.0, 0.05)),
-                 traits=synthetic_traits(rng, hinges), tree_distance=abs(hinges - fitter.hinges))
+                 traits=synthetic_traits(rng, hinges, mode, settings),
+                 tree_distance=abs(hinges - fitter.hinges))
 
 
 def learn(rng, robot, mode, settings):
@@ -229,10 +247,10 @@ def write_run(path, mode, seed, settings, duplicate=False):
                                                started="2026-01-01T00:00:00Z"), stamp())
         for index in range(settings.generations):
             if index == 0:
-                born = [random_robot(rng, i) for i in range(settings.population)]
+                born = [random_robot(rng, i, mode, settings) for i in range(settings.population)]
             else:
                 born = [child_robot(rng, mode, next_id + k, index, tournament(rng, population),
-                                    tournament(rng, population))
+                                    tournament(rng, population), settings)
                         for k in range(settings.offspring)]
             next_id += len(born)
             messages = []
@@ -282,11 +300,25 @@ def main():
     parser.add_argument("--samples", type=int, default=Settings.samples)
     parser.add_argument("--duplicate", action="store_true",
                         help="record one individual twice in each system's first run")
+    parser.add_argument("--no-effect", action="store_true",
+                        help="Lamarckian newborns start as Darwinian ones: no planted advantage")
+    parser.add_argument("--trait-shift", nargs="+", default=[], metavar="TRAIT=VALUE",
+                        help="add VALUE to TRAIT of every Lamarckian body, e.g. branching=0.3")
     args = parser.parse_args()
     if args.population < 2 or args.offspring < 1 or args.generations < 1:
         parser.error("need --population >= 2, --offspring >= 1, --generations >= 1")
+    shifts = {}
+    for item in args.trait_shift:
+        name, _, value = item.partition("=")
+        if name not in TRAIT_NAMES:
+            parser.error(f"--trait-shift: unknown trait '{name}' (one of {', '.join(TRAIT_NAMES)})")
+        try:
+            shifts[name] = float(value)
+        except ValueError:
+            parser.error(f"--trait-shift: '{item}' is not TRAIT=NUMBER")
     settings = Settings(population=args.population, offspring=args.offspring,
-                        generations=args.generations, samples=args.samples)
+                        generations=args.generations, samples=args.samples,
+                        lamarckian_advantage=not args.no_effect, trait_shift=shifts)
     for truth in make_bags(args.out, args.runs, args.systems, args.seed, settings,
                            args.duplicate):
         print(truth.bag)

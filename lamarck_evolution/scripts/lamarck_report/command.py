@@ -11,6 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 
 from . import best_robots as report_best  # noqa: E402
+from . import findings as paper_findings  # noqa: E402
 from . import morphology as report_morphology  # noqa: E402
 from . import pictures  # noqa: E402
 from .figures import (plot_fitness, plot_learning_delta, plot_newborn_before,  # noqa: E402
@@ -83,6 +84,7 @@ def make_report(bags, out, video=False, robot_pictures=True):
         "efficiency": eff,
         "learning_delta": learning_delta_summary(systems),
         "morphology": morphology,
+        "findings": paper_findings.findings_summary(systems, notes),
         "figures": [vars(f) for f in figures if f is not None],
         "videos": videos,
         "best_robots": report_best.best_robots(systems),
@@ -118,5 +120,7 @@ def main(argv=None):
         print(method_text(summary))
     for line in findings(summary):
         print(line)
+    print()
+    print(markdown_table(paper_findings.FINDINGS_HEADER, paper_findings.finding_rows(summary)))
     print(f"\nwrote {args.out / 'index.html'}")
     return 0

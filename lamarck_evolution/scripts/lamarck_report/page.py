@@ -5,6 +5,7 @@ import html
 import math
 
 from . import best_robots as report_best
+from . import findings as paper_findings
 from . import morphology as report_morphology
 from .stats import COMPARED, TEST_METHOD
 
@@ -127,6 +128,13 @@ def write_markdown(summary, out):
         parts += ["## Lamarckian vs Darwinian", "", markdown_table(TEST_HEADER, test_rows(summary)),
                   "", method_text(summary), ""]
     parts += [f"- {line}" for line in findings(summary)]
+    if summary.get("findings"):
+        parts += ["", "## The paper's findings, one by one", "",
+                  markdown_table(paper_findings.FINDINGS_HEADER, paper_findings.finding_rows(summary)), "",
+                  paper_findings.method_text(summary), "",
+                  "### Bodies at birth: the newborn and its brain parent", "",
+                  markdown_table(paper_findings.INHERITANCE_HEADER, paper_findings.inheritance_rows(summary)), "",
+                  paper_findings.INHERITANCE_NOTE]
     if summary["morphology"]["trait_tests"]:
         parts += ["", "## Traits of the final populations, Lamarckian vs Darwinian", "",
                   markdown_table(report_morphology.TRAIT_TEST_HEADER,
@@ -162,6 +170,8 @@ def contents(summary):
     items = ["<li><a href='#systems'>Systems</a></li>"]
     if summary["tests"]:
         items.append("<li><a href='#tests'>Lamarckian vs Darwinian</a></li>")
+    if summary.get("findings"):
+        items.append("<li><a href='#findings'>The paper's findings, one by one</a></li>")
     if summary["morphology"]["trait_tests"]:
         items.append("<li><a href='#traits'>Traits of the final populations</a></li>")
     if summary.get("best_robots"):
@@ -193,6 +203,13 @@ def write_html(summary, out):
                   f"<p>{esc(method_text(summary))}</p>"]
     if findings(summary):
         parts += ["<ul>"] + [f"<li>{esc(line)}</li>" for line in findings(summary)] + ["</ul>"]
+    if summary.get("findings"):
+        parts += ["<h2 id='findings'>The paper's findings, one by one</h2>",
+                  html_table(paper_findings.FINDINGS_HEADER, paper_findings.finding_rows(summary)),
+                  f"<p>{esc(paper_findings.method_text(summary))}</p>",
+                  "<h3 id='inheritance'>Bodies at birth: the newborn and its brain parent</h3>",
+                  html_table(paper_findings.INHERITANCE_HEADER, paper_findings.inheritance_rows(summary)),
+                  f"<p>{esc(paper_findings.INHERITANCE_NOTE)}</p>"]
     if summary["morphology"]["trait_tests"]:
         parts += ["<h2 id='traits'>Traits of the final populations, Lamarckian vs Darwinian</h2>",
                   html_table(report_morphology.TRAIT_TEST_HEADER,

@@ -263,3 +263,182 @@ def per_generation(system):
         result[name] = {"mean": mean.tolist(), "ci": half.tolist(),
                         "runs": [int(c) for c in count]}
     return result
+
+
+# --------------------------------------------------------------------------------------------
+# Effect sizes, bootstrap intervals, equivalence and power (used by the findings)
+#
+# The unit of replication is the run: every function below takes one value per run and
+# system. Effect sizes are standardised mean differences (Cohen's d with the pooled standard
+# deviation); their intervals use the normal approximation of Hedges and Olkin, and intervals
+# of raw differences come from a percentile bootstrap over runs with a seeded generator, so a
+# report of the same bags always prints the same numbers.
+
+ALPHA = 0.05
+POWER = 0.8
+BOOTSTRAP_REPLICATES = 2000
+BOOTSTRAP_SEED = 20230922      # any fixed value: the intervals must not change between reports
+# The smallest standardised difference taken to matter: an equivalence test shows that two
+# systems differ by less than this (|d| < 0.5, Cohen's "medium" effect).
+EQUIVALENCE_BOUND = 0.5
+
+
+def finite(values):
+    return np.asarray([v for v in values if v is not None and np.isfinite(v)], dtype=float)
+
+
+def pooled_sd(*groups):
+    """The pooled standard deviation of groups of at least 2 values each; NaN otherwise."""
+    groups = [finite(g) for g in groups]
+    if any(g.size < 2 for g in groups):
+        return math.nan
+    ss = sum(float(((g - g.mean()) ** 2).sum()) for g in groups)
+    return math.sqrt(ss / (sum(g.size for g in groups) - len(groups)))
+
+
+def standardised(difference, sd):
+    """difference / sd; 0 for no difference without spread, NaN when sd is unknown, and
+    +-inf for a difference without any spread (every run gave the same value)."""
+    if not np.isfinite(sd) or not np.isfinite(difference):
+        return math.nan
+    if sd == 0:
+        return 0.0 if difference == 0 else math.copysign(math.inf, difference)
+    return difference / sd
+
+
+def cohens_d(a, b):
+    """Cohen's d of mean(a) - mean(b) with the pooled standard deviation."""
+    a, b = finite(a), finite(b)
+    if a.size == 0 or b.size == 0:
+        return math.nan
+    return standardised(float(a.mean() - b.mean()), pooled_sd(a, b))
+
+
+def d_interval(d, sizes):
+    """95% interval of a standardised difference of the means of groups of these sizes (a
+    contrast with coefficients +-1): Hedges and Olkin's normal approximation, var(d) = sum of
+    1/n + d^2 / (2 sum n)."""
+    if not np.isfinite(d) or any(n < 2 for n in sizes):
+        return [math.nan, math.nan]
+    half = stats.norm.ppf(0.5 + CONFIDENCE / 2) * math.sqrt(
+        sum(1.0 / n for n in sizes) + d * d / (2.0 * sum(sizes)))
+    return [d - half, d + half]
+
+
+def welch(a, b):
+    """Two-sided Welch's t-test of two groups of runs: (p, degrees of freedom); p is NaN with
+    fewer than 2 runs in a group. Groups without spread give p 1 (equal) or 0 (different)."""
+    a, b = finite(a), finite(b)
+    if a.size < 2 or b.size < 2:
+        return math.nan, math.nan
+    va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
+    if va + vb == 0:
+        return (1.0 if a.mean() == b.mean() else 0.0), math.nan
+    t = (a.mean() - b.mean()) / math.sqrt(va + vb)
+    df = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1))
+    return float(2 * stats.t.sf(abs(t), df)), float(df)
+
+
+def one_sample(a):
+    """Two-sided one-sample t-test of mean(a) = 0, and Cohen's d = mean / sd."""
+    a = finite(a)
+    if a.size < 2:
+        return math.nan, math.nan
+    sd = float(a.std(ddof=1))
+    d = standardised(float(a.mean()), sd)
+    if sd == 0:
+        return (1.0 if a.mean() == 0 else 0.0), d
+    return float(stats.ttest_1samp(a, 0.0).pvalue), d
+
+
+def welch_equivalence(a, b, bound=EQUIVALENCE_BOUND):
+    """Two one-sided Welch tests (TOST) that |mean(a) - mean(b)| < bound x the pooled sd: p of
+    the equivalence (small p: the groups differ by less than the bound); NaN with < 2 runs."""
+    a, b = finite(a), finite(b)
+    sd = pooled_sd(a, b)
+    if not np.isfinite(sd):
+        return math.nan
+    va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
+    difference, margin = float(a.mean() - b.mean()), bound * sd
+    if va + vb == 0:
+        return 0.0 if abs(difference) < margin else 1.0
+    se = math.sqrt(va + vb)
+    df = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1))
+    above_lower = stats.t.sf((difference + margin) / se, df)
+    below_upper = stats.t.cdf((difference - margin) / se, df)
+    return float(max(above_lower, below_upper))
+
+
+def bootstrap(groups, statistic, replicates=BOOTSTRAP_REPLICATES, seed=BOOTSTRAP_SEED):
+    """statistic(*resampled groups) over `replicates` resamplings of each group's runs with
+    replacement (each group on its own, keeping its size). A group is an array of one value
+    per run, or a list of per-run records."""
+    rng = np.random.default_rng(seed)
+    values = np.empty(replicates)
+    for k in range(replicates):
+        values[k] = statistic(*(pick(g, rng.integers(0, len(g), len(g))) for g in groups))
+    return values
+
+
+def pick(group, indices):
+    """The members of a group (an array, or a list of per-run records) at these indices."""
+    if isinstance(group, np.ndarray):
+        return group[indices]
+    return [group[i] for i in indices]
+
+
+def percentile_interval(values, confidence=CONFIDENCE):
+    """The percentile interval of bootstrap values (NaN replicates left out)."""
+    values = np.asarray(values, dtype=float)
+    values = values[~np.isnan(values)]
+    if values.size == 0:
+        return [math.nan, math.nan]
+    tail = (1 - confidence) / 2 * 100
+    return [float(np.percentile(values, tail)), float(np.percentile(values, 100 - tail))]
+
+
+def bonferroni(p, m):
+    return min(1.0, p * m) if np.isfinite(p) else math.nan
+
+
+def t_test_power(d, n, groups, alpha):
+    """Power of the two-sided t-test at `alpha` for a true standardised effect d with n runs in
+    each of `groups` groups (1: one-sample; 2: two groups; 4: a contrast of four means with
+    coefficients +-1): the noncentral t with noncentrality d sqrt(n / groups) and
+    groups (n - 1) degrees of freedom."""
+    df = groups * (n - 1)
+    noncentrality = abs(d) * math.sqrt(n / groups)
+    critical = stats.t.ppf(1 - alpha / 2, df)
+    with np.errstate(all="ignore"):    # far tails with 1 or 2 degrees of freedom
+        power = stats.nct.sf(critical, df, noncentrality) + stats.nct.cdf(-critical, df, noncentrality)
+    return float(power) if np.isfinite(power) else 0.0
+
+
+def seeds_to_detect(d, m, groups=2, alpha=ALPHA, power=POWER):
+    """Runs per system that a two-sided t-test at alpha / m needs to detect a true standardised
+    effect d with the given power. The normal approximation n = k (z(1 - alpha / 2m) +
+    z(power))^2 / d^2 (k = groups) is where the search starts; it then steps up until the
+    t-test's own power (t_test_power) is reached, since with a handful of runs the normal
+    approximation promises far too much. None when d is 0 or unknown."""
+    if not np.isfinite(d) and not np.isinf(d) or d == 0:
+        return None
+    if np.isinf(d):
+        return 2
+    alpha = alpha / m
+    z = stats.norm.ppf(1 - alpha / 2) + stats.norm.ppf(power)
+    n = max(2, math.ceil(groups * z * z / (d * d)))
+    if n > 10000:        # the t-test is the normal test by then
+        return n
+    while t_test_power(d, n, groups, alpha) < power:
+        n += 1
+    return n
+
+
+def seeds_for_equivalence(d, m, groups=2, bound=EQUIVALENCE_BOUND, alpha=ALPHA, power=POWER):
+    """Runs per system with which the equivalence test at alpha / m shows |d| < bound when the
+    true effect is d (normal approximation, n = k (z(1 - alpha / m) + z(power))^2 /
+    (bound - |d|)^2); None when |d| is not below the bound (no number of runs shows it)."""
+    if not np.isfinite(d) or abs(d) >= bound:
+        return None
+    z = stats.norm.ppf(1 - alpha / m) + stats.norm.ppf(power)
+    return max(2, math.ceil(groups * z * z / (bound - abs(d)) ** 2))
