@@ -52,6 +52,7 @@ cpg:
   neighbour_distance: 2
   output: tanh                         # joint target = tanh(x) (eq. 2 of the paper); the code clipped
   output_limit: 1.0                    # rad
+  stacked_hinges: separate             # hinges stacked in one 2D cell each learn their own weights (the code)
 
 task:
   duration: 40.0
@@ -65,7 +66,8 @@ task:
   control_timing: delayed      # first control at 0.2 s, steering by the previous sample (the code)
 
 brain:
-  grid_size: 21                # 21 x 21 -> 440 cells x 14 weights (the text; the code used 22)
+  grid_size: 21                # 21 x 21 cells x 14 weights (the text; the code used 22); the core's cell
+                               # is used only by a hinge straight above or below the core
   init_sigma: 1.0
   mutation_probability: 0.8
   mutation_sigma: 0.5
@@ -80,6 +82,14 @@ cppn:                          # MultiNEAT settings of the paper's code
   weight_mutation_max_power: 0.2
   weight_replacement_max_power: 1.0
   mutate_activation_prob: 0.03
+  weight_replacement_rate: 0.2   # MultiNEAT's default: the share of links a weight mutation redraws
+  severe_mutation_prob: 0.25     # MultiNEAT's default; its "severe" weight mutation changes nothing
+  min_activation_slope: 0.05     # hidden nodes' slope A ~ U(0.05, 6) (the code); outputs 3.025
+  max_activation_slope: 6.0
+  mutate_slope_prob: 0.0         # the code's MutateActivationAProb: slopes never mutate
+  slope_mutation_max_power: 0.5
+  mutation_operator: multineat   # MultiNEAT 0.10's operators as they ran, quirks included (the code)
+  bias_input: chain_length       # MultiNEAT's bias is the last input, the chain length (the code)
   initial_mutations: 10
   crossover: neat              # NEAT crossover (the paper); the code's was a copy of the first parent
   output_choice: highest       # the paper; the code took the lowest output

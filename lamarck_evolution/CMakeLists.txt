@@ -43,6 +43,9 @@ target_link_libraries(ted ${catkin_LIBRARIES} CLI11::CLI11)
 add_executable(body_measures src/body_measures_main.cpp)
 target_link_libraries(body_measures ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 
+add_executable(body_variation src/body_variation_main.cpp)
+target_link_libraries(body_variation ${catkin_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
   # Where cluster.launch finds it: $(find lamarck_evolution)/scripts/env_loader.sh
   install(PROGRAMS scripts/env_loader.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
@@ -60,7 +63,7 @@ if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report
   catkin_add_nosetests(test/test_progress_display.py)
 endif()
 
-install(TARGETS lamarck_evolution_ros evolver replay export_replay ted body_measures
+install(TARGETS lamarck_evolution_ros evolver replay export_replay ted body_measures body_variation
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -79,6 +79,7 @@ lamarck_msgs::CppnGenome genomeToMsg(const lamarck::CppnGenome& genome) {
   msg.node_ids = r.node_ids;
   msg.node_kinds = r.node_kinds;
   msg.node_activations = r.node_activations;
+  msg.node_slopes = r.node_slopes;
   msg.link_innovations = r.link_innovations;
   msg.link_from = r.link_from;
   msg.link_to = r.link_to;
@@ -92,6 +93,7 @@ lamarck::CppnGenome genomeFromMsg(const lamarck_msgs::CppnGenome& msg) {
   r.node_ids = msg.node_ids;
   r.node_kinds = msg.node_kinds;
   r.node_activations = msg.node_activations;
+  r.node_slopes = msg.node_slopes;
   r.link_innovations = msg.link_innovations;
   r.link_from = msg.link_from;
   r.link_to = msg.link_to;

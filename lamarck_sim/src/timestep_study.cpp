@@ -202,7 +202,7 @@ std::vector<Robot> fileRobots(const std::string& dir, const lamarck::Config& con
     try {
       const lamarck::RobotFile file = lamarck::loadRobotFile(path.string());
       lamarck::Body body = lamarck::Body::fromSpecs(file.modules, config.robot.max_modules);
-      const lamarck::CpgLayout layout = lamarck::CpgLayout::fromBody(body, config.cpg.neighbour_distance);
+      const lamarck::CpgLayout layout = lamarck::CpgLayout::fromBody(body, config.cpg);
       const std::string problem = lamarck::checkWeights(layout, file.brain);
       if (!problem.empty()) {
         throw std::runtime_error("brain: " + problem);
@@ -241,7 +241,7 @@ std::vector<Robot> movingRandomRobots(std::size_t wanted, std::uint64_t seed, co
       if (!body) {
         continue;
       }
-      const int length = lamarck::CpgLayout::fromBody(*body, screen.cpg.neighbour_distance).parameterCount();
+      const int length = lamarck::CpgLayout::fromBody(*body, screen.cpg).parameterCount();
       Candidate c{i, {}};
       for (int b = 0; b < kBrainsPerBody; ++b) {
         c.tries.push_back(Robot{"random_" + std::to_string(i) + "_" + std::to_string(b), "random", *body,

@@ -21,7 +21,7 @@ int checkedGridSize(int grid_size) {
 }
 
 std::size_t geneCount(int grid_size) {
-  return static_cast<std::size_t>(grid_size * grid_size - 1) * static_cast<std::size_t>(BrainGenotype::kSlotsPerCell);
+  return static_cast<std::size_t>(grid_size * grid_size) * static_cast<std::size_t>(BrainGenotype::kSlotsPerCell);
 }
 
 void checkSigma(const char* name, double value) {
@@ -95,16 +95,7 @@ int BrainGenotype::cellIndex(int x, int y) const {
   return x + grid_size_ * y + (grid_size_ * grid_size_) / 2;
 }
 
-int BrainGenotype::rowOf(int x, int y) const {
-  const int index = cellIndex(x, y);
-  const int centre = (grid_size_ * grid_size_) / 2;
-  if (index == centre) {
-    throw std::out_of_range(
-        "brain genotype: cell (0, 0) is the core's cell, which has no row in the genotype (a hinge whose 2D "
-        "cell is (0, 0), stacked above or below the core, cannot be mapped)");
-  }
-  return index < centre ? index : index - 1;
-}
+int BrainGenotype::rowOf(int x, int y) const { return cellIndex(x, y); }
 
 std::size_t BrainGenotype::flatIndex(const BrainSlotKey& key) const {
   if (key.slot < 0 || key.slot >= kSlotsPerCell) {

@@ -8,10 +8,51 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace lamarck {
 
+const std::vector<std::pair<CppnMutationOperator, std::string>>& enumNames(CppnMutationOperator*) {
+  static const std::vector<std::pair<CppnMutationOperator, std::string>> names{
+      {CppnMutationOperator::kMultiNeat, "multineat"}, {CppnMutationOperator::kUniform, "uniform"}};
+  return names;
+}
+
+const std::vector<std::pair<StackedHinges, std::string>>& enumNames(StackedHinges*) {
+  static const std::vector<std::pair<StackedHinges, std::string>> names{{StackedHinges::kSeparate, "separate"},
+                                                                        {StackedHinges::kShared, "shared"}};
+  return names;
+}
+
+const std::vector<std::pair<CppnBiasInput, std::string>>& enumNames(CppnBiasInput*) {
+  static const std::vector<std::pair<CppnBiasInput, std::string>> names{{CppnBiasInput::kChainLength, "chain_length"},
+                                                                        {CppnBiasInput::kConstant, "constant"}};
+  return names;
+}
+
 namespace {
+
+template <typename T>
+T enumFromName(const std::string& key, const std::string& text) {
+  std::string known;
+  for (const auto& [value, name] : enumNames(static_cast<T*>(nullptr))) {
+    if (name == text) {
+      return value;
+    }
+    known += (known.empty() ? "" : ", ") + name;
+  }
+  throw std::runtime_error("config: '" + key + "' is '" + text + "'; it must be one of " + known);
+}
+
+template <typename T>
+const std::string& enumName(T value) {
+  for (const auto& [v, name] : enumNames(static_cast<T*>(nullptr))) {
+    if (v == value) {
+      return name;
+    }
+  }
+  throw std::logic_error("enumName: a value without a name");
+}
 
 /// Reads the keys of one YAML map into fields, remembering which keys it consumed so that
 /// unknown keys can be reported.
@@ -30,7 +71,11 @@ class Section {
       return;
     }
     try {
-      value = node_[key].as<T>();
+      if constexpr (std::is_enum_v<T>) {
+        value = enumFromName<T>(name(key), node_[key].as<std::string>());
+      } else {
+        value = node_[key].as<T>();
+      }
     } catch (const YAML::Exception& e) {
       throw std::runtime_error("config: '" + name(key) + "' has the wrong type: " + e.what());
     }
@@ -130,6 +175,7 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("neighbour_distance", c.cpg.neighbour_distance);
     s.read("output", c.cpg.output);
     s.read("output_limit", c.cpg.output_limit);
+    s.read("stacked_hinges", c.cpg.stacked_hinges);
     s.finish();
   }
   {
@@ -166,6 +212,14 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("weight_mutation_max_power", n.weight_mutation_max_power);
     s.read("weight_replacement_max_power", n.weight_replacement_max_power);
     s.read("mutate_activation_prob", n.mutate_activation_prob);
+    s.read("weight_replacement_rate", n.weight_replacement_rate);
+    s.read("severe_mutation_prob", n.severe_mutation_prob);
+    s.read("min_activation_slope", n.min_activation_slope);
+    s.read("max_activation_slope", n.max_activation_slope);
+    s.read("mutate_slope_prob", n.mutate_slope_prob);
+    s.read("slope_mutation_max_power", n.slope_mutation_max_power);
+    s.read("mutation_operator", n.mutation_operator);
+    s.read("bias_input", n.bias_input);
     s.read("initial_mutations", n.initial_mutations);
     s.read("crossover", n.crossover);
     s.read("output_choice", n.output_choice);
@@ -261,6 +315,15 @@ void validateConfig(const Config& c) {
           "cppn.crossover must be neat or first_parent");
   require(c.cppn.output_choice == "highest" || c.cppn.output_choice == "lowest",
           "cppn.output_choice must be highest or lowest");
+  require(c.cppn.weight_replacement_rate >= 0.0 && c.cppn.weight_replacement_rate <= 1.0,
+          "cppn.weight_replacement_rate must be in [0, 1]");
+  require(c.cppn.severe_mutation_prob >= 0.0 && c.cppn.severe_mutation_prob <= 1.0,
+          "cppn.severe_mutation_prob must be in [0, 1]");
+  require(std::isfinite(c.cppn.min_activation_slope) && std::isfinite(c.cppn.max_activation_slope) &&
+              c.cppn.min_activation_slope <= c.cppn.max_activation_slope,
+          "cppn.min_activation_slope must be finite and at most cppn.max_activation_slope");
+  require(c.cppn.mutate_slope_prob >= 0.0, "cppn.mutate_slope_prob must not be negative");
+  require(c.cppn.slope_mutation_max_power >= 0.0, "cppn.slope_mutation_max_power must not be negative");
   {
     std::set<std::string> slots(c.cppn.core_slot_order.begin(), c.cppn.core_slot_order.end());
     require(c.cppn.core_slot_order.size() == 4 && slots == std::set<std::string>{"front", "right", "back", "left"},
@@ -376,7 +439,11 @@ class Writer {
   template <typename T>
   void read(const std::string& key, T& value) {
     if (enabled_) {
-      out_ << YAML::Key << key << YAML::Value << value;
+      if constexpr (std::is_enum_v<T>) {
+        out_ << YAML::Key << key << YAML::Value << enumName(value);
+      } else {
+        out_ << YAML::Key << key << YAML::Value << value;
+      }
     }
   }
   void read(const std::string& key, std::array<double, 3>& value) {

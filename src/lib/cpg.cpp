@@ -22,8 +22,8 @@ int neighbourSlot(int dx, int dy) {
   return -1;
 }
 
-int CpgLayout::parameterFor(const BrainSlotKey& key) {
-  for (std::size_t i = 0; i < keys_.size(); ++i) {
+int CpgLayout::parameterFor(const BrainSlotKey& key, bool shared) {
+  for (std::size_t i = 0; shared && i < keys_.size(); ++i) {
     if (keys_[i] == key) {
       return static_cast<int>(i);
     }
@@ -32,12 +32,13 @@ int CpgLayout::parameterFor(const BrainSlotKey& key) {
   return static_cast<int>(keys_.size()) - 1;
 }
 
-CpgLayout CpgLayout::fromBody(const Body& body, int neighbour_distance) {
+CpgLayout CpgLayout::fromBody(const Body& body, int neighbour_distance, StackedHinges stacked) {
   CpgLayout layout;
+  const bool shared = stacked == StackedHinges::kShared;
   const std::vector<int>& hinges = body.hinges();
   for (int h : hinges) {
     const GridPosition& g = body.module(h).grid;
-    layout.oscillator_params_.push_back(layout.parameterFor(BrainSlotKey{g[0], g[1], 0}));
+    layout.oscillator_params_.push_back(layout.parameterFor(BrainSlotKey{g[0], g[1], 0}, shared));
   }
   const int n = static_cast<int>(hinges.size());
   for (int i = 0; i < n; ++i) {
@@ -63,7 +64,7 @@ CpgLayout CpgLayout::fromBody(const Body& body, int neighbour_distance) {
         throw std::invalid_argument(out.str());
       }
       layout.couplings_.push_back(c);
-      layout.coupling_params_.push_back(layout.parameterFor(BrainSlotKey{anchor[0], anchor[1], s}));
+      layout.coupling_params_.push_back(layout.parameterFor(BrainSlotKey{anchor[0], anchor[1], s}, shared));
     }
   }
   return layout;

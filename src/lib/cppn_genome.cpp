@@ -18,9 +18,9 @@ namespace {
 
 constexpr std::uint32_t outputId(int output) { return static_cast<std::uint32_t>(cppn::kNumInputs + output); }
 
-/// The kind a fixed node must have, or kHidden for ids from kFirstHiddenId on.
-CppnNodeKind expectedKind(std::uint32_t id) {
-  if (id == static_cast<std::uint32_t>(cppn::kInputBias)) {
+/// The kind a node must have in a genome whose bias is node `bias`.
+CppnNodeKind expectedKind(std::uint32_t id, std::uint32_t bias) {
+  if (id == bias) {
     return CppnNodeKind::kBias;
   }
   if (id < static_cast<std::uint32_t>(cppn::kNumInputs)) {
@@ -30,6 +30,11 @@ CppnNodeKind expectedKind(std::uint32_t id) {
     return CppnNodeKind::kOutput;
   }
   return CppnNodeKind::kHidden;
+}
+
+std::uint32_t biasNodeOf(CppnBiasInput bias) {
+  return static_cast<std::uint32_t>(bias == CppnBiasInput::kChainLength ? cppn::kInputChainLength
+                                                                        : cppn::kInputConstant);
 }
 
 CppnActivation expectedFixedActivation(CppnNodeKind kind) {
@@ -51,10 +56,6 @@ std::string kindName(CppnNodeKind kind) {
 }
 
 bool isSource(CppnNodeKind kind) { return kind == CppnNodeKind::kInput || kind == CppnNodeKind::kBias; }
-
-CppnActivation randomActivation(Rng& rng) {
-  return static_cast<CppnActivation>(rng.below(static_cast<std::uint64_t>(cppn::kNumActivations)));
-}
 
 /// Finds a cycle in a directed graph given as adjacency lists over node indices; returns the
 /// nodes on it (first node repeated at the end), or an empty vector.
@@ -98,7 +99,7 @@ std::vector<std::size_t> findCycle(const std::vector<std::vector<std::size_t>>& 
 
 CppnInputs cppnInputs(double x, double y, double z, double chain_length) {
   CppnInputs in{};
-  in[cppn::kInputBias] = 1.0;
+  in[cppn::kInputConstant] = 1.0;
   in[cppn::kInputX] = x;
   in[cppn::kInputY] = y;
   in[cppn::kInputZ] = z;
@@ -106,16 +107,16 @@ CppnInputs cppnInputs(double x, double y, double z, double chain_length) {
   return in;
 }
 
-double applyActivation(CppnActivation activation, double x) {
+double applyActivation(CppnActivation activation, double slope, double x) {
   switch (activation) {
     case CppnActivation::kTanh:
-      return std::tanh(x);
+      return std::tanh(slope * x);
     case CppnActivation::kSignedStep:
       return x > 0.0 ? 1.0 : -1.0;
     case CppnActivation::kSignedGauss:
-      return 2.0 * std::exp(-x * x) - 1.0;
+      return 2.0 * std::exp(-slope * x * x) - 1.0;
     case CppnActivation::kSignedSine:
-      return std::sin(x);
+      return std::sin(slope * x);
     case CppnActivation::kLinear:
       return x;
   }
@@ -134,22 +135,6 @@ std::string activationName(CppnActivation activation) {
       return "signed sine";
     case CppnActivation::kLinear:
       return "linear";
-  }
-  return "unknown";
-}
-
-std::string mutationName(CppnMutation mutation) {
-  switch (mutation) {
-    case CppnMutation::kAddNeuron:
-      return "add neuron";
-    case CppnMutation::kAddLink:
-      return "add link";
-    case CppnMutation::kRemoveLink:
-      return "remove link";
-    case CppnMutation::kWeights:
-      return "mutate weights";
-    case CppnMutation::kActivation:
-      return "change activation";
   }
   return "unknown";
 }
@@ -178,7 +163,16 @@ std::uint32_t InnovationDatabase::splitNode(std::uint32_t from, std::uint32_t to
   // further node.
   const std::uint32_t id = next_node_id_++;
   made.push_back(id);
+  origins_[id] = std::make_pair(from, to);
   return id;
+}
+
+std::optional<std::pair<std::uint32_t, std::uint32_t>> InnovationDatabase::splitOrigin(std::uint32_t node) const {
+  const auto it = origins_.find(node);
+  if (it == origins_.end()) {
+    return std::nullopt;
+  }
+  return it->second;
 }
 
 std::optional<std::uint32_t> InnovationDatabase::findLink(std::uint32_t from, std::uint32_t to) const {
@@ -246,6 +240,7 @@ InnovationDatabase InnovationDatabase::fromRecord(const InnovationRecord& r) {
       rejectInnovations("split node id " + std::to_string(node) + " is given twice");
     }
     db.splits_[std::make_pair(r.split_from[i], r.split_to[i])].push_back(node);
+    db.origins_[node] = std::make_pair(r.split_from[i], r.split_to[i]);
   }
   db.next_innovation_ = r.next_innovation;
   db.next_node_id_ = r.next_node_id;
@@ -265,7 +260,7 @@ CppnNetwork::CppnNetwork(const CppnGenome& genome) {
   std::vector<std::vector<std::pair<std::size_t, double>>> incoming(nodes.size());
   std::vector<std::vector<std::size_t>> outgoing(nodes.size());
   std::vector<int> pending(nodes.size(), 0);
-  for (const CppnLinkGene& link : genome.links()) {  // innovation order: a fixed summation order
+  for (const CppnLinkGene& link : genome.links()) {  // genome order: a fixed summation order
     if (!link.enabled) {
       continue;
     }
@@ -286,7 +281,7 @@ CppnNetwork::CppnNetwork(const CppnGenome& genome) {
     const std::size_t i = *ready.begin();
     ready.erase(ready.begin());
     if (!isSource(nodes[i].kind)) {
-      steps_.push_back(Step{i, nodes[i].activation, std::move(incoming[i])});
+      steps_.push_back(Step{i, nodes[i].activation, nodes[i].slope, std::move(incoming[i])});
     }
     for (std::size_t to : outgoing[i]) {
       if (--pending[to] == 0) {
@@ -310,7 +305,7 @@ CppnOutputs CppnNetwork::evaluate(const CppnInputs& inputs) const {
     for (const auto& [from, weight] : step.incoming) {
       sum += weight * value[from];
     }
-    value[step.node] = applyActivation(step.activation, sum);
+    value[step.node] = applyActivation(step.activation, step.slope, sum);
   }
   CppnOutputs out{};
   for (std::size_t o = 0; o < out.size(); ++o) {
@@ -322,24 +317,28 @@ CppnOutputs CppnNetwork::evaluate(const CppnInputs& inputs) const {
 // ---------------------------------------------------------------------------------------------
 // CppnGenome: construction and access
 
-CppnGenome CppnGenome::minimal(InnovationDatabase& innovations) {
+CppnGenome CppnGenome::minimal(InnovationDatabase& innovations, const CppnConfig& config) {
   CppnGenome g;
+  const std::uint32_t bias = biasNodeOf(config.bias_input);
+  // MultiNEAT gives the outputs the middle of the slope range.
+  const double output_slope = 0.5 * (config.min_activation_slope + config.max_activation_slope);
   for (std::uint32_t id = 0; id < cppn::kFirstHiddenId; ++id) {
-    const CppnNodeKind kind = expectedKind(id);
-    g.nodes_.push_back(CppnNodeGene{id, kind, expectedFixedActivation(kind)});
+    const CppnNodeKind kind = expectedKind(id, bias);
+    g.nodes_.push_back(
+        CppnNodeGene{id, kind, expectedFixedActivation(kind), kind == CppnNodeKind::kOutput ? output_slope : 1.0});
   }
   for (int o = 0; o < cppn::kNumOutputs; ++o) {
     for (int i = 0; i < cppn::kNumInputs; ++i) {
       const auto from = static_cast<std::uint32_t>(i);
       const std::uint32_t to = outputId(o);
-      g.insertLink(CppnLinkGene{innovations.linkInnovation(from, to), from, to, 0.0, true});
+      g.links_.push_back(CppnLinkGene{innovations.linkInnovation(from, to), from, to, 0.0, true});
     }
   }
   return g;
 }
 
 CppnGenome CppnGenome::random(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config) {
-  CppnGenome g = minimal(innovations);
+  CppnGenome g = minimal(innovations, config);
   for (int k = 0; k < config.initial_mutations; ++k) {
     g.mutate(innovations, rng, config);
   }
@@ -353,9 +352,15 @@ const CppnNodeGene* CppnGenome::findNode(std::uint32_t id) const {
 }
 
 const CppnLinkGene* CppnGenome::findLink(std::uint32_t innovation) const {
-  const auto it = std::lower_bound(links_.begin(), links_.end(), innovation,
-                                   [](const CppnLinkGene& l, std::uint32_t v) { return l.innovation < v; });
-  return it != links_.end() && it->innovation == innovation ? &*it : nullptr;
+  const auto it = std::find_if(links_.begin(), links_.end(),
+                               [innovation](const CppnLinkGene& l) { return l.innovation == innovation; });
+  return it != links_.end() ? &*it : nullptr;
+}
+
+std::uint32_t CppnGenome::biasId() const {
+  const CppnNodeGene* last = findNode(static_cast<std::uint32_t>(cppn::kInputChainLength));
+  return last != nullptr && last->kind == CppnNodeKind::kBias ? last->id
+                                                              : static_cast<std::uint32_t>(cppn::kInputConstant);
 }
 
 int CppnGenome::hiddenCount() const {
@@ -367,12 +372,6 @@ int CppnGenome::enabledLinkCount() const {
   return static_cast<int>(std::count_if(links_.begin(), links_.end(), [](const CppnLinkGene& l) { return l.enabled; }));
 }
 
-void CppnGenome::insertLink(const CppnLinkGene& link) {
-  const auto it = std::lower_bound(links_.begin(), links_.end(), link.innovation,
-                                   [](const CppnLinkGene& l, std::uint32_t v) { return l.innovation < v; });
-  links_.insert(it, link);
-}
-
 void CppnGenome::insertNode(const CppnNodeGene& node) {
   const auto it = std::lower_bound(nodes_.begin(), nodes_.end(), node.id,
                                    [](const CppnNodeGene& n, std::uint32_t v) { return n.id < v; });
@@ -380,216 +379,6 @@ void CppnGenome::insertNode(const CppnNodeGene& node) {
 }
 
 CppnOutputs CppnGenome::evaluate(const CppnInputs& inputs) const { return CppnNetwork(*this).evaluate(inputs); }
-
-// ---------------------------------------------------------------------------------------------
-// Mutation
-
-std::optional<CppnMutation> CppnGenome::mutate(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config) {
-  // The order of the wheel is part of the random stream; keep it fixed.
-  const std::array<std::pair<CppnMutation, double>, 5> wheel{{
-      {CppnMutation::kAddNeuron, config.add_neuron_prob},
-      {CppnMutation::kAddLink, config.add_link_prob},
-      {CppnMutation::kRemoveLink, config.remove_link_prob},
-      {CppnMutation::kWeights, config.mutate_weights_prob},
-      {CppnMutation::kActivation, config.mutate_activation_prob},
-  }};
-  double total = 0.0;
-  for (const auto& entry : wheel) {
-    total += std::max(0.0, entry.second);
-  }
-  if (!(total > 0.0)) {
-    return std::nullopt;
-  }
-  for (int attempt = 0; attempt < cppn::kMaxMutationAttempts; ++attempt) {
-    double r = rng.uniform(0.0, total);
-    std::optional<CppnMutation> chosen;
-    for (const auto& entry : wheel) {
-      const double p = std::max(0.0, entry.second);
-      if (p > 0.0) {
-        chosen = entry.first;  // the last positive entry also catches rounding at the top end
-        if (r < p) {
-          break;
-        }
-      }
-      r -= p;
-    }
-    if (applyMutation(*chosen, innovations, rng, config)) {
-      return chosen;
-    }
-  }
-  return std::nullopt;
-}
-
-std::optional<CppnMutation> CppnGenome::mutateAfterCrossover(InnovationDatabase& innovations, Rng& rng,
-                                                             const CppnConfig& config) {
-  if (!rng.bernoulli(config.overall_mutation_rate)) {
-    return std::nullopt;
-  }
-  return mutate(innovations, rng, config);
-}
-
-bool CppnGenome::applyMutation(CppnMutation mutation, InnovationDatabase& innovations, Rng& rng,
-                               const CppnConfig& config) {
-  switch (mutation) {
-    case CppnMutation::kAddNeuron:
-      return mutateAddNeuron(innovations, rng);
-    case CppnMutation::kAddLink:
-      return mutateAddLink(innovations, rng, config);
-    case CppnMutation::kRemoveLink:
-      return mutateRemoveLink(rng);
-    case CppnMutation::kWeights:
-      return mutateWeights(rng, config);
-    case CppnMutation::kActivation:
-      return mutateActivation(rng);
-  }
-  return false;
-}
-
-bool CppnGenome::mutateAddLink(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config) {
-  // reach[i][j]: a path of link genes leads from node i to node j (indices into nodes_). A new
-  // link i -> j keeps the graph acyclic exactly when j does not reach i.
-  const std::size_t n = nodes_.size();
-  const auto indexOf = [this](std::uint32_t id) { return static_cast<std::size_t>(findNode(id) - nodes_.data()); };
-  std::vector<std::vector<std::size_t>> children(n);
-  std::vector<std::vector<bool>> linked(n, std::vector<bool>(n, false));
-  std::vector<int> in_degree(n, 0);
-  for (const CppnLinkGene& l : links_) {
-    const std::size_t from = indexOf(l.from);
-    const std::size_t to = indexOf(l.to);
-    children[from].push_back(to);
-    linked[from][to] = true;
-    ++in_degree[to];
-  }
-  std::vector<std::size_t> order;  // topological
-  for (std::size_t i = 0; i < n; ++i) {
-    if (in_degree[i] == 0) {
-      order.push_back(i);
-    }
-  }
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    for (std::size_t c : children[order[k]]) {
-      if (--in_degree[c] == 0) {
-        order.push_back(c);
-      }
-    }
-  }
-  std::vector<std::vector<bool>> reach(n, std::vector<bool>(n, false));
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    for (std::size_t c : children[*it]) {
-      reach[*it][c] = true;
-      for (std::size_t j = 0; j < n; ++j) {
-        if (reach[c][j]) {
-          reach[*it][j] = true;
-        }
-      }
-    }
-  }
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (nodes_[i].kind == CppnNodeKind::kOutput) {
-      continue;
-    }
-    for (std::size_t j = 0; j < n; ++j) {
-      // reach[j][i] also covers an existing gene j -> i, which would make a 2-cycle.
-      if (i == j || isSource(nodes_[j].kind) || linked[i][j] || reach[j][i]) {
-        continue;
-      }
-      candidates.emplace_back(nodes_[i].id, nodes_[j].id);
-    }
-  }
-  if (candidates.empty()) {
-    return false;
-  }
-  const auto [from, to] = candidates[rng.below(candidates.size())];
-  const double weight = rng.uniform(-config.weight_replacement_max_power, config.weight_replacement_max_power);
-  insertLink(CppnLinkGene{innovations.linkInnovation(from, to), from, to,
-                          std::clamp(weight, -config.max_weight, config.max_weight), true});
-  return true;
-}
-
-bool CppnGenome::mutateRemoveLink(Rng& rng) {
-  if (links_.size() < 2) {
-    return false;
-  }
-  std::map<std::uint32_t, int> in_count;
-  std::map<std::uint32_t, int> out_count;
-  for (const CppnLinkGene& l : links_) {
-    ++out_count[l.from];
-    ++in_count[l.to];
-  }
-  std::vector<std::size_t> candidates;
-  for (std::size_t i = 0; i < links_.size(); ++i) {
-    const CppnLinkGene& l = links_[i];
-    const bool strands_from = findNode(l.from)->kind == CppnNodeKind::kHidden && out_count[l.from] == 1;
-    const bool strands_to = findNode(l.to)->kind == CppnNodeKind::kHidden && in_count[l.to] == 1;
-    if (!strands_from && !strands_to) {
-      candidates.push_back(i);
-    }
-  }
-  if (candidates.empty()) {
-    return false;
-  }
-  links_.erase(links_.begin() + static_cast<std::ptrdiff_t>(candidates[rng.below(candidates.size())]));
-  return true;
-}
-
-bool CppnGenome::mutateAddNeuron(InnovationDatabase& innovations, Rng& rng) {
-  std::vector<std::size_t> candidates;
-  for (std::size_t i = 0; i < links_.size(); ++i) {
-    if (links_[i].enabled && findNode(links_[i].from)->kind != CppnNodeKind::kBias) {
-      candidates.push_back(i);
-    }
-  }
-  if (candidates.empty()) {
-    return false;
-  }
-  CppnLinkGene& split = links_[candidates[rng.below(candidates.size())]];
-  split.enabled = false;
-  const std::uint32_t from = split.from;
-  const std::uint32_t to = split.to;
-  const double weight = split.weight;  // copied: insertLink below invalidates `split`
-  const std::uint32_t node = innovations.splitNode(from, to, [this](std::uint32_t id) { return hasNode(id); });
-  insertNode(CppnNodeGene{node, CppnNodeKind::kHidden, randomActivation(rng)});
-  const std::uint32_t in_innovation = innovations.linkInnovation(from, node);
-  const std::uint32_t out_innovation = innovations.linkInnovation(node, to);
-  insertLink(CppnLinkGene{in_innovation, from, node, 1.0, true});
-  insertLink(CppnLinkGene{out_innovation, node, to, weight, true});
-  return true;
-}
-
-bool CppnGenome::mutateWeights(Rng& rng, const CppnConfig& config) {
-  if (links_.empty()) {
-    return false;
-  }
-  for (CppnLinkGene& l : links_) {
-    double w = l.weight;
-    if (rng.bernoulli(cppn::kWeightReplacementRate)) {
-      w = rng.uniform(-config.weight_replacement_max_power, config.weight_replacement_max_power);
-    } else {
-      w += rng.uniform(-config.weight_mutation_max_power, config.weight_mutation_max_power);
-    }
-    l.weight = std::clamp(w, -config.max_weight, config.max_weight);
-  }
-  return true;
-}
-
-bool CppnGenome::mutateActivation(Rng& rng) {
-  std::vector<std::size_t> hidden;
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    if (nodes_[i].kind == CppnNodeKind::kHidden) {
-      hidden.push_back(i);
-    }
-  }
-  if (hidden.empty()) {
-    return false;
-  }
-  CppnNodeGene& node = nodes_[hidden[rng.below(hidden.size())]];
-  // One of the other activations, equally likely.
-  const auto offset = 1U + rng.below(static_cast<std::uint64_t>(cppn::kNumActivations - 1));
-  node.activation = static_cast<CppnActivation>((static_cast<std::uint64_t>(node.activation) + offset) %
-                                                static_cast<std::uint64_t>(cppn::kNumActivations));
-  return true;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Crossover
@@ -631,6 +420,7 @@ CppnGenomeRecord CppnGenome::toRecord() const {
     r.node_ids.push_back(n.id);
     r.node_kinds.push_back(static_cast<std::uint8_t>(n.kind));
     r.node_activations.push_back(static_cast<std::uint8_t>(n.activation));
+    r.node_slopes.push_back(n.slope);
   }
   for (const CppnLinkGene& l : links_) {
     r.link_innovations.push_back(l.innovation);
@@ -649,6 +439,18 @@ CppnGenome CppnGenome::fromRecord(const CppnGenomeRecord& r) {
     out << "node arrays differ in length (node_ids " << n_nodes << ", node_kinds " << r.node_kinds.size()
         << ", node_activations " << r.node_activations.size() << ")";
     rejectGenome(out.str());
+  }
+  if (!r.node_slopes.empty() && r.node_slopes.size() != n_nodes) {
+    rejectGenome("node_slopes has " + std::to_string(r.node_slopes.size()) + " entries for " + std::to_string(n_nodes) +
+                 " nodes (it may be empty: every slope 1)");
+  }
+  // The bias is node 4 (the chain length, MultiNEAT's last input) if that node says so, else 0.
+  std::uint32_t bias = static_cast<std::uint32_t>(cppn::kInputConstant);
+  for (std::size_t i = 0; i < n_nodes; ++i) {
+    if (r.node_ids[i] == static_cast<std::uint32_t>(cppn::kInputChainLength) &&
+        r.node_kinds[i] == static_cast<std::uint8_t>(CppnNodeKind::kBias)) {
+      bias = r.node_ids[i];
+    }
   }
   const std::size_t n_links = r.link_innovations.size();
   if (r.link_from.size() != n_links || r.link_to.size() != n_links || r.link_weights.size() != n_links ||
@@ -677,20 +479,24 @@ CppnGenome CppnGenome::fromRecord(const CppnGenomeRecord& r) {
     if (!ids.insert(id).second) {
       rejectGenome("duplicate node id " + std::to_string(id));
     }
-    const CppnNodeKind expected = expectedKind(id);
+    const CppnNodeKind expected = expectedKind(id, bias);
     if (kind != expected) {
       rejectGenome(where + " is " + kindName(kind) + ", but id " + std::to_string(id) + " must be " +
-                   kindName(expected) + " (ids 0 bias, 1..4 inputs, 5..9 outputs, 10.. hidden)");
+                   kindName(expected) + " (ids 0..4 inputs, one of 0 and 4 the bias, 5..9 outputs, 10.. hidden)");
+    }
+    const double slope = r.node_slopes.empty() ? 1.0 : r.node_slopes[i];
+    if (!std::isfinite(slope)) {
+      rejectGenome(where + " has a non-finite slope");
     }
     if (kind != CppnNodeKind::kHidden && activation != expectedFixedActivation(kind)) {
       rejectGenome(where + " (" + kindName(kind) + ") has activation " + activationName(activation) + ", not " +
                    activationName(expectedFixedActivation(kind)));
     }
-    g.nodes_.push_back(CppnNodeGene{id, kind, activation});
+    g.nodes_.push_back(CppnNodeGene{id, kind, activation, slope});
   }
   for (std::uint32_t id = 0; id < cppn::kFirstHiddenId; ++id) {
     if (ids.count(id) == 0) {
-      rejectGenome("fixed node " + std::to_string(id) + " (" + kindName(expectedKind(id)) + ") is missing");
+      rejectGenome("fixed node " + std::to_string(id) + " (" + kindName(expectedKind(id, bias)) + ") is missing");
     }
   }
   std::sort(g.nodes_.begin(), g.nodes_.end(), [](const CppnNodeGene& x, const CppnNodeGene& y) { return x.id < y.id; });
@@ -733,8 +539,7 @@ CppnGenome CppnGenome::fromRecord(const CppnGenomeRecord& r) {
     }
     g.links_.push_back(CppnLinkGene{r.link_innovations[i], from, to, r.link_weights[i], r.link_enabled[i] == 1U});
   }
-  std::sort(g.links_.begin(), g.links_.end(),
-            [](const CppnLinkGene& x, const CppnLinkGene& y) { return x.innovation < y.innovation; });
+  // The links keep the record's order: the genome's own (see the file comment of the header).
 
   // Recurrence over all link genes (a disabled gene may be enabled again through crossover).
   std::vector<std::vector<std::size_t>> out(g.nodes_.size());

@@ -89,17 +89,14 @@ std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig
         continue;  // taken: this branch ends here
       }
       const int depth = parent.depth + 1;
-      const CppnOutputs out = network.evaluate(cppnInputs(cell[0], cell[1], cell[2], depth));
+      // The CPPN is queried in the original code's development frame, where the core's front
+      // is -y and its left +x: our cell (x, y, z) is its (y, -x, z).
+      const CppnOutputs out = network.evaluate(cppnInputs(cell[1], -cell[0], cell[2], depth));
       const int type_output = choose(out, cppn::kOutputEmpty, kTypeChoices, lowest);
       if (type_output == cppn::kOutputEmpty) {
         continue;  // empty: the cell stays claimed
       }
       const ModuleType type = type_output == cppn::kOutputBrick ? ModuleType::kBrick : ModuleType::kHinge;
-      if (type == ModuleType::kHinge && cell[0] == 0 && cell[1] == 0) {
-        // Straight above or below the core: the brain genotype has no cell for a hinge there
-        // (its 2D projection is the core's cell), so the slot stays empty, as if the CPPN said so.
-        continue;
-      }
       const int rotation = choose(out, cppn::kOutputRotation0, kRotationChoices, lowest) - cppn::kOutputRotation0;
       specs.push_back(ModuleSpec{static_cast<int>(type), rotation, parent.index, s});
       queue.push_back(

@@ -81,8 +81,11 @@ std::vector<std::size_t> survivorIndices(const std::vector<double>& old_fitness,
                                          std::size_t keep) {
   std::vector<std::size_t> order(old_fitness.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&old_fitness](std::size_t a, std::size_t b) { return old_fitness[a] > old_fitness[b]; });
+  // The original's topn reverses a stable ascending argsort: by fitness, the later one first on
+  // ties (exact ties are common at 0, the fitness of a body without hinges).
+  std::sort(order.begin(), order.end(), [&old_fitness](std::size_t a, std::size_t b) {
+    return old_fitness[a] > old_fitness[b] || (old_fitness[a] == old_fitness[b] && a > b);
+  });
   order.resize(std::min(keep, order.size()));
   for (std::size_t j = 0; j < offspring; ++j) {
     order.push_back(old_fitness.size() + j);
@@ -145,7 +148,7 @@ std::uint64_t Evolution::learningSeed(std::uint32_t id) const {
 Individual Evolution::makeIndividual(std::uint32_t generation, std::vector<std::uint32_t> parents,
                                      CppnGenome body_genome, BrainGenotype brain) {
   Body body = developBody(body_genome, config_.robot, config_.cppn);
-  const CpgLayout layout = CpgLayout::fromBody(body, config_.cpg.neighbour_distance);
+  const CpgLayout layout = CpgLayout::fromBody(body, config_.cpg);
   std::vector<double> inherited = brain.read(layout);
   Individual born{next_id_++,
                   generation,
@@ -255,7 +258,7 @@ void Evolution::setLearned(std::uint32_t id, const LearningResult& result) {
   const bool write_back =
       isLamarckian(mode_) || (born.generation == 0 && config_.evolution.darwinian_initial_write_back);
   if (write_back && result.learned) {
-    born.brain.writeBack(CpgLayout::fromBody(born.body, config_.cpg.neighbour_distance), result.weights);
+    born.brain.writeBack(CpgLayout::fromBody(born.body, config_.cpg), result.weights);
   }
   born.result = result;
   born.has_result = true;

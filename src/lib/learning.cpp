@@ -19,7 +19,7 @@ LearningOutcome learnBrain(const Body& body, const std::vector<double>& inherite
     }
     return outcome;  // fitness 0, not learned, no evaluation
   }
-  const CpgLayout layout = CpgLayout::fromBody(body, config.cpg.neighbour_distance);
+  const CpgLayout layout = CpgLayout::fromBody(body, config.cpg);
   const std::string problem = checkWeights(layout, inherited);
   if (!problem.empty()) {
     throw std::invalid_argument("inherited weights: " + problem);

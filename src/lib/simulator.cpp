@@ -80,7 +80,7 @@ int stepsPer(double period, double timestep, const char* what) {
 Simulator::Simulator(const Body& body, const Config& config)
     : body_(body),
       config_(config),
-      layout_(CpgLayout::fromBody(body, config.cpg.neighbour_distance)),
+      layout_(CpgLayout::fromBody(body, config.cpg)),
       mjcf_(buildMjcf(body, config.robot, config.physics)),
       model_(compileMjcf(mjcf_)) {
   mju_user_warning = quietWarning;

@@ -122,15 +122,16 @@ TEST(BrainGenotype, SizesForThePaperGrid) {
   const BrainConfig config;
   ASSERT_EQ(config.grid_size, 21);
   const BrainGenotype g(config.grid_size);
-  EXPECT_EQ(g.cellCount(), 440);
+  // 441 cells: the paper's 440 and the core's own, for a hinge straight above or below the core.
+  EXPECT_EQ(g.cellCount(), 441);
   EXPECT_EQ(BrainGenotype::kSlotsPerCell, 14);
-  EXPECT_EQ(g.values().size(), 440U * 14U);
+  EXPECT_EQ(g.values().size(), 441U * 14U);
   EXPECT_EQ(g.halfExtent(), 10);
   Rng rng(1);
-  EXPECT_EQ(BrainGenotype::random(config, rng).values().size(), 6160U);
+  EXPECT_EQ(BrainGenotype::random(config, rng).values().size(), 6174U);
 }
 
-TEST(BrainGenotype, RowsCoverEveryCellButTheCentreExactlyOnce) {
+TEST(BrainGenotype, RowsCoverEveryCellExactlyOnce) {
   for (int grid : {3, 5, 21}) {
     const BrainGenotype g(grid);
     const int h = grid / 2;
@@ -138,34 +139,26 @@ TEST(BrainGenotype, RowsCoverEveryCellButTheCentreExactlyOnce) {
     for (int y = -h; y <= h; ++y) {
       for (int x = -h; x <= h; ++x) {
         EXPECT_EQ(g.cellIndex(x, y), x + grid * y + (grid * grid) / 2);
-        if (x == 0 && y == 0) {
-          continue;
-        }
         const int row = g.rowOf(x, y);
         EXPECT_GE(row, 0);
         EXPECT_LT(row, g.cellCount());
         rows.insert(row);
       }
     }
-    EXPECT_EQ(static_cast<int>(rows.size()), grid * grid - 1) << "grid " << grid;
+    EXPECT_EQ(static_cast<int>(rows.size()), grid * grid) << "grid " << grid;
   }
   const BrainGenotype g(21);
   EXPECT_EQ(g.rowOf(-10, -10), 0);
-  EXPECT_EQ(g.rowOf(10, 10), 439);
-  EXPECT_EQ(g.rowOf(-1, 0), 219);  // index 219, before the centre (220)
-  EXPECT_EQ(g.rowOf(1, 0), 220);   // index 221, after the centre: row 220
+  EXPECT_EQ(g.rowOf(10, 10), 440);
+  EXPECT_EQ(g.rowOf(-1, 0), 219);
+  EXPECT_EQ(g.rowOf(0, 0), 220);  // the core's cell
+  EXPECT_EQ(g.rowOf(1, 0), 221);
   EXPECT_EQ(g.rowOf(0, -1), 199);
-  EXPECT_EQ(g.rowOf(0, 1), 240);
+  EXPECT_EQ(g.rowOf(0, 1), 241);
 }
 
-TEST(BrainGenotype, RowOfRejectsTheCentreAndCellsOutsideTheGrid) {
+TEST(BrainGenotype, RowOfRejectsCellsOutsideTheGrid) {
   const BrainGenotype g(21);
-  try {
-    g.rowOf(0, 0);
-    FAIL() << "the centre has no row";
-  } catch (const std::out_of_range& e) {
-    EXPECT_NE(std::string(e.what()).find("core's cell"), std::string::npos) << e.what();
-  }
   for (const auto& cell : std::vector<std::array<int, 2>>{{11, 0}, {-11, 0}, {0, 11}, {0, -11}, {30, -30}}) {
     try {
       g.rowOf(cell[0], cell[1]);
@@ -176,14 +169,14 @@ TEST(BrainGenotype, RowOfRejectsTheCentreAndCellsOutsideTheGrid) {
   }
   EXPECT_THROW(g.flatIndex(BrainSlotKey{1, 0, 14}), std::out_of_range);
   EXPECT_THROW(g.flatIndex(BrainSlotKey{1, 0, -1}), std::out_of_range);
-  EXPECT_THROW(g.at(440, 0), std::out_of_range);
+  EXPECT_THROW(g.at(441, 0), std::out_of_range);
 }
 
 TEST(BrainGenotype, ConstructionValidates) {
   EXPECT_THROW(BrainGenotype(22), std::invalid_argument);
   EXPECT_THROW(BrainGenotype(1), std::invalid_argument);
-  EXPECT_THROW(BrainGenotype(21, std::vector<double>(6159, 0.0)), std::invalid_argument);
-  std::vector<double> values(6160, 0.5);
+  EXPECT_THROW(BrainGenotype(21, std::vector<double>(6173, 0.0)), std::invalid_argument);
+  std::vector<double> values(6174, 0.5);
   const BrainGenotype ok(21, values);
   EXPECT_EQ(ok.values(), values);
   values[17] = std::nan("");
@@ -193,7 +186,7 @@ TEST(BrainGenotype, ConstructionValidates) {
   try {
     BrainGenotype(21, std::vector<double>(10, 0.0));
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("440 cells x 14 = 6160"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("441 cells x 14 = 6174"), std::string::npos) << e.what();
   }
 }
 
@@ -222,16 +215,16 @@ TEST(BrainGenotype, PlusRobotMatchesTheHandDerivedTable) {
     int x, y, index, row, slot, dx, dy;
   };
   // weight index -> cell (x, y), cell index, array row, slot, relative offset (dx, dy)
-  const std::vector<Row> table{{1, 0, 221, 220, 0, 0, 0},     // 0: w of hinge 0 at (1,0)
+  const std::vector<Row> table{{1, 0, 221, 221, 0, 0, 0},     // 0: w of hinge 0 at (1,0)
                                {0, -1, 199, 199, 0, 0, 0},    // 1: w of hinge 1 at (0,-1)
                                {-1, 0, 219, 219, 0, 0, 0},    // 2: w of hinge 2 at (-1,0)
-                               {0, 1, 241, 240, 0, 0, 0},     // 3: w of hinge 3 at (0,1)
-                               {1, 0, 221, 220, 5, -1, -1},   // 4: coupling hinges 0-1, at (1,0) to (0,-1)
-                               {1, 0, 221, 220, 11, -2, 0},   // 5: coupling hinges 0-2, at (1,0) to (-1,0)
-                               {0, 1, 241, 240, 8, 1, -1},    // 6: coupling hinges 0-3, at (0,1) to (1,0)
+                               {0, 1, 241, 241, 0, 0, 0},     // 3: w of hinge 3 at (0,1)
+                               {1, 0, 221, 221, 5, -1, -1},   // 4: coupling hinges 0-1, at (1,0) to (0,-1)
+                               {1, 0, 221, 221, 11, -2, 0},   // 5: coupling hinges 0-2, at (1,0) to (-1,0)
+                               {0, 1, 241, 241, 8, 1, -1},    // 6: coupling hinges 0-3, at (0,1) to (1,0)
                                {-1, 0, 219, 219, 8, 1, -1},   // 7: coupling hinges 1-2, at (-1,0) to (0,-1)
-                               {0, 1, 241, 240, 12, 0, -2},   // 8: coupling hinges 1-3, at (0,1) to (0,-1)
-                               {0, 1, 241, 240, 5, -1, -1}};  // 9: coupling hinges 2-3, at (0,1) to (-1,0)
+                               {0, 1, 241, 241, 12, 0, -2},   // 8: coupling hinges 1-3, at (0,1) to (0,-1)
+                               {0, 1, 241, 241, 5, -1, -1}};  // 9: coupling hinges 2-3, at (0,1) to (-1,0)
   ASSERT_EQ(layout.parameterCount(), 10);
   ASSERT_EQ(layout.oscillatorCount(), 4);
   const BrainGenotype g(21);
@@ -257,7 +250,7 @@ TEST(BrainGenotype, PlusRobotMatchesTheHandDerivedTable) {
     EXPECT_EQ(layout.couplingParameters()[c], static_cast<int>(c) + 4);
   }
   // Reading a genotype whose gene (row, slot) holds row * 100 + slot gives the table back.
-  std::vector<double> coded(6160);
+  std::vector<double> coded(6174);
   for (std::size_t i = 0; i < coded.size(); ++i) {
     coded[i] = static_cast<double>((i / 14) * 100 + i % 14);
   }
@@ -267,9 +260,32 @@ TEST(BrainGenotype, PlusRobotMatchesTheHandDerivedTable) {
   }
 }
 
+TEST(BrainGenotype, SeparateStackedHingesReadOneGeneAndTheLastWriteWins) {
+  // The original code: each stacked hinge its own entry of the weight vector, both read from
+  // their cell's slot 0, and the later entry is the one written back.
+  const Body body = stackedRobot();
+  const CpgLayout layout = CpgLayout::fromBody(body, neighbourDistance(), lamarck::StackedHinges::kSeparate);
+  ASSERT_EQ(layout.oscillatorCount(), 4);
+  const int p2 = layout.oscillatorParameters()[2];
+  const int p3 = layout.oscillatorParameters()[3];
+  EXPECT_NE(p2, p3);
+  EXPECT_EQ(layout.parameterKeys()[static_cast<std::size_t>(p2)], layout.parameterKeys()[static_cast<std::size_t>(p3)]);
+  Rng rng(6);
+  BrainGenotype g = BrainGenotype::random(BrainConfig{}, rng);
+  const std::vector<double> read = g.read(layout);
+  EXPECT_EQ(read[static_cast<std::size_t>(p2)], read[static_cast<std::size_t>(p3)]);
+  std::vector<double> learned(read.size());
+  for (std::size_t p = 0; p < learned.size(); ++p) {
+    learned[p] = static_cast<double>(p) + 0.5;
+  }
+  g.writeBack(layout, learned);
+  EXPECT_EQ(g.at(layout.parameterKeys()[static_cast<std::size_t>(p2)]),
+            learned[static_cast<std::size_t>(std::max(p2, p3))]);
+}
+
 TEST(BrainGenotype, StackedHingesShareTheirCellAndUseTheSameCellSlot) {
   const Body body = stackedRobot();
-  const CpgLayout layout = CpgLayout::fromBody(body, neighbourDistance());
+  const CpgLayout layout = CpgLayout::fromBody(body, neighbourDistance(), lamarck::StackedHinges::kShared);
   ASSERT_EQ(layout.oscillatorCount(), 4);
   // Hinges (breadth-first): (1,0,0), (0,1,0), (2,0,1), (2,0,2). The two at (2,0) share w_i.
   EXPECT_EQ(layout.oscillatorParameters()[2], layout.oscillatorParameters()[3]);
@@ -289,8 +305,9 @@ TEST(BrainGenotype, StackedHingesShareTheirCellAndUseTheSameCellSlot) {
   EXPECT_EQ(g.at(BrainSlotKey{2, 0, 13}), w[static_cast<std::size_t>(layout.couplingParameters().back())]);
 }
 
-TEST(BrainGenotype, HingeAboveTheCoreCannotBeMapped) {
-  // A hinge stacked above the core has 2D cell (0, 0), which has no row in the genotype.
+TEST(BrainGenotype, HingeAboveTheCoreReadsTheCoresCell) {
+  // A hinge stacked above the core has 2D cell (0, 0): its genes are the core cell's (row 220),
+  // as the original code reads its array's core cell.
   const Body body = Body::fromSpecs({{kCore, 0, -1, 0},
                                      {kHinge, 1, 0, 0},   // (1,0,0), rolled
                                      {kBrick, 0, 1, 0},   // (2,0,0)
@@ -302,11 +319,12 @@ TEST(BrainGenotype, HingeAboveTheCoreCannotBeMapped) {
   const CpgLayout layout = CpgLayout::fromBody(body, neighbourDistance());
   Rng rng(9);
   BrainGenotype g = BrainGenotype::random(BrainConfig{}, rng);
-  const BrainGenotype before = g;
-  EXPECT_THROW(g.read(layout), std::out_of_range);
-  EXPECT_THROW(g.writeBack(layout, std::vector<double>(static_cast<std::size_t>(layout.parameterCount()), 1.0)),
-               std::out_of_range);
-  EXPECT_EQ(g, before);  // nothing written
+  const std::vector<double> w = g.read(layout);
+  EXPECT_EQ(w[1], g.at(220, 0));
+  std::vector<double> learned(w.size(), 1.5);
+  g.writeBack(layout, learned);
+  EXPECT_EQ(g.at(220, 0), 1.5);
+  EXPECT_EQ(g.read(layout), learned);
 }
 
 TEST(BrainGenotype, WriteBackRejectsBadVectorsAndWritesNothing) {
@@ -337,26 +355,21 @@ TEST(BrainGenotype, WriteBackThenReadIsExactOverRandomBodies) {
   for (int trial = 0; trial < 3000; ++trial) {
     const Body body = randomBody(rng);
     ++bodies;
-    const CpgLayout layout = CpgLayout::fromBody(body, neighbourDistance());
+    const CpgLayout layout = CpgLayout::fromBody(body, neighbourDistance(), lamarck::StackedHinges::kShared);
     BrainGenotype g = BrainGenotype::random(config, rng);
     const BrainGenotype before = g;
     std::vector<double> w(static_cast<std::size_t>(layout.parameterCount()));
     for (double& v : w) {
       v = rng.normal(0.0, 2.0);
     }
-    if (hasHingeAtCentre(body)) {
-      ++at_centre;
-      EXPECT_THROW(g.writeBack(layout, w), std::out_of_range);
-      EXPECT_EQ(g, before);
-      continue;
-    }
+    at_centre += hasHingeAtCentre(body) ? 1 : 0;
     with_hinges += body.hinges().empty() ? 0 : 1;
     max_params = std::max(max_params, layout.parameterCount());
     ASSERT_EQ(g.read(layout).size(), static_cast<std::size_t>(layout.parameterCount()));
     g.writeBack(layout, w);
     ASSERT_TRUE(bitIdentical(g.read(layout), w)) << "trial " << trial;
-    ASSERT_EQ(g.values().size(), 6160U);
-    ASSERT_EQ(g.cellCount(), 440);
+    ASSERT_EQ(g.values().size(), 6174U);
+    ASSERT_EQ(g.cellCount(), 441);
 
     // The locations the body uses, each once.
     std::set<std::size_t> used;

@@ -114,12 +114,18 @@ TEST(Cpg, HingesSharingACellShareWeights) {
   ASSERT_EQ(body.hinges().size(), 2U);
   EXPECT_EQ(body.module(body.hinges()[0]).grid[2], 1);
   EXPECT_EQ(body.module(body.hinges()[1]).grid[2], -1);
-  const CpgLayout layout = CpgLayout::fromBody(body, 2);
+  const CpgLayout layout = CpgLayout::fromBody(body, 2, lamarck::StackedHinges::kShared);
   // One shared internal weight, one coupling at slot 13 (0, 0).
   EXPECT_EQ(layout.parameterCount(), 2);
   EXPECT_EQ(layout.oscillatorParameters(), (std::vector<int>{0, 0}));
   ASSERT_EQ(layout.couplings().size(), 1U);
   EXPECT_EQ(layout.parameterKeys()[1].slot, 13);
+  // Separate (the original code): each hinge its own internal weight at the same location.
+  const CpgLayout separate = CpgLayout::fromBody(body, 2, lamarck::StackedHinges::kSeparate);
+  EXPECT_EQ(separate.parameterCount(), 3);
+  EXPECT_EQ(separate.oscillatorParameters(), (std::vector<int>{0, 1}));
+  EXPECT_EQ(separate.parameterKeys()[0], separate.parameterKeys()[1]);
+  EXPECT_EQ(separate.parameterKeys()[2].slot, 13);
 }
 
 TEST(Cpg, RejectsBadWeightVectors) {

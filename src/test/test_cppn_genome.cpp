@@ -136,6 +136,13 @@ void addLink(CppnGenomeRecord& r, std::uint32_t innovation, std::uint32_t from, 
   r.link_enabled.push_back(enabled ? 1 : 0);
 }
 
+/// `c` with the uniform operator set, whose operators these tests check one by one
+/// (test_cppn_multineat.cpp checks MultiNEAT's).
+CppnConfig uniformOps(CppnConfig c = CppnConfig{}) {
+  c.mutation_operator = lamarck::CppnMutationOperator::kUniform;
+  return c;
+}
+
 /// A configuration that makes structural mutations frequent, to reach large genomes quickly.
 CppnConfig structuralConfig() {
   CppnConfig c;
@@ -149,15 +156,24 @@ CppnConfig structuralConfig() {
 
 }  // namespace
 
-TEST(CppnActivations, Values) {
-  EXPECT_DOUBLE_EQ(lamarck::applyActivation(CppnActivation::kTanh, 0.5), std::tanh(0.5));
-  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kSignedStep, 0.1), 1.0);
-  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kSignedStep, 0.0), -1.0);
-  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kSignedStep, -3.0), -1.0);
-  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kSignedGauss, 0.0), 1.0);
-  EXPECT_NEAR(lamarck::applyActivation(CppnActivation::kSignedGauss, 10.0), -1.0, 1e-12);
-  EXPECT_DOUBLE_EQ(lamarck::applyActivation(CppnActivation::kSignedSine, 0.7), std::sin(0.7));
-  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kLinear, -2.5), -2.5);
+TEST(CppnActivations, ValuesWithSlopeOne) {
+  EXPECT_DOUBLE_EQ(lamarck::applyActivation(CppnActivation::kTanh, 1.0, 0.5), std::tanh(0.5));
+  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kSignedStep, 1.0, 0.1), 1.0);
+  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kSignedStep, 1.0, 0.0), -1.0);
+  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kSignedStep, 1.0, -3.0), -1.0);
+  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kSignedGauss, 1.0, 0.0), 1.0);
+  EXPECT_NEAR(lamarck::applyActivation(CppnActivation::kSignedGauss, 1.0, 10.0), -1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(lamarck::applyActivation(CppnActivation::kSignedSine, 1.0, 0.7), std::sin(0.7));
+  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kLinear, 1.0, -2.5), -2.5);
+}
+
+TEST(CppnActivations, SlopeScalesTheArgumentOfTanhGaussAndSine) {
+  // MultiNEAT: tanh(A x), 2 exp(-A x^2) - 1, sin(A x); step and linear ignore A.
+  EXPECT_DOUBLE_EQ(lamarck::applyActivation(CppnActivation::kTanh, 3.025, 0.2), std::tanh(0.605));
+  EXPECT_DOUBLE_EQ(lamarck::applyActivation(CppnActivation::kSignedGauss, 4.0, 0.5), 2.0 * std::exp(-1.0) - 1.0);
+  EXPECT_DOUBLE_EQ(lamarck::applyActivation(CppnActivation::kSignedSine, 0.5, 1.2), std::sin(0.6));
+  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kSignedStep, 6.0, -0.01), -1.0);
+  EXPECT_EQ(lamarck::applyActivation(CppnActivation::kLinear, 6.0, 0.3), 0.3);
 }
 
 TEST(CppnGenome, MinimalIsFullyConnectedWithZeroWeights) {
@@ -237,7 +253,7 @@ TEST(CppnMutation, AddLinkAddsOneFeedForwardLink) {
     CppnGenome g = CppnGenome::random(db, rng, structuralConfig());
     for (int k = 0; k < 30; ++k) {
       const CppnGenome before = g;
-      if (!g.mutateAddLink(db, rng, config)) {
+      if (!g.applyMutation(CppnMutation::kAddLink, db, rng, uniformOps(config))) {
         EXPECT_EQ(g, before);
         break;
       }
@@ -262,10 +278,10 @@ TEST(CppnMutation, AddLinkSaturatesWithoutCycles) {
   Rng rng(7);
   CppnGenome g = CppnGenome::random(db, rng, config);
   for (int k = 0; k < 6; ++k) {
-    ASSERT_TRUE(g.mutateAddNeuron(db, rng));
+    ASSERT_TRUE(g.applyMutation(CppnMutation::kAddNeuron, db, rng, uniformOps()));
   }
   int added = 0;
-  while (g.mutateAddLink(db, rng, config)) {
+  while (g.applyMutation(CppnMutation::kAddLink, db, rng, uniformOps(config))) {
     ++added;
     ASSERT_TRUE(valid(g, config));
   }
@@ -297,7 +313,7 @@ TEST(CppnMutation, RemoveLinkRemovesOneAndStrandsNoHiddenNode) {
     CppnGenome g = CppnGenome::random(db, rng, structuralConfig());
     for (int k = 0; k < 40; ++k) {
       const CppnGenome before = g;
-      if (!g.mutateRemoveLink(rng)) {
+      if (!g.applyMutation(CppnMutation::kRemoveLink, db, rng, uniformOps())) {
         EXPECT_EQ(g, before);
         break;
       }
@@ -328,7 +344,7 @@ TEST(CppnMutation, AddNeuronSplitsAnEnabledLink) {
     CppnGenome g = CppnGenome::random(db, rng, CppnConfig{});
     for (int k = 0; k < 10; ++k) {
       const CppnGenome before = g;
-      ASSERT_TRUE(g.mutateAddNeuron(db, rng));
+      ASSERT_TRUE(g.applyMutation(CppnMutation::kAddNeuron, db, rng, uniformOps()));
       ASSERT_TRUE(valid(g)) << "seed " << seed << " step " << k;
       ASSERT_EQ(g.nodes().size(), before.nodes().size() + 1);
       ASSERT_EQ(g.links().size(), before.links().size() + 2);
@@ -373,7 +389,7 @@ TEST(CppnMutation, AddNeuronDrawsEveryActivation) {
     InnovationDatabase db;
     Rng rng(seed);
     CppnGenome g = CppnGenome::minimal(db);
-    ASSERT_TRUE(g.mutateAddNeuron(db, rng));
+    ASSERT_TRUE(g.applyMutation(CppnMutation::kAddNeuron, db, rng, uniformOps()));
     ++seen[g.findNode(cppn::kFirstHiddenId)->activation];
   }
   ASSERT_EQ(seen.size(), 5U);
@@ -390,7 +406,7 @@ TEST(CppnMutation, WeightsArePerturbedOrReplacedAndClamped) {
     CppnGenome g = CppnGenome::random(db, rng, config);
     for (int k = 0; k < 20; ++k) {
       const CppnGenome before = g;
-      ASSERT_TRUE(g.mutateWeights(rng, config));
+      ASSERT_TRUE(g.applyMutation(CppnMutation::kWeights, db, rng, uniformOps(config)));
       ASSERT_TRUE(valid(g, config));
       ASSERT_EQ(g.links().size(), before.links().size());
       for (std::size_t i = 0; i < g.links().size(); ++i) {
@@ -409,7 +425,7 @@ TEST(CppnMutation, WeightsArePerturbedOrReplacedAndClamped) {
   Rng rng(3);
   CppnGenome g = CppnGenome::minimal(db);
   for (int k = 0; k < 30; ++k) {
-    g.mutateWeights(rng, config);
+    g.applyMutation(CppnMutation::kWeights, db, rng, uniformOps(config));
   }
   for (const CppnLinkGene& l : g.links()) {
     EXPECT_LE(std::abs(l.weight), 0.05);
@@ -420,13 +436,13 @@ TEST(CppnMutation, ActivationChangeTouchesOneHiddenNode) {
   InnovationDatabase db;
   Rng rng(11);
   CppnGenome g = CppnGenome::minimal(db);
-  EXPECT_FALSE(g.mutateActivation(rng));  // no hidden node yet
+  EXPECT_FALSE(g.applyMutation(CppnMutation::kActivation, db, rng, uniformOps()));  // no hidden node yet
   for (int k = 0; k < 4; ++k) {
-    ASSERT_TRUE(g.mutateAddNeuron(db, rng));
+    ASSERT_TRUE(g.applyMutation(CppnMutation::kAddNeuron, db, rng, uniformOps()));
   }
   for (int k = 0; k < 200; ++k) {
     const CppnGenome before = g;
-    ASSERT_TRUE(g.mutateActivation(rng));
+    ASSERT_TRUE(g.applyMutation(CppnMutation::kActivation, db, rng, uniformOps()));
     ASSERT_TRUE(valid(g));
     int changed = 0;
     for (std::size_t i = 0; i < g.nodes().size(); ++i) {
@@ -455,12 +471,12 @@ TEST(CppnMutation, ManyRandomSequencesStayValid) {
 }
 
 TEST(CppnMutation, RouletteFollowsTheProbabilities) {
-  const CppnConfig config;
+  const CppnConfig config = uniformOps();
   InnovationDatabase db;
   Rng rng(5);
   CppnGenome g = CppnGenome::random(db, rng, config);
   for (int k = 0; k < 5; ++k) {
-    g.mutateAddNeuron(db, rng);  // so that every operator is possible
+    g.applyMutation(CppnMutation::kAddNeuron, db, rng, uniformOps());  // so that every operator is possible
   }
   std::map<CppnMutation, int> count;
   constexpr int kDraws = 20000;
@@ -522,7 +538,7 @@ TEST(CppnInnovations, SameSplitInTwoGenomesGetsTheSameNumbers) {
   const CppnGenome b0 = CppnGenome::random(db, rng_b, config);
   ASSERT_NE(a0, b0);
   CppnGenome a = a0;
-  ASSERT_TRUE(a.mutateAddNeuron(db, rng_a));
+  ASSERT_TRUE(a.applyMutation(CppnMutation::kAddNeuron, db, rng_a, uniformOps()));
   const std::uint32_t nodes_after_a = db.nextNodeId();
   const std::uint32_t innovations_after_a = db.nextInnovation();
   const CppnLinkGene* split_a = nullptr;
@@ -538,7 +554,7 @@ TEST(CppnInnovations, SameSplitInTwoGenomesGetsTheSameNumbers) {
     CppnGenome b = b0;
     Rng rng(seed);
     InnovationDatabase db_copy = db;
-    ASSERT_TRUE(b.mutateAddNeuron(db_copy, rng));
+    ASSERT_TRUE(b.applyMutation(CppnMutation::kAddNeuron, db_copy, rng, uniformOps()));
     const CppnLinkGene* split_b = b.findLink(split_a->innovation);
     if (split_b == nullptr || split_b->enabled || !b0.findLink(split_a->innovation)->enabled) {
       continue;
@@ -714,8 +730,8 @@ TEST(CppnCrossover, MatchingGenesComeFromBothParentsAtRandom) {
   CppnGenome a = CppnGenome::minimal(db);
   CppnGenome b = CppnGenome::minimal(db);
   const CppnConfig config;
-  a.mutateWeights(rng, config);
-  b.mutateWeights(rng, config);
+  a.applyMutation(CppnMutation::kWeights, db, rng, uniformOps(config));
+  b.applyMutation(CppnMutation::kWeights, db, rng, uniformOps(config));
   int from_a = 0;
   int from_b = 0;
   for (int k = 0; k < 40; ++k) {
@@ -782,7 +798,9 @@ TEST(CppnRecord, AcceptsAnyOrderOfGenes) {
   std::reverse(r.node_activations.begin(), r.node_activations.end());
   const CppnGenome g = CppnGenome::fromRecord(r);
   EXPECT_EQ(g.nodes().front().id, 0U);
-  EXPECT_EQ(g.links().front().innovation, 3U);
+  // Nodes are sorted by id; links keep the genome's own order, which mutation depends on.
+  EXPECT_EQ(g.links().front().innovation, 30U);
+  EXPECT_EQ(g.links().back().innovation, 3U);
   EXPECT_TRUE(valid(g));
 }
 

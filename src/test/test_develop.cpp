@@ -87,7 +87,7 @@ CppnConfig indexOrder() {
 
 TEST(Develop, AllBricksFillTheGridBreadthFirstAndStopAtTheLimit) {
   // Brick always wins; rotation ties go to 0.
-  const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputBrick, 1.0}});
+  const CppnGenome g = handMade({{cppn::kInputConstant, cppn::kOutputBrick, 1.0}});
   const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, RobotConfig{}, indexOrder());
   // Worked by hand: the core's four bricks, the front brick's three children, then the right
   // brick (facing -y): front (0,-2), left would be (1,-1), already taken by the front brick's
@@ -107,7 +107,7 @@ TEST(Develop, TheOriginalCoreSlotOrderGrowsTheLeftBranchFirst) {
   // The default visits the core's slots front, left, back, right. By hand: four bricks on the
   // core, the front brick's three children, then the left brick (facing +y): front (0, 2), left
   // (-1, 1), and its right (1, 1) is taken; ten modules. Results come in slot-index order.
-  const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputBrick, 1.0}});
+  const CppnGenome g = handMade({{cppn::kInputConstant, cppn::kOutputBrick, 1.0}});
   ASSERT_EQ(CppnConfig{}.core_slot_order, (std::vector<std::string>{"front", "left", "back", "right"}));
   const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, RobotConfig{}, CppnConfig{});
   const std::vector<ModuleSpec> expected{
@@ -126,18 +126,18 @@ TEST(Develop, TheOriginalCoreSlotOrderGrowsTheLeftBranchFirst) {
 
 TEST(Develop, LowestOutputChoiceIsTheOriginalsArgmin) {
   // Brick is the highest output and empty ties hinge for the lowest: the first, empty, wins.
-  const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputBrick, 1.0}});
+  const CppnGenome g = handMade({{cppn::kInputConstant, cppn::kOutputBrick, 1.0}});
   CppnConfig lowest;
   lowest.output_choice = "lowest";
   EXPECT_EQ(lamarck::developBody(g, RobotConfig{}, lowest).size(), 1U);
   // A negative brick output is the lowest: every slot becomes a brick.
-  const CppnGenome negative = handMade({{cppn::kInputBias, cppn::kOutputBrick, -1.0}});
+  const CppnGenome negative = handMade({{cppn::kInputConstant, cppn::kOutputBrick, -1.0}});
   EXPECT_EQ(lamarck::developBody(negative, RobotConfig{}, lowest).size(), 10U);
   EXPECT_EQ(lamarck::developBody(negative, RobotConfig{}, CppnConfig{}).size(), 1U);
 }
 
 TEST(Develop, RespectsMaxModules) {
-  const CppnGenome g = handMade({{cppn::kInputBias, cppn::kOutputBrick, 1.0}});
+  const CppnGenome g = handMade({{cppn::kInputConstant, cppn::kOutputBrick, 1.0}});
   for (int limit = 1; limit <= 25; ++limit) {
     RobotConfig robot;
     robot.max_modules = limit;
@@ -151,7 +151,7 @@ TEST(Develop, RespectsMaxModules) {
 
 TEST(Develop, HingesAndRotationFollowTheHighestOutputs) {
   const CppnGenome g =
-      handMade({{cppn::kInputBias, cppn::kOutputHinge, 1.0}, {cppn::kInputBias, cppn::kOutputRotation90, 1.0}});
+      handMade({{cppn::kInputConstant, cppn::kOutputHinge, 1.0}, {cppn::kInputConstant, cppn::kOutputRotation90, 1.0}});
   const Body body = lamarck::developBody(g, RobotConfig{}, CppnConfig{});
   EXPECT_EQ(body.size(), 10U);
   EXPECT_EQ(body.count(ModuleType::kHinge), 9);
@@ -172,14 +172,15 @@ TEST(Develop, AnEmptyCellStaysClaimed) {
   // at x = 1 with chain length 2 or 3. The core's front cell (1,0,0) is therefore empty at depth
   // 1; the brick at (1,-1,0) (depth 2) later reaches it through its left slot at depth 3, where
   // the CPPN would say brick, but the cell is claimed, so nothing grows there.
-  const CppnGenome g = handMade({{cppn::kInputX, cppn::kOutputEmpty, 3.0},
+  // The CPPN is queried in the original's frame, where the body's x is -y.
+  const CppnGenome g = handMade({{cppn::kInputY, cppn::kOutputEmpty, -3.0},
                                  {cppn::kInputChainLength, cppn::kOutputEmpty, -2.0},
-                                 {cppn::kInputBias, cppn::kOutputEmpty, 1.0},
-                                 {cppn::kInputBias, cppn::kOutputBrick, 1.0}});
-  EXPECT_GT(g.evaluate(lamarck::cppnInputs(1, 0, 0, 1))[cppn::kOutputEmpty],
-            g.evaluate(lamarck::cppnInputs(1, 0, 0, 1))[cppn::kOutputBrick]);
-  EXPECT_LT(g.evaluate(lamarck::cppnInputs(1, 0, 0, 3))[cppn::kOutputEmpty],
-            g.evaluate(lamarck::cppnInputs(1, 0, 0, 3))[cppn::kOutputBrick]);
+                                 {cppn::kInputConstant, cppn::kOutputEmpty, 1.0},
+                                 {cppn::kInputConstant, cppn::kOutputBrick, 1.0}});
+  EXPECT_GT(g.evaluate(lamarck::cppnInputs(0, -1, 0, 1))[cppn::kOutputEmpty],
+            g.evaluate(lamarck::cppnInputs(0, -1, 0, 1))[cppn::kOutputBrick]);
+  EXPECT_LT(g.evaluate(lamarck::cppnInputs(0, -1, 0, 3))[cppn::kOutputEmpty],
+            g.evaluate(lamarck::cppnInputs(0, -1, 0, 3))[cppn::kOutputBrick]);
   RobotConfig robot;
   robot.max_modules = 20;
   const Body body = lamarck::developBody(g, robot, CppnConfig{});
@@ -247,4 +248,20 @@ TEST(Develop, IsDeterministicForAGenome) {
     const CppnGenome copy = CppnGenome::fromRecord(g.toRecord());
     EXPECT_TRUE(sameSpecs(lamarck::developBody(copy, robot, CppnConfig{}).specs(), first));
   }
+}
+
+TEST(Develop, HingesStraightAboveOrBelowTheCoreAreBuilt) {
+  // The original code builds them (and reads their brain genes from its array's core cell);
+  // so does development here, for some random genomes.
+  lamarck::InnovationDatabase db;
+  Rng rng(lamarck::deriveSeed(77, {static_cast<std::uint64_t>(lamarck::RandomPurpose::kTest)}));
+  int above = 0;
+  for (int trial = 0; trial < 50000 && above == 0; ++trial) {
+    const Body body = lamarck::developBody(CppnGenome::random(db, rng, CppnConfig{}), RobotConfig{}, CppnConfig{});
+    for (int h : body.hinges()) {
+      const auto& g = body.module(h).grid;
+      above += g[0] == 0 && g[1] == 0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(above, 0);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <set>
 #include <string>
 
@@ -103,9 +104,17 @@ TEST(Tournament, SizeOneIsUniformAndBadInputThrows) {
 
 TEST(SurvivorSelection, KeepsTheBestOldAndAllOffspring) {
   const std::vector<double> old{0.5, 2.0, -1.0, 2.0, 1.5, 0.0};
-  // keep 3 of 6: 2.0 (index 1), 2.0 (index 3, tie broken by index), 1.5 (index 4); then 2 newborns.
-  EXPECT_EQ(lamarck::survivorIndices(old, 2, 3), (std::vector<std::size_t>{1, 3, 4, 6, 7}));
+  // keep 3 of 6: the two at 2.0, the later first (index 3, then 1), then 1.5 (index 4); then 2 newborns.
+  EXPECT_EQ(lamarck::survivorIndices(old, 2, 3), (std::vector<std::size_t>{3, 1, 4, 6, 7}));
   EXPECT_EQ(lamarck::survivorIndices(old, 0, 10).size(), 6U);
+}
+
+TEST(SurvivorSelection, OnEqualFitnessTheLaterIndividualSurvives) {
+  // Bodies without hinges all score 0: of four at 0 with room for two, the last two stay, as
+  // the original's reversed stable argsort keeps them.
+  const std::vector<double> old{0.0, 0.0, 0.0, 0.0, 1.0};
+  EXPECT_EQ(lamarck::survivorIndices(old, 0, 3), (std::vector<std::size_t>{4, 3, 2}));
+  EXPECT_EQ(lamarck::nonSurvivors(old, 3), (std::vector<std::size_t>{0, 1}));
 }
 
 TEST(Inheritance, BrainComesFromTheFitterParent) {
@@ -239,12 +248,31 @@ TEST(BodyInheritance, MutationProbabilityOneMutatesEveryNewborn) {
   Config config = smallConfig();
   config.cppn.crossover = "first_parent";
   config.evolution.mutation_probability = 1.0;
+  config.cppn.mutation_operator = lamarck::CppnMutationOperator::kUniform;  // every mutation changes the genome
   const Evolution run = runAll(EvolutionMode::kLamarckian, 8, false, config);
   for (const auto& [id, born] : run.individuals()) {
     if (!born.parents.empty()) {
       EXPECT_FALSE(born.body_genome == run.individual(born.parents[0]).body_genome) << id;
     }
   }
+}
+
+TEST(BodyInheritance, MultiNeatsSevereNoOpLeavesSomeNewbornsWithTheFirstParentsGenome) {
+  Config config = smallConfig();
+  config.cppn.crossover = "first_parent";
+  config.evolution.mutation_probability = 1.0;
+  config.cppn.severe_mutation_prob = 1.0;  // every weight mutation is the no-op
+  config.cppn.add_neuron_prob = config.cppn.add_link_prob = config.cppn.remove_link_prob = 0.0;
+  config.cppn.mutate_activation_prob = 0.0;
+  const Evolution run = runAll(EvolutionMode::kLamarckian, 8, false, config);
+  int newborns = 0;
+  for (const auto& [id, born] : run.individuals()) {
+    if (!born.parents.empty()) {
+      ++newborns;
+      EXPECT_TRUE(born.body_genome == run.individual(born.parents[0]).body_genome) << id;
+    }
+  }
+  EXPECT_GT(newborns, 0);
 }
 
 TEST(Inheritance, DarwinianInitialWriteBackIsTheOriginalsLeak) {
@@ -401,9 +429,17 @@ TEST(Evolution, PopulationIsTheBestOldPlusOffspring) {
   const auto second = evolution.select();
   ASSERT_EQ(second.population.size(), 8U);
   std::vector<std::uint32_t> best_old = old;
-  std::stable_sort(best_old.begin(), best_old.end(), [&evolution](std::uint32_t a, std::uint32_t b) {
-    return evolution.individual(a).fitness() > evolution.individual(b).fitness();
+  // Fittest first; on ties the later member of the population first.
+  std::vector<std::size_t> rank(old.size());
+  std::iota(rank.begin(), rank.end(), 0);
+  std::sort(rank.begin(), rank.end(), [&](std::size_t a, std::size_t b) {
+    const double fa = evolution.individual(old[a]).fitness();
+    const double fb = evolution.individual(old[b]).fitness();
+    return fa > fb || (fa == fb && a > b);
   });
+  for (std::size_t k = 0; k < old.size(); ++k) {
+    best_old[k] = old[rank[k]];
+  }
   best_old.resize(4);
   std::vector<std::uint32_t> expected = best_old;
   expected.insert(expected.end(), newborns.begin(), newborns.end());

@@ -2,24 +2,25 @@
 // mapping to and from the CPG weight vector of one body (the paper's "Brain Genotype" section).
 //
 // Layout. The grid has G x G cells (G = BrainConfig::grid_size, odd), 2D coordinates
-// x, y in -(G-1)/2 .. (G-1)/2, the core at (0, 0). Every cell but the centre holds 14 weights:
+// x, y in -(G-1)/2 .. (G-1)/2, the core at (0, 0). Every cell holds 14 weights:
 //   slot 0      the internal weight w_i of a hinge at that cell,
 //   slots 1..13 the coupling to the cell at the relative offset kNeighbourOffsets[slot - 1]
 //               (the 12 cells within L1 distance 2, and slot 13 = (0, 0): the other hinge at
 //               the same 2D cell, when the body rises into z).
 // The cell index of (x, y) is the paper's
 //     index = x + G*y + (G*G)/2      (integer division),
-// which runs over 0 .. G*G-1 with the centre at (G*G)/2. The centre (the core's cell) has no
-// row, so the array row is
-//     row = index        for index <  (G*G)/2,
-//     row = index - 1    for index >  (G*G)/2,
-// giving exactly G*G - 1 rows (440 for G = 21). The flat value array is row-major: the weight of
-// (row, slot) is values()[row * 14 + slot].
+// which runs over 0 .. G*G-1 with the centre at (G*G)/2; it is also the array row. The centre
+// (the core's own cell) is used only by a hinge straight above or below the core, which the
+// original code builds and reads from its array's core cell as well; the paper's count of
+// G*G - 1 cells (440 for G = 21) leaves that cell out. The flat value array is row-major: the
+// weight of (row, slot) is values()[row * 14 + slot], G*G*14 values (441 x 14 for G = 21).
 //
 // Which cell and slot a CPG weight lives at is decided by CpgLayout (cpg.hpp): a coupling sits at
 // the cell with the larger index, at the slot of the other cell's relative position. read() and
 // writeBack() use exactly CpgLayout::parameterKeys(), so writeBack(layout, w) followed by
-// read(layout) returns w bit for bit and touches no other gene: Lamarckian inheritance.
+// read(layout) returns w bit for bit and touches no other gene: Lamarckian inheritance. (With
+// cpg.stacked_hinges = separate two entries may share a location; the later one is written last
+// and wins, as in the original code.)
 //
 // Only odd G is accepted: for even G the index formula does not describe a square grid centred on
 // the core (a centred grid has no middle cell, and the formula would alias cells of its edges).
@@ -41,7 +42,7 @@ class BrainGenotype {
   /// All genes zero. Throws std::invalid_argument unless grid_size is odd and at least 3.
   explicit BrainGenotype(int grid_size);
   /// From a flat row-major array (e.g. read back from a bag). Throws std::invalid_argument when
-  /// the size is not (G*G - 1) * 14 or a value is not finite.
+  /// the size is not G*G * 14 or a value is not finite.
   BrainGenotype(int grid_size, std::vector<double> values);
 
   /// Every gene drawn from N(0, init_sigma), in flat order.
@@ -53,26 +54,24 @@ class BrainGenotype {
   void mutate(const BrainConfig& config, Rng& rng);
 
   /// The CPG weight vector of a body (what the simulator takes): entry p is the gene at
-  /// layout.parameterKeys()[p]. Throws std::out_of_range when a key's cell has no row (outside the
-  /// grid, or the centre: a hinge stacked above the core at 2D cell (0, 0)).
+  /// layout.parameterKeys()[p]. Throws std::out_of_range when a key's cell is outside the grid.
   std::vector<double> read(const CpgLayout& layout) const;
 
-  /// Writes each entry of weights to exactly the cell and slot read() takes it from; no other gene
+  /// Writes each entry of weights, in order, to exactly the cell and slot read() takes it from
+  /// (entries sharing a location: the last one stays); no other gene
   /// changes. Throws std::invalid_argument when weights has the wrong length or a non-finite value
   /// and std::out_of_range as read() does; in either case nothing is written.
   void writeBack(const CpgLayout& layout, const std::vector<double>& weights);
 
   int gridSize() const { return grid_size_; }
-  /// Number of rows: G*G - 1.
-  int cellCount() const { return grid_size_ * grid_size_ - 1; }
+  /// Number of rows: G*G.
+  int cellCount() const { return grid_size_ * grid_size_; }
   /// Largest |x| and |y| of a cell: (G - 1) / 2.
   int halfExtent() const { return grid_size_ / 2; }
 
-  /// The paper's cell index x + G*y + (G*G)/2. Throws std::out_of_range outside the grid (the
-  /// centre is allowed here and gives (G*G)/2).
+  /// The paper's cell index x + G*y + (G*G)/2. Throws std::out_of_range outside the grid.
   int cellIndex(int x, int y) const;
-  /// Array row of a cell (see the header comment). Throws std::out_of_range for a cell outside
-  /// the grid and for the centre (0, 0), which has no row.
+  /// Array row of a cell: its index (see the header comment). Throws as cellIndex does.
   int rowOf(int x, int y) const;
   /// Index into values() of a genotype location. Throws std::out_of_range as rowOf does, and for
   /// a slot outside 0..13.

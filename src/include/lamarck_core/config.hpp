@@ -6,7 +6,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace YAML {
@@ -67,6 +69,13 @@ struct PhysicsConfig {
   double ground_size = 20.0;  ///< side of the square ground plane (m)
 };
 
+/// How hinges that share a 2D cell (stacked in z) take their CPG weights (cpg.stacked_hinges).
+enum class StackedHinges : std::uint8_t {
+  kSeparate,  ///< each its own weight vector entry; write-back keeps the last (the original code)
+  kShared,    ///< one entry per genotype location: stacked hinges share their weights
+};
+const std::vector<std::pair<StackedHinges, std::string>>& enumNames(StackedHinges*);
+
 struct CpgConfig {
   double initial_state = 0.70710678118654752;  ///< x and y of every oscillator at t = 0
   int neighbour_distance = 2;                  ///< couple hinges within this tree distance
@@ -74,6 +83,7 @@ struct CpgConfig {
   /// for limit 1) or "clip" (clip(x, -limit, limit), the original code).
   std::string output = "tanh";
   double output_limit = 1.0;  ///< the targets' bound (rad)
+  StackedHinges stacked_hinges = StackedHinges::kSeparate;
 };
 
 /// The point-navigation task (docs/reference.md, "task").
@@ -102,6 +112,28 @@ struct BrainConfig {
 };
 
 /// NEAT settings of the CPPN body genome (the MultiNEAT settings of the original code; docs/reference.md).
+/// How a body genome is mutated (cppn.mutation_operator).
+enum class CppnMutationOperator : std::uint8_t {
+  /// As MultiNEAT 0.10 ran it in the original code: a "severe" weight mutation that changes
+  /// nothing but reports success, the newest links always redrawn, remove-link never taking the
+  /// newest link and giving up silently, add-neuron deleting the link it splits, add-link by
+  /// MultiNEAT's split depth (docs/paper_vs_code.md, rows 17 to 21).
+  kMultiNeat,
+  /// One operator that always changes the genome: uniform choices among the valid candidates.
+  kUniform,
+};
+
+/// Which of the CPPN's inputs MultiNEAT's structural rules treat as the bias (cppn.bias_input):
+/// its links are never split and do not count as a hidden node's input.
+enum class CppnBiasInput : std::uint8_t {
+  kChainLength,  ///< MultiNEAT's bias is its last input, the chain length in the original code
+  kConstant,     ///< the constant 1 (input 0)
+};
+
+/// The names a configuration file uses for an enum's values.
+const std::vector<std::pair<CppnMutationOperator, std::string>>& enumNames(CppnMutationOperator*);
+const std::vector<std::pair<CppnBiasInput, std::string>>& enumNames(CppnBiasInput*);
+
 struct CppnConfig {
   double overall_mutation_rate = 0.15;
   double add_link_prob = 0.08;
@@ -112,6 +144,21 @@ struct CppnConfig {
   double weight_mutation_max_power = 0.2;
   double weight_replacement_max_power = 1.0;
   double mutate_activation_prob = 0.03;
+  /// MultiNEAT's WeightReplacementRate: the share of links a weight mutation redraws.
+  double weight_replacement_rate = 0.2;
+  /// MultiNEAT's MutateWeightsSevereProb: the chance that a weight mutation is "severe", which
+  /// in MultiNEAT 0.10 draws new weights and never stores them (kMultiNeat only).
+  double severe_mutation_prob = 0.25;
+  /// The slope A of a hidden node's activation, drawn uniformly in [min, max] when the node is
+  /// made (MultiNEAT's MinActivationA, MaxActivationA); outputs take (min + max) / 2.
+  double min_activation_slope = 0.05;
+  double max_activation_slope = 6.0;
+  /// Roulette weight of the slope mutation (MutateActivationAProb), which perturbs every hidden
+  /// node's slope by U(-power, power) (ActivationAMutationMaxPower) and clamps it to the range.
+  double mutate_slope_prob = 0.0;
+  double slope_mutation_max_power = 0.5;
+  CppnMutationOperator mutation_operator = CppnMutationOperator::kMultiNeat;
+  CppnBiasInput bias_input = CppnBiasInput::kChainLength;
   int initial_mutations = 10;
   /// Body recombination of two parents: "neat" (NEAT crossover, genes aligned by innovation
   /// number) or "first_parent" (a copy of the first tournament winner's genome: what the

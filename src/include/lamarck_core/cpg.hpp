@@ -2,13 +2,14 @@
 // distance 2 (eq. 1 of the paper), integrated with classical RK4 at the control rate.
 //
 // Weight vector layout (what Evaluate and the brain genotype exchange):
-//   1. one internal weight w_i per distinct 2D grid cell holding a hinge, in hinge
-//      (breadth-first) order of first appearance;
-//   2. one coupling weight w_ab per distinct (cell, neighbour slot) pair, over the couplings in
-//      the order (i, j), i < j, of the oscillator indices.
-// Hinges that share a 2D cell (a body that rises into z) share their genotype entries, so
-// they share the weight as well: the brain genotype cannot tell them apart. Without such
-// sharing the vector is simply [w_0 .. w_{n-1}, w_(0,1) ...].
+//   1. the internal weights w_i of the hinges, in hinge (breadth-first) order;
+//   2. the coupling weights w_ab, over the couplings in the order (i, j), i < j, of the
+//      oscillator indices.
+// Hinges that share a 2D cell (a body that rises into z) read the same genotype entries. With
+// cpg.stacked_hinges = separate (the original code) each still has its own entry of the vector,
+// so learning can give them different weights, and writing back keeps the last one; with
+// shared, every distinct genotype location is one entry (in order of first appearance), so
+// stacked hinges share their weights. Without stacking both give [w_0 .. w_{n-1}, w_(0,1) ...].
 #pragma once
 
 #include <array>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "lamarck_core/body.hpp"
+#include "lamarck_core/config.hpp"
 
 namespace lamarck {
 
@@ -46,7 +48,11 @@ struct CpgCoupling {
 class CpgLayout {
  public:
   /// Couples every pair of hinges within neighbour_distance in the body tree.
-  static CpgLayout fromBody(const Body& body, int neighbour_distance);
+  static CpgLayout fromBody(const Body& body, int neighbour_distance, StackedHinges stacked = StackedHinges::kSeparate);
+  /// The same, with cpg's neighbour distance and stacked_hinges.
+  static CpgLayout fromBody(const Body& body, const CpgConfig& cpg) {
+    return fromBody(body, cpg.neighbour_distance, cpg.stacked_hinges);
+  }
 
   int oscillatorCount() const { return static_cast<int>(oscillator_params_.size()); }
   const std::vector<CpgCoupling>& couplings() const { return couplings_; }
@@ -60,7 +66,8 @@ class CpgLayout {
   const std::vector<BrainSlotKey>& parameterKeys() const { return keys_; }
 
  private:
-  int parameterFor(const BrainSlotKey& key);
+  /// The entry of `key`: a new one, or with `shared` the one it already has.
+  int parameterFor(const BrainSlotKey& key, bool shared);
 
   std::vector<int> oscillator_params_;
   std::vector<CpgCoupling> couplings_;

@@ -7,38 +7,42 @@
 // anything else, and evaluation runs in topological order.
 //
 // Fixed nodes (the same in every genome):
-//   inputs  0 bias (=1), 1 x, 2 y, 3 z, 4 chain length      (node ids 0..4)
+//   inputs  0 constant 1, 1 x, 2 y, 3 z, 4 chain length         (node ids 0..4)
 //   outputs 5 empty, 6 brick, 7 hinge, 8 rotation 0, 9 rotation 90 (node ids 5..9, tanh)
-// Hidden nodes get ids from 10 on.
+// Hidden nodes get ids from 10 on. One of the inputs has the kind kBias: the one MultiNEAT's
+// structural rules treat as its bias (cppn.bias_input). MultiNEAT takes its last input for the
+// bias, and the original code fed [1, x, y, z, chain length], so there the chain length is the
+// "bias": links from it are never split and do not count as a hidden node's input.
 //
-// Mutation follows MultiNEAT (the library the paper's code used) with these interpretations:
-//   - mutate() applies exactly one operator, chosen by a roulette wheel over
-//     {add neuron, add link, remove link, mutate weights, change activation} with the weights
-//     add_neuron_prob, add_link_prob, remove_link_prob, mutate_weights_prob,
-//     mutate_activation_prob, and draws again until an operator succeeds (MultiNEAT
-//     Genome::Mutate, which the paper's code called through MutateWithConstraints).
-//   - overall_mutation_rate is, as in MultiNEAT's Species::Reproduce, the probability that a
-//     child made by crossover is also mutated (mutateAfterCrossover); a clone is always mutated.
-//     The paper's code never went through that path (it mutated every offspring), so whether to
-//     use it is the evolver's choice.
-//   - add link: a new link between two nodes not yet linked (in either direction), from an
-//     input, the bias or a hidden node to a hidden or output node, that keeps the graph acyclic;
-//     chosen uniformly among all such pairs; weight uniform in +-weight_replacement_max_power.
-//   - remove link: removes one link gene, chosen uniformly among those whose removal leaves at
-//     least one link and leaves every hidden node with an incoming and an outgoing link
-//     (MultiNEAT retries until no hidden node is a dead end).
-//   - add neuron: splits an enabled link that does not come from the bias (MultiNEAT does not
-//     split bias links): the link is disabled (classic NEAT; MultiNEAT deletes it), a hidden
-//     node with an activation drawn equally likely from the five functions is added, the link
-//     into it gets weight 1 and the link out of it the old weight.
-//   - mutate weights: every link gene is, with probability kWeightReplacementRate (MultiNEAT's
-//     default WeightReplacementRate), replaced by a uniform draw in
-//     +-weight_replacement_max_power, else perturbed by a uniform draw in
-//     +-weight_mutation_max_power; then clamped to +-max_weight. Left out of MultiNEAT: its
-//     "severe" variant (which computes a new weight but never stores it) and its rule that the
-//     newest 20% of the links beyond the initial ones are always replaced.
-//   - change activation: a random hidden node gets one of the other four activation functions
-//     (outputs keep tanh, MutateOutputActivationFunction = false in the paper's code).
+// Every node has an activation and a slope A: tanh(A x), signed step (x > 0), 2 exp(-A x^2) - 1,
+// sin(A x), or linear x (MultiNEAT's signed functions). A hidden node draws A uniformly in
+// [cppn.min_activation_slope, cppn.max_activation_slope] when it is made, outputs take the
+// middle of that range.
+//
+// Link genes are kept in the genome's own order, the order in which they were made (MultiNEAT's:
+// the weight mutation's "tail" and remove-link depend on it), not sorted by innovation.
+//
+// Mutation (cppn.mutation_operator) chooses one operator by a roulette wheel over {add neuron,
+// add link, remove link, mutate weights, change activation, mutate slopes} with the config's
+// weights, and draws again until an operator succeeds. Two operator sets:
+//   - multineat: MultiNEAT 0.10's Genome::MutateWithConstraints as the original code called
+//     it, with its quirks: a "severe" weight mutation (cppn.severe_mutation_prob) computes new
+//     weights, never stores them and reports success; links at index >= max(0.8 N, 25) are
+//     redrawn on every weight mutation; remove-link picks index floor(U (N - 1)) (never the newest
+//     link) and, when 127 tries all leave a dead end, leaves the genome unchanged but reports
+//     success; add-neuron deletes the link it splits; add-link draws a source among all nodes
+//     and a target among the non-inputs, 32 times at most, and refuses a link that runs against
+//     MultiNEAT's split depth (inputs 0, outputs 1, a hidden node the mean of the link it split);
+//     change-activation draws among the non-input nodes and fails on an output or on the same
+//     function; a result with a dead-end hidden node (no input but from the bias, or no output),
+//     no links, or a cycle is thrown away and the whole mutation made again.
+//   - uniform: each operator always changes the genome when it succeeds, choosing uniformly
+//     among the valid candidates (add-link: every new pair that keeps the graph acyclic; remove-
+//     link: every link whose removal strands no hidden node; add-neuron disables the link it
+//     splits, as classic NEAT does).
+// overall_mutation_rate is, as in MultiNEAT's Species::Reproduce, the probability that a child
+// made by crossover is also mutated (mutateAfterCrossover); the original code never went
+// through that path (it mutated every offspring), so whether to use it is the evolver's choice.
 #pragma once
 
 #include <array>
@@ -66,11 +70,11 @@ enum class CppnActivation : std::uint8_t {
 };
 
 namespace cppn {
-constexpr int kNumInputs = 5;  ///< including the bias
+constexpr int kNumInputs = 5;  ///< including the constant 1
 constexpr int kNumOutputs = 5;
 constexpr int kNumActivations = 5;
 /// Input indices (= node ids).
-constexpr int kInputBias = 0;
+constexpr int kInputConstant = 0;
 constexpr int kInputX = 1;
 constexpr int kInputY = 2;
 constexpr int kInputZ = 3;
@@ -83,28 +87,39 @@ constexpr int kOutputRotation0 = 3;
 constexpr int kOutputRotation90 = 4;
 /// First id of a hidden node.
 constexpr std::uint32_t kFirstHiddenId = kNumInputs + kNumOutputs;
-/// MultiNEAT's default WeightReplacementRate (not among the paper's settings, so not in
-/// CppnConfig): the share of links a weight mutation replaces instead of perturbing.
-constexpr double kWeightReplacementRate = 0.2;
-/// Roulette draws in mutate() before it gives up (only reachable when every operator with a
-/// positive probability is impossible, e.g. all probabilities zero).
+/// The links of the minimal genome (every input to every output): MultiNEAT's
+/// m_initial_num_links, the start of the weight mutation's tail.
+constexpr int kInitialLinks = kNumInputs * kNumOutputs;
+/// MultiNEAT's share of the links before the weight mutation's tail.
+constexpr double kWeightTailStart = 0.8;
+/// MultiNEAT's default NeuronTries and LinkTries (add neuron, add link), and the tries its
+/// remove-link makes before it gives up (the original code sets none of them).
+constexpr int kNeuronTries = 64;
+constexpr int kLinkTries = 32;
+constexpr int kRemoveLinkTries = 128;
+/// Roulette draws (and, for multineat, whole mutations thrown away) in mutate() before it gives
+/// up (only reachable when every operator with a positive probability is impossible).
 constexpr int kMaxMutationAttempts = 1000;
 }  // namespace cppn
 
 using CppnInputs = std::array<double, cppn::kNumInputs>;
 using CppnOutputs = std::array<double, cppn::kNumOutputs>;
 
-/// The inputs for one query: bias 1, the cell and the chain length.
+/// The inputs for one query: the constant 1, the cell and the chain length.
 CppnInputs cppnInputs(double x, double y, double z, double chain_length);
 
-double applyActivation(CppnActivation activation, double x);
+/// The activation with slope A (see the file comment).
+double applyActivation(CppnActivation activation, double slope, double x);
 std::string activationName(CppnActivation activation);
 
 struct CppnNodeGene {
   std::uint32_t id = 0;
   CppnNodeKind kind = CppnNodeKind::kHidden;
   CppnActivation activation = CppnActivation::kTanh;
-  bool operator==(const CppnNodeGene& o) const { return id == o.id && kind == o.kind && activation == o.activation; }
+  double slope = 1.0;  ///< A (not used for inputs)
+  bool operator==(const CppnNodeGene& o) const {
+    return id == o.id && kind == o.kind && activation == o.activation && slope == o.slope;
+  }
 };
 
 struct CppnLinkGene {
@@ -124,6 +139,7 @@ struct CppnGenomeRecord {
   std::vector<std::uint32_t> node_ids;
   std::vector<std::uint8_t> node_kinds;        ///< CppnNodeKind
   std::vector<std::uint8_t> node_activations;  ///< CppnActivation
+  std::vector<double> node_slopes;             ///< empty: every slope 1 (bags made before slopes)
   std::vector<std::uint32_t> link_innovations;
   std::vector<std::uint32_t> link_from;
   std::vector<std::uint32_t> link_to;
@@ -158,6 +174,8 @@ class InnovationDatabase {
 
   /// The innovation of link (from, to) if it was ever given.
   std::optional<std::uint32_t> findLink(std::uint32_t from, std::uint32_t to) const;
+  /// The link (from, to) whose split made hidden node `node`, if a split made it.
+  std::optional<std::pair<std::uint32_t, std::uint32_t>> splitOrigin(std::uint32_t node) const;
 
   std::uint32_t nextInnovation() const { return next_innovation_; }
   std::uint32_t nextNodeId() const { return next_node_id_; }
@@ -169,11 +187,12 @@ class InnovationDatabase {
  private:
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> links_;
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> splits_;
+  std::map<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>> origins_;  ///< node -> split link
   std::uint32_t next_innovation_ = 0;
   std::uint32_t next_node_id_ = cppn::kFirstHiddenId;
 };
 
-enum class CppnMutation { kAddNeuron, kAddLink, kRemoveLink, kWeights, kActivation };
+enum class CppnMutation { kAddNeuron, kAddLink, kRemoveLink, kWeights, kActivation, kSlopes };
 std::string mutationName(CppnMutation mutation);
 
 class CppnGenome;
@@ -188,7 +207,8 @@ class CppnNetwork {
   struct Step {
     std::size_t node;  ///< index into the value array
     CppnActivation activation;
-    std::vector<std::pair<std::size_t, double>> incoming;  ///< (value index, weight), by innovation
+    double slope;
+    std::vector<std::pair<std::size_t, double>> incoming;  ///< (value index, weight), in genome order
   };
   std::size_t node_count_ = 0;
   std::vector<Step> steps_;  ///< every non-input node, in topological order
@@ -197,25 +217,33 @@ class CppnNetwork {
 
 class CppnGenome {
  public:
-  /// The starting structure: every input (bias included) linked to every output with weight 0,
-  /// as MultiNEAT's Genome(..., FS_NEAT = false, seed type 0) builds it.
-  static CppnGenome minimal(InnovationDatabase& innovations);
+  /// The starting structure: every input linked to every output with weight 0, as MultiNEAT's
+  /// Genome(..., FS_NEAT = false, seed type 0) builds it; the bias input and the outputs' slope
+  /// from `config`.
+  static CppnGenome minimal(InnovationDatabase& innovations, const CppnConfig& config = CppnConfig{});
   /// minimal() followed by config.initial_mutations calls of mutate().
   static CppnGenome random(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
 
-  /// One mutation chosen by roulette wheel (see the file comment); returns which one was made,
-  /// or nothing if no operator could succeed within cppn::kMaxMutationAttempts draws.
+  /// One mutation by config.mutation_operator (see the file comment); returns the operator that
+  /// succeeded (with multineat a success may leave the genome unchanged), or nothing if none
+  /// could succeed within cppn::kMaxMutationAttempts draws.
   std::optional<CppnMutation> mutate(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
   /// With probability config.overall_mutation_rate, mutate() (MultiNEAT's rule for a mated child).
   std::optional<CppnMutation> mutateAfterCrossover(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
-  /// One operator; false (and the genome unchanged) when it is impossible.
+  /// One operator of config.mutation_operator's set; false when it fails (uniform: the genome
+  /// is then unchanged).
   bool applyMutation(CppnMutation mutation, InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
 
-  bool mutateAddLink(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
-  bool mutateRemoveLink(Rng& rng);
-  bool mutateAddNeuron(InnovationDatabase& innovations, Rng& rng);
-  bool mutateWeights(Rng& rng, const CppnConfig& config);
-  bool mutateActivation(Rng& rng);
+  /// MultiNEAT's constraints on a mutated genome: a hidden node without an input from a
+  /// non-bias node or without an output, no links at all, or a cycle.
+  bool failsConstraints() const;
+
+  /// The split depth MultiNEAT orders nodes by (SplitY): inputs 0, outputs 1, a hidden node the
+  /// mean of the two ends of the link whose split made it.
+  static double splitDepth(std::uint32_t id, const InnovationDatabase& innovations);
+
+  /// The input MultiNEAT treats as the bias (node 0 or node 4).
+  std::uint32_t biasId() const;
 
   /// Aligns link genes by innovation number: a matching gene comes whole (weight and enabled
   /// flag) from either parent at random, disjoint and excess genes from the fitter parent. The
@@ -227,7 +255,7 @@ class CppnGenome {
   CppnOutputs evaluate(const CppnInputs& inputs) const;
   CppnNetwork network() const { return CppnNetwork(*this); }
 
-  /// Nodes sorted by id, links sorted by innovation number.
+  /// Nodes sorted by id, links in the genome's order (the order they were made in).
   const std::vector<CppnNodeGene>& nodes() const { return nodes_; }
   const std::vector<CppnLinkGene>& links() const { return links_; }
   const CppnNodeGene* findNode(std::uint32_t id) const;
@@ -248,8 +276,21 @@ class CppnGenome {
 
  private:
   CppnGenome() = default;
-  void insertLink(const CppnLinkGene& link);
   void insertNode(const CppnNodeGene& node);
+  CppnNodeGene newHiddenNode(std::uint32_t id, CppnActivation activation, Rng& rng, const CppnConfig& config) const;
+
+  // The uniform operators.
+  bool addLinkUniform(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
+  bool removeLinkUniform(Rng& rng);
+  bool addNeuronUniform(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
+  bool changeActivationUniform(Rng& rng);
+  // MultiNEAT's operators (Genome::Mutate_* of MultiNEAT 0.10).
+  bool addLinkMultiNeat(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
+  bool removeLinkMultiNeat(Rng& rng);
+  bool addNeuronMultiNeat(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
+  bool changeActivationMultiNeat(Rng& rng);
+  bool mutateWeights(Rng& rng, const CppnConfig& config);
+  bool mutateSlopes(Rng& rng, const CppnConfig& config);
 
   std::vector<CppnNodeGene> nodes_;
   std::vector<CppnLinkGene> links_;

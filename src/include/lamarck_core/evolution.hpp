@@ -98,8 +98,9 @@ struct GenerationSummary {
 /// Returns an index into `fitness`.
 std::size_t tournament(const std::vector<double>& fitness, int size, Rng& rng);
 
-/// Indices of the survivors: the best `keep` of `old_fitness` (ties: the lower index) followed
-/// by every offspring, as indices old.size() + j.
+/// Indices of the survivors: the best `keep` of `old_fitness`, fittest first (ties: the higher
+/// index first, as the original code's reversed stable argsort), followed by every offspring,
+/// as indices old.size() + j.
 std::vector<std::size_t> survivorIndices(const std::vector<double>& old_fitness, std::size_t offspring,
                                          std::size_t keep);
 
