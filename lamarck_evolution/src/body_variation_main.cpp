@@ -20,6 +20,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -119,7 +120,9 @@ lamarck::CppnGenome fromMultiNeat(const nlohmann::json& genome) {
     r.node_slopes.push_back(n.at("a").get<double>());
   }
   for (const auto& l : genome.at("links")) {
-    r.link_innovations.push_back(l.at("innov").get<std::uint32_t>());
+    // Innovation numbers matter only to crossover, and MultiNEAT's can repeat the minimal
+    // genome's (its database starts at 1 too): the links are numbered by position instead.
+    r.link_innovations.push_back(static_cast<std::uint32_t>(r.link_innovations.size()));
     r.link_from.push_back(l.at("from").get<std::uint32_t>() - 1);
     r.link_to.push_back(l.at("to").get<std::uint32_t>() - 1);
     r.link_weights.push_back(l.at("w").get<double>());
@@ -159,13 +162,24 @@ int compare(const lamarck::Config& config, const std::string& path) {
   int genomes = 0;
   int bodies_differ = 0;
   int first_differing_seed = -1;
+  int not_convertible = 0;
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty()) {
       continue;
     }
     const nlohmann::json record = nlohmann::json::parse(line);
-    const lamarck::CppnGenome genome = fromMultiNeat(record.at("parent"));
+    std::optional<lamarck::CppnGenome> converted;
+    try {
+      converted = fromMultiNeat(record.at("parent"));
+    } catch (const std::invalid_argument&) {
+      // MultiNEAT's innovation database starts its node ids at 1, where the minimal genome's
+      // own already are, so the first splits of a run can make a hidden node with the id of an
+      // input or output: such genomes have no counterpart here.
+      ++not_convertible;
+      continue;
+    }
+    const lamarck::CppnGenome& genome = *converted;
     const lamarck::CppnNetwork network = genome.network();
     for (const auto& q : record.at("parent_queries")) {
       const auto& i = q.at("in");
@@ -186,6 +200,7 @@ int compare(const lamarck::Config& config, const std::string& path) {
     ++genomes;
   }
   std::cout << nlohmann::json{{"genomes", genomes},
+                              {"not_convertible", not_convertible},
                               {"queries", queries},
                               {"largest_output_difference", largest},
                               {"bodies_differ", bodies_differ},
