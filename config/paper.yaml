@@ -31,6 +31,10 @@ robot:                         # RoboGen "v1" modules
   # masses); "modules" uses the module masses above.
   root_body_mass: density
   root_body_density: 1000.0
+  # The bodies behind a hinge: "exact" inertia from their boxes; the original code's URDF kept
+  # only part of the parallel-axis terms and turned boxes about the wrong axes ("original",
+  # paper_code.yaml). A bug is not the experiment, so the paper's profile keeps exact inertia.
+  inertia: exact
 
 physics:
   # Chosen by measurement (README, "Physics timestep"): Euler at 0.0005 s ranks robots and moves

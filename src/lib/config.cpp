@@ -18,6 +18,12 @@ const std::vector<std::pair<CppnMutationOperator, std::string>>& enumNames(CppnM
   return names;
 }
 
+const std::vector<std::pair<BodyInertia, std::string>>& enumNames(BodyInertia*) {
+  static const std::vector<std::pair<BodyInertia, std::string>> names{{BodyInertia::kExact, "exact"},
+                                                                      {BodyInertia::kOriginal, "original"}};
+  return names;
+}
+
 const std::vector<std::pair<StackedHinges, std::string>>& enumNames(StackedHinges*) {
   static const std::vector<std::pair<StackedHinges, std::string>> names{{StackedHinges::kSeparate, "separate"},
                                                                         {StackedHinges::kShared, "shared"}};
@@ -152,6 +158,7 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("hinge_velocity", r.hinge_velocity);
     s.read("root_body_mass", r.root_body_mass);
     s.read("root_body_density", r.root_body_density);
+    s.read("inertia", r.inertia);
     s.finish();
   }
   {

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
 #include <cstring>
 #include <iomanip>
 #include <sstream>
@@ -57,6 +58,85 @@ std::string boxGeom(const std::string& name, const Pose& pose, const std::array<
   return "<geom name=\"" + name + "\" type=\"box\" " + poseAttributes(pose) + " size=\"" +
          numbers({size[0] / 2.0, size[1] / 2.0, size[2] / 2.0}) + weight + "\" rgba=\"" + rgba + "\"/>\n";
 }
+
+/// One box of a rigid body: its centre and orientation in the body's frame, full size, mass.
+struct Box {
+  Vec3 centre;
+  IntRotation rotation;
+  std::array<double, 3> size;
+  double mass;
+};
+
+/// The unit quaternion (x, y, z, w) of a rotation by multiples of 90 degrees (Shepperd's method:
+/// the largest component first, the others from it, so that their relative signs are right).
+std::array<double, 4> quaternionOf(const IntRotation& r) {
+  const double trace = r[0][0] + r[1][1] + r[2][2];
+  std::array<double, 4> q{};  // x, y, z, w
+  if (trace >= r[0][0] && trace >= r[1][1] && trace >= r[2][2]) {
+    const double w = 0.5 * std::sqrt(1.0 + trace);
+    q = {(r[2][1] - r[1][2]) / (4 * w), (r[0][2] - r[2][0]) / (4 * w), (r[1][0] - r[0][1]) / (4 * w), w};
+  } else if (r[0][0] >= r[1][1] && r[0][0] >= r[2][2]) {
+    const double x = 0.5 * std::sqrt(1.0 + r[0][0] - r[1][1] - r[2][2]);
+    q = {x, (r[0][1] + r[1][0]) / (4 * x), (r[0][2] + r[2][0]) / (4 * x), (r[2][1] - r[1][2]) / (4 * x)};
+  } else if (r[1][1] >= r[2][2]) {
+    const double y = 0.5 * std::sqrt(1.0 - r[0][0] + r[1][1] - r[2][2]);
+    q = {(r[0][1] + r[1][0]) / (4 * y), y, (r[1][2] + r[2][1]) / (4 * y), (r[0][2] - r[2][0]) / (4 * y)};
+  } else {
+    const double z = 0.5 * std::sqrt(1.0 - r[0][0] - r[1][1] + r[2][2]);
+    q = {(r[0][2] + r[2][0]) / (4 * z), (r[1][2] + r[2][1]) / (4 * z), z, (r[1][0] - r[0][1]) / (4 * z)};
+  }
+  return q;
+}
+
+}  // namespace
+
+Inertia originalCodeInertia(const std::vector<InertiaBox>& boxes) {
+  Inertia result;
+  for (const InertiaBox& b : boxes) {
+    result.mass += b.mass;
+    for (int k = 0; k < 3; ++k) {
+      result.com[static_cast<std::size_t>(k)] += b.mass * b.centre[static_cast<std::size_t>(k)];
+    }
+  }
+  for (double& c : result.com) {
+    c /= result.mass;
+  }
+  for (const InertiaBox& b : boxes) {
+    const auto& s = b.size;
+    const std::array<double, 3> local{b.mass * (s[1] * s[1] + s[2] * s[2]) / 12.0,
+                                      b.mass * (s[0] * s[0] + s[2] * s[2]) / 12.0,
+                                      b.mass * (s[0] * s[0] + s[1] * s[1]) / 12.0};
+    // The original's rotation matrix: the formula for a quaternion (q0 = w, q1, q2, q3) given
+    // the components in the order (x, y, z, w).
+    const double q0 = b.quaternion[0];
+    const double q1 = b.quaternion[1];
+    const double q2 = b.quaternion[2];
+    const double q3 = b.quaternion[3];
+    const std::array<std::array<double, 3>, 3> r{{
+        {2 * (q0 * q0 + q1 * q1) - 1, 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2)},
+        {2 * (q1 * q2 + q0 * q3), 2 * (q0 * q0 + q2 * q2) - 1, 2 * (q2 * q3 - q0 * q1)},
+        {2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 2 * (q0 * q0 + q3 * q3) - 1},
+    }};
+    const double dx = b.centre[0] - result.com[0];
+    const double dy = b.centre[1] - result.com[1];
+    const double dz = b.centre[2] - result.com[2];
+    // Only the diagonal of the parallel-axis term, as the original keeps it.
+    const std::array<double, 3> shift{b.mass * (dy * dy + dz * dz), b.mass * (dx * dx + dz * dz),
+                                      b.mass * (dx * dx + dy * dy)};
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 3; ++j) {
+        double v = 0.0;
+        for (std::size_t k = 0; k < 3; ++k) {
+          v += r[i][k] * local[k] * r[j][k];
+        }
+        result.tensor[i][j] += v + (i == j ? shift[i] : 0.0);
+      }
+    }
+  }
+  return result;
+}
+
+namespace {
 
 class Builder {
  public:
@@ -160,6 +240,9 @@ class Builder {
                      Pose{{robot_.hinge_servo1_size[0] / 2.0 + robot_.hinge_servo2_size[0] / 2.0, 0, 0}},
                      robot_.hinge_servo2_size, robot_.hinge_servo2_mass, "0.2 0.7 0.2 1");
       xml << "<site name=\"module_" << owner << "\" pos=\"0 0 0\" size=\"0.005\"/>\n";
+      if (robot_.inertia == BodyInertia::kOriginal) {
+        xml << originalInertial(owner);
+      }
     }
     // The original code's URDF import dropped the masses of the core's rigid body and gave its
     // geoms MuJoCo's default density instead (robot.root_body_mass "density").
@@ -192,6 +275,38 @@ class Builder {
       }
     }
     xml << "</body>\n";
+  }
+
+  /// The boxes of MuJoCo body `owner` (a hinge's servo and what rides on it).
+  std::vector<Box> boxesOf(int owner) const {
+    std::vector<Box> boxes{Box{Vec3{}, rotationZ(0), robot_.hinge_servo1_size, robot_.hinge_servo1_mass},
+                           Box{Vec3{robot_.hinge_servo1_size[0] / 2.0 + robot_.hinge_servo2_size[0] / 2.0, 0, 0},
+                               rotationZ(0), robot_.hinge_servo2_size, robot_.hinge_servo2_mass}};
+    for (std::size_t m = 0; m < body_.size(); ++m) {
+      if (owner_[m] != owner || static_cast<int>(m) == owner) {
+        continue;
+      }
+      const Pose& at = attachment_[m];
+      if (body_.module(static_cast<int>(m)).type == ModuleType::kBrick) {
+        boxes.push_back(Box{brickCentre(at), at.rotation, robot_.brick_size, robot_.brick_mass});
+      } else if (body_.module(static_cast<int>(m)).type == ModuleType::kHinge) {
+        boxes.push_back(Box{at.position + turn(at.rotation, {robot_.hinge_frame_size[0] / 2.0, 0, 0}), at.rotation,
+                            robot_.hinge_frame_size, robot_.hinge_frame_mass});
+      }
+    }
+    return boxes;
+  }
+
+  /// The <inertial> the original code's URDF gives body `owner` (robot.inertia "original").
+  std::string originalInertial(int owner) const {
+    std::vector<InertiaBox> boxes;
+    for (const Box& b : boxesOf(owner)) {
+      boxes.push_back(InertiaBox{{b.centre.x, b.centre.y, b.centre.z}, quaternionOf(b.rotation), b.size, b.mass});
+    }
+    const Inertia in = originalCodeInertia(boxes);
+    const auto& t = in.tensor;
+    return "<inertial pos=\"" + numbers({in.com[0], in.com[1], in.com[2]}) + "\" mass=\"" + numbers({in.mass}) +
+           "\" fullinertia=\"" + numbers({t[0][0], t[1][1], t[2][2], t[0][1], t[0][2], t[1][2]}) + "\"/>\n";
   }
 
   const Body& body_;

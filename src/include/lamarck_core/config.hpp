@@ -22,6 +22,14 @@ struct Vec2 {
   double y = 0.0;
 };
 
+/// The inertia of the rigid bodies behind a hinge (robot.inertia).
+enum class BodyInertia : std::uint8_t {
+  kExact,     ///< MuJoCo's, from the boxes' masses, sizes and poses
+  kOriginal,  ///< the original code's URDF: diagonal parallel-axis terms only, and each box's
+              ///< rotation from its quaternion read as (x, y, z, w) by a formula for (w, x, y, z)
+};
+const std::vector<std::pair<BodyInertia, std::string>>& enumNames(BodyInertia*);
+
 /// RoboGen "v1" modules (docs/reference.md, "robot").
 struct RobotConfig {
   int max_modules = 10;
@@ -49,6 +57,7 @@ struct RobotConfig {
   /// link's mass, so MuJoCo computed it from the geoms' volume).
   std::string root_body_mass = "density";
   double root_body_density = 1000.0;  ///< kg/m^3, MuJoCo's default geom density
+  BodyInertia inertia = BodyInertia::kExact;
 };
 
 struct PhysicsConfig {

@@ -7,12 +7,17 @@
 // (kp) and a velocity actuator with target 0 (kv), force-limited only with
 // physics.actuator_force_limited, in hinge order: actuator 2i is the position actuator of hinge
 // i, 2i+1 its velocity actuator. Robot geoms carry physics.friction, the ground
-// physics.ground_friction. Every module has a site named
+// physics.ground_friction. With robot.inertia "original" the bodies behind a hinge get the
+// inertia the original code's URDF gave them (originalCodeInertia); the core's body takes its
+// inertia from its geoms either way (the original's URDF import dropped it). Every module has a
+// site named
 // "module_<index>" that marks its frame, which replay publishes as a tf frame.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lamarck_core/body.hpp"
 #include "lamarck_core/config.hpp"
@@ -20,6 +25,27 @@
 struct mjModel_;
 
 namespace lamarck {
+
+/// One box of a rigid body for originalCodeInertia: centre (m) and orientation (unit quaternion
+/// x, y, z, w) in the body's frame, full size (m), mass (kg).
+struct InertiaBox {
+  std::array<double, 3> centre{};
+  std::array<double, 4> quaternion{0, 0, 0, 1};
+  std::array<double, 3> size{};
+  double mass = 0.0;
+};
+
+struct Inertia {
+  double mass = 0.0;
+  std::array<double, 3> com{};
+  std::array<std::array<double, 3>, 3> tensor{};  ///< about the centre of mass, in the body's frame
+};
+
+/// The mass, centre of mass and inertia tensor the original code's URDF gave a rigid body made
+/// of boxes (robot.inertia "original"): each box's own inertia turned by the rotation matrix of a
+/// quaternion formula for (w, x, y, z) fed (x, y, z, w), plus only the diagonal of the
+/// parallel-axis term.
+Inertia originalCodeInertia(const std::vector<InertiaBox>& boxes);
 
 /// MJCF text of a body on the ground plane.
 std::string buildMjcf(const Body& body, const RobotConfig& robot, const PhysicsConfig& physics);
