@@ -50,7 +50,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
   # Where cluster.launch finds it: $(find lamarck_evolution)/scripts/env_loader.sh
   install(PROGRAMS scripts/env_loader.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
   catkin_install_python(PROGRAMS scripts/report.py scripts/export_robot scripts/progress_display.py
-                        scripts/make_test_bags.py scripts/compare_body_variation
+                        scripts/make_test_bags.py scripts/compare_body_variation scripts/plan_study
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # report.py imports its package from beside itself, so it is installed beside it.
   install(DIRECTORY scripts/lamarck_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -62,6 +62,9 @@ if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report
   catkin_add_nosetests(test/test_ted_command.py)
   catkin_add_nosetests(test/test_report_page.py)
   catkin_add_nosetests(test/test_progress_display.py)
+  catkin_add_nosetests(test/test_findings.py)
+  # Starts real runs through scripts/run_study.sh (the repository's, beside the package).
+  catkin_add_nosetests(test/test_study_command.py)
   catkin_add_nosetests(test/test_body_variation.py)
 endif()
 

@@ -346,7 +346,7 @@ def pca_row(systems):
                effect=distance, effect_name="Mahalanobis D", effect_ci=percentile_interval(replicate_distance),
                explained=explained[:2].tolist(),
                statistic=(f"distance of the run centroids on PC1-PC2 ({explained[0] * 100:.0f}% + "
-                          f"{explained[1] * 100:.0f}% of the variance): D = {distance:.3g}"),
+                          f"{explained[1] * 100:.0f}% of the variance): D = {fmt(distance)}"),
                note="D is biased upwards with few runs; the equivalence is the bootstrap share of D >= "
                     f"{EQUIVALENCE_BOUND}")
 
@@ -408,9 +408,10 @@ def rows_of(systems):
 
 
 def resolve(rows):
-    """Bonferroni over the rows tested, then each row's verdict and the runs that would resolve
-    it."""
-    m = max(1, sum(1 for r in rows if np.isfinite(r["p"])))
+    """Bonferroni over the rows the bags can test (every row but those "not tested"; with one run
+    per system none has a p yet, but the power calculation is for this same table), then each
+    row's verdict and the runs that would resolve it."""
+    m = max(1, sum(1 for r in rows if r.get("verdict") != NOT_TESTED))
     for r in rows:
         r["bonferroni_m"] = m
         r["p_bonferroni"] = bonferroni(r["p"], m)
@@ -612,14 +613,15 @@ def inheritance_rows(summary):
 def method_text(summary):
     method = summary["findings"]["method"]
     return (f"One value per run (seed) and system; tests and intervals are over runs, never over "
-            f"individuals pooled across runs. p: Bonferroni-corrected over the {method['bonferroni_m']} tests of "
-            f"the table (significance at {method['alpha']}); a claim of no difference is tested by two "
+            f"individuals pooled across runs. p: Bonferroni-corrected over the {method['bonferroni_m']} rows of "
+            f"the table that these bags can test (significance at {method['alpha']}); a claim of no difference is tested by two "
             f"one-sided Welch tests that |d| < {method['equivalence_bound']} (equivalence). Effect: Cohen's d "
             f"(pooled standard deviation) with the normal-approximation interval; difference: a "
             f"{method['confidence'] * 100:.0f}% percentile bootstrap over runs ({method['bootstrap_replicates']} "
-            f"replicates, seed {method['bootstrap_seed']}). Not resolved: the runs per system at which the "
-            f"observed effect would be resolved with power {method['power']} at the corrected alpha "
-            "(normal approximation). Runs: per system compared. Newborns: those of every generation after "
+            f"replicates, seed {method['bootstrap_seed']}). Not resolved: the runs per system with which a "
+            f"true effect of the observed size would be resolved with power {method['power']} at the corrected "
+            "alpha (the t-test's power from the noncentral t; equivalence by the normal approximation). "
+            "Runs: per system compared. Newborns: those of every generation after "
             "the initial one (which all systems of a seed share); the learning delta counts learned newborns "
             "only.")
 

@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""scripts/run_study.sh and plan_study on a tiny configuration (config/test_evolution.yaml: 4 + 2
+bodies of 16 evaluations of 2 s): the study runs its systems, writes their bags and the report
+with the findings, prints its progress line, skips finished runs when started again, and exits
+non-zero, naming the run, when a run fails, after the others have finished. plan_study counts
+the configuration's evaluations and measures its physics.
+
+    source devel/setup.bash && /usr/bin/python3 lamarck_evolution/test/test_study_command.py
+
+Starts real roslaunch runs (each with its own master on a free port); about a minute.
+"""
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+STUDY = REPO / "scripts" / "run_study.sh"
+PLAN = REPO / "lamarck_evolution" / "scripts" / "plan_study"
+TINY = REPO / "config" / "test_evolution.yaml"
+sys.path.insert(0, str(REPO / "lamarck_evolution" / "scripts"))
+from lamarck_report.runs import Notes, read_run  # noqa: E402
+
+
+def study(config, out, *arguments, timeout=600):
+    environment = dict(os.environ, LAMARCK_STUDY_PROGRESS_INTERVAL="1", LAMARCK_PROGRESS_DISPLAY="0")
+    return subprocess.run(["bash", str(STUDY), str(config), str(out), *arguments, "--no-pictures"],
+                          capture_output=True, text=True, timeout=timeout, env=environment)
+
+
+class StudyCommand(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = Path(tempfile.mkdtemp(prefix="test_study_"))
+        cls.out = cls.tmp / "study"
+        cls.first = study(TINY, cls.out, "--seeds", "1", "--systems", "lamarckian,darwinian")
+        cls.second = study(TINY, cls.out, "--seeds", "1", "--systems", "lamarckian,darwinian")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_runs_every_system_and_reports(self):
+        self.assertEqual(self.first.returncode, 0, self.first.stdout + self.first.stderr)
+        for mode in ("lamarckian", "darwinian"):
+            bag = self.out / f"{mode}_1.bag"
+            self.assertTrue(bag.is_file(), bag)
+            run = read_run(bag, Notes())
+            self.assertEqual((run.mode, run.seed), (mode, 1))
+            self.assertEqual(len(run.generations), 2)           # the configuration's generations
+            self.assertTrue((self.out / "logs" / f"{mode}_1.log").is_file())
+            self.assertIn(f"finished {mode} seed 1", self.first.stdout)
+        summary = json.loads((self.out / "report" / "summary.json").read_text())
+        self.assertEqual(sorted(summary["systems"]), ["darwinian", "lamarckian"])
+        self.assertEqual(len(summary["findings"]["rows"]), 19)
+        self.assertTrue((self.out / "report" / "index.html").is_file())
+        self.assertIn("report: ", self.first.stdout)
+
+    def test_prints_one_progress_line_for_the_study(self):
+        lines = [line for line in self.first.stdout.splitlines() if line.startswith("study: ")]
+        progress = [line for line in lines if re.match(r"study: \d+/2 runs done, \d+ running \| [\d.]+ evaluations/s \| "
+                                                       r".* left \| .* so far$", line)]
+        self.assertTrue(progress, self.first.stdout)
+        self.assertTrue(progress[-1].startswith("study: 2/2 runs done, 0 running"), progress[-1])
+        self.assertNotIn("evolver: ", self.first.stdout)       # the runs' own lines go to their logs
+
+    def test_started_again_skips_finished_runs(self):
+        self.assertEqual(self.second.returncode, 0, self.second.stdout + self.second.stderr)
+        for mode in ("lamarckian", "darwinian"):
+            self.assertIn(f"skipped {mode} seed 1: its bag is finished", self.second.stdout)
+        self.assertNotIn("started ", self.second.stdout)
+
+
+class StudyFailures(unittest.TestCase):
+
+    def setUp(self):
+        self.tmp = Path(tempfile.mkdtemp(prefix="test_study_fail_"))
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_a_run_that_fails_is_named_and_fails_the_study(self):
+        # The evolver refuses a population of 1: its run dies at once, and leaves no bag.
+        broken = self.tmp / "broken.yaml"
+        broken.write_text(f"base: {TINY}\nevolution:\n  population: 1\n  offspring: 1\n")
+        result = study(broken, self.tmp / "out", "--seeds", "1", "--systems", "darwinian")
+        self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
+        self.assertIn("FAILED: darwinian seed 1: roslaunch exit", result.stderr)
+        self.assertIn("no bag", result.stderr)
+        self.assertIn("1 of 1 runs failed", result.stderr)
+
+    def test_the_others_finish_and_are_reported(self):
+        # A bag of another seed where darwinian_1.bag belongs: that run is refused, the other runs.
+        out = self.tmp / "out"
+        first = study(TINY, self.tmp / "seed2", "--seeds", "2", "--systems", "darwinian", "--parallel", "1")
+        self.assertEqual(first.returncode, 0, first.stdout + first.stderr)
+        out.mkdir()
+        shutil.copy(self.tmp / "seed2" / "darwinian_2.bag", out / "darwinian_1.bag")
+        result = study(TINY, out, "--seeds", "1", "--systems", "lamarckian,darwinian")
+        self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
+        self.assertIn("FAILED: darwinian seed 1", result.stderr)
+        self.assertIn("seed 2", result.stderr)
+        self.assertIn("finished lamarckian seed 1", result.stdout)
+        self.assertIn("the report covers the 1 finished runs only", result.stderr)
+        summary = json.loads((out / "report" / "summary.json").read_text())
+        self.assertEqual(summary["bags"], [str(out / "lamarckian_1.bag")])
+
+    def test_bad_arguments(self):
+        for arguments in ((), ("--systems", "lamarckian"), ("--seeds", "1", "--systems", "baldwinian"),
+                          ("--seeds", "0")):
+            result = study(TINY, self.tmp / "out", *arguments, timeout=60)
+            self.assertEqual(result.returncode, 2, arguments)
+            self.assertIn("run_study.sh", result.stderr)
+
+
+class PlanStudy(unittest.TestCase):
+
+    def plan(self, *arguments):
+        result = subprocess.run([sys.executable, str(PLAN), str(TINY), *arguments], capture_output=True, text=True,
+                                timeout=300)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        return result.stdout
+
+    def test_counts_from_the_configuration(self):
+        plan = json.loads(self.plan("--seeds", "3", "--systems", "lamarckian,fixed_body_darwinian",
+                                    "--seconds-per-evaluation", "0.5", "--cores", "4", "--json"))
+        # test_evolution.yaml: 4 + 1 x 2 bodies; RevDE 4 + (2 - 1) x 3 x 4 = 16 evaluations, and the
+        # recording simulation (recording.motion_rate 25 from paper.yaml).
+        self.assertEqual(plan["bodies_per_run"], 6)
+        self.assertEqual(plan["evaluations_per_learning"], 16)
+        self.assertEqual(plan["runs"], 6)
+        self.assertEqual(plan["evaluations"], 6 * 6 * 16)
+        self.assertEqual(plan["simulations"], 6 * 6 * 17)
+        self.assertTrue(plan["upper_bound"])
+        four = plan["cores"]["on 4 cores"]
+        self.assertAlmostEqual(four["core_hours_upper"], 6 * 6 * 17 * 0.5 / 3600)
+        # 612 simulations x 0.5 s over 4 cores, more than one run's chain (2 x (2 + 1) x 0.5 s).
+        self.assertAlmostEqual(four["wall_seconds_upper"], 6 * 6 * 17 * 0.5 / 4)
+
+    def test_text_says_the_count_is_an_upper_bound(self):
+        text = self.plan("--seeds", "20", "--cores", "128", "--seconds-per-evaluation", "1.0")
+        self.assertIn("80 runs", text)
+        self.assertIn("upper bounds: a body without hinges is not learned", text)
+        self.assertIn("on 128 cores:", text)
+
+    def test_measures_the_physics_here(self):
+        plan = json.loads(self.plan("--seeds", "1", "--repeat", "1", "--json"))
+        self.assertGreater(plan["seconds_per_evaluation"], 0)
+        self.assertEqual(plan["measurement"]["robots"], ["plus", "snake", "spider", "tee"])
+        self.assertEqual(plan["measurement"]["concurrent"], os.cpu_count())
+
+
+if __name__ == "__main__":
+    unittest.main()

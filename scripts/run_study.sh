@@ -1,0 +1,388 @@
+#!/usr/bin/env bash
+# A study: every system over seeds 1..N for one configuration, several runs at once, then the
+# report of all of them.
+#
+#   scripts/run_study.sh CONFIG OUT_DIR --seeds N [--systems a,b,..] [--parallel K] [--threads T] [--no-pictures]
+#
+# e.g. scripts/run_study.sh config/pilot.yaml results/pilot --seeds 3
+#
+# Systems: lamarckian, darwinian, fixed_body_lamarckian, fixed_body_darwinian (default: all
+# four). Runs go seed by seed (every system of seed 1, then of seed 2, ...), K at a time (default
+# 2), each with T simulation threads (default 1; 0 = all cores): on the 2-core machine two runs of
+# one thread each beat one run of two threads (docs/study.md). Every run is its own roslaunch
+# with its own ROS master on a free port, in the namespace /<mode>_<seed> of the launch files,
+# and writes OUT_DIR/<mode>_<seed>.bag and OUT_DIR/logs/<mode>_<seed>.log. A fixed-body control
+# needs nothing from its main run (both breed their initial population from the seed alone), so
+# runs are independent and their order is free.
+#
+# Resumable: a bag whose run finished (all its generations recorded, the same mode, seed and
+# configuration) is skipped; an unfinished one is resumed by the evolver; so after a crash or
+# Ctrl-C the same command goes on where it stopped. A run that fails (roslaunch exits non-zero,
+# or its bag is not finished) is named with its log, the others go on, and the command exits 1
+# at the end; the report then covers the finished runs only and says which are missing.
+#
+# One progress line for the whole study: runs done of all, evaluations per second since the
+# command started, and the time left at that pace (redrawn in place on a terminal; into a pipe a
+# line every LAMARCK_STUDY_PROGRESS_INTERVAL seconds, default 60).
+set -uo pipefail
+cd "$(dirname "$0")/.."
+export PATH=/usr/bin:/bin:$PATH
+export PYTHONUNBUFFERED=1
+ALL_SYSTEMS="lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian"
+
+usage() {
+  echo "usage: run_study.sh CONFIG OUT_DIR --seeds N [--systems a,b,..] [--parallel K] [--threads T] [--no-pictures]" >&2
+  exit 2
+}
+
+[ $# -ge 2 ] || usage
+config="$(realpath "$1")" || usage
+out="$(realpath -m "$2")"
+shift 2
+seeds="" systems="$ALL_SYSTEMS" parallel=2 threads=1 report_args=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --seeds) seeds="${2:-}"; shift 2 ;;
+    --systems) systems="${2:-}"; systems="${systems//,/ }"; shift 2 ;;
+    --parallel) parallel="${2:-}"; shift 2 ;;
+    --threads) threads="${2:-}"; shift 2 ;;
+    --no-pictures) report_args+=(--no-pictures); shift ;;
+    *) echo "run_study.sh: unknown argument '$1'" >&2; usage ;;
+  esac
+done
+[ -f "$config" ] || { echo "run_study.sh: no configuration file $config" >&2; exit 2; }
+[[ "$seeds" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --seeds N (a positive number) is required" >&2; usage; }
+[[ "$parallel" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --parallel must be a positive number" >&2; exit 2; }
+[[ "$threads" =~ ^[0-9]+$ ]] || { echo "run_study.sh: --threads must be a number (0: all cores)" >&2; exit 2; }
+for system in $systems; do
+  [[ " $ALL_SYSTEMS " == *" $system "* ]] || { echo "run_study.sh: unknown system '$system' (one of $ALL_SYSTEMS)" >&2; exit 2; }
+done
+
+# This repository's devel space when it is the workspace; otherwise the caller's sourced
+# workspace (the repository in the src/ of another one).
+set +u
+if [ -f devel/setup.bash ]; then
+  source devel/setup.bash
+fi
+set -u
+rospack find lamarck_evolution > /dev/null || { echo "run_study.sh: no workspace with lamarck_evolution is sourced" >&2; exit 1; }
+
+mkdir -p "$out/logs"
+state="$out/logs/study"      # what the progress line reads: the plan, the runs, the running ones
+mkdir -p "$state"
+lamarck_evolution/scripts/plan_study "$config" --seeds "$seeds" --systems "${systems// /,}" --no-measure --json \
+  > "$state/plan.json" || { echo "run_study.sh: cannot read the configuration $config" >&2; exit 2; }
+
+runs=()                      # "mode seed", in the order they run
+for seed in $(seq 1 "$seeds"); do
+  for mode in $systems; do
+    runs+=("$mode $seed")
+  done
+done
+printf '%s\n' "${runs[@]}" > "$state/runs"
+: > "$state/running"
+
+# bag_state BAG MODE SEED: prints "finished", "missing", "partial K G" or "foreign WHY" (a bag of
+# another run or configuration, or unreadable). Finished means: the generations the bag's own
+# configuration asks for are all recorded (as make run checks), and the bag is this run's.
+bag_state() {
+  /usr/bin/python3 - "$state/plan.json" "$@" <<'PY'
+import json, math, sys
+import yaml
+
+plan_path, bag_path, mode, seed = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+DEPLOYMENT = {("threads",), ("evolution", "max_in_flight")}   # change no result
+
+
+def leaves(tree, prefix=()):
+    for key, value in tree.items():
+        if isinstance(value, dict):
+            yield from leaves(value, prefix + (key,))
+        else:
+            yield prefix + (key,), value
+
+
+def same(a, b):
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
+        return math.isclose(float(a), float(b), rel_tol=1e-12, abs_tol=1e-15)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(same(x, y) for x, y in zip(a, b))
+    return a == b
+
+
+try:
+    import rosbag
+    with rosbag.Bag(bag_path) as bag:
+        info = next((m for _, m, _ in bag.read_messages(topics=["/lamarck/run_info"])), None)
+        done = {m.index for _, m, _ in bag.read_messages(topics=["/lamarck/generations"])}
+except FileNotFoundError:
+    print("missing")
+    sys.exit(0)
+except Exception as error:  # rosbag raises many types for a damaged or unindexed bag
+    print(f"foreign unreadable ({type(error).__name__}: {error})")
+    sys.exit(0)
+if info is None:
+    print("foreign no run information")
+    sys.exit(0)
+recorded = yaml.safe_load(info.config_yaml) or {}
+wanted = json.load(open(plan_path))["config"]
+if info.mode != mode or int(info.seed) != seed:
+    print(f"foreign a run of mode {info.mode}, seed {info.seed}")
+    sys.exit(0)
+for path, value in leaves(wanted):
+    if path in DEPLOYMENT:
+        continue
+    node = recorded
+    for key in path:
+        node = node.get(key) if isinstance(node, dict) else None
+    if node is not None and not same(node, value):
+        print(f"foreign recorded with {'.'.join(path)} = {node!r}, not {value!r}")
+        sys.exit(0)
+generations = int(recorded.get("evolution", {}).get("generations", 0))
+print("finished" if generations and len(done) >= generations else f"partial {len(done)} {generations}")
+PY
+}
+
+# The study's progress line: reads the bags' generation records (the bags are complete on disk
+# after every message) and the list of running runs. It replaces the shell it runs in (exec), so
+# that `progress &` leaves the pid of the reader itself to stop; `(progress --once)` prints one line.
+progress_tty=false
+if [ -t 1 ] && [ "${LAMARCK_PROGRESS_DISPLAY:-1}" != 0 ]; then
+  progress_tty=true
+fi
+interval="${LAMARCK_STUDY_PROGRESS_INTERVAL:-60}"
+$progress_tty && interval=5
+clear_line=""
+$progress_tty && clear_line=$'\r\033[K'
+progress() {
+  exec /usr/bin/python3 - "$state" "$out" "$interval" "$progress_tty" "$@" <<'PY'
+import json, os, sys, time
+
+state, out, interval, tty = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4] == "true"
+once = "--once" in sys.argv[5:]
+plan = json.load(open(os.path.join(state, "plan.json")))
+runs = [line.split() for line in open(os.path.join(state, "runs")) if line.strip()]
+generations, population, offspring = plan["generations"], plan["population"], plan["offspring"]
+
+
+def bodies(count):
+    """Bodies learned after `count` completed generations of a run."""
+    return 0 if count == 0 else population + (count - 1) * offspring
+
+
+def duration(seconds):
+    if seconds is None or seconds != seconds or seconds < 0:
+        return "unknown"
+    s = int(seconds + 0.5)
+    if s < 60:
+        return f"{s} s"
+    if s < 3600:
+        return f"{s // 60} min {s % 60:02d} s"
+    if s < 86400:
+        return f"{s // 3600} h {s % 3600 // 60:02d} min"
+    return f"{s // 86400} d {s % 86400 // 3600:02d} h"
+
+
+cache = {}   # bag -> ((mtime, size), (generations done, evaluations so far))
+
+
+def read(bag):
+    try:
+        stamp = (os.path.getmtime(bag), os.path.getsize(bag))
+    except OSError:
+        return 0, 0
+    if bag in cache and cache[bag][0] == stamp:
+        return cache[bag][1]
+    try:
+        import rosbag
+        with rosbag.Bag(bag) as reader:
+            records = {m.index: m.evaluations for _, m, _ in reader.read_messages(topics=["/lamarck/generations"])}
+        value = (len(records), max(records.values()) if records else 0)
+    except Exception:            # caught mid-write: keep the last reading
+        return cache[bag][1] if bag in cache else (0, 0)
+    cache[bag] = (stamp, value)
+    return value
+
+
+def totals():
+    done = bodies_done = evaluations = 0
+    for mode, seed in runs:
+        count, evals = read(os.path.join(out, f"{mode}_{seed}.bag"))
+        done += count >= generations
+        bodies_done += bodies(min(count, generations))
+        evaluations += evals
+    return done, bodies_done, evaluations
+
+
+# The pace counts this command's work only: what the bags held when it started (finished runs
+# skipped, unfinished ones resumed) is the baseline, kept for the last line (--once).
+baseline = os.path.join(state, "baseline")
+if once and os.path.exists(baseline):
+    start, start_bodies, start_evaluations = json.load(open(baseline))
+else:
+    start = time.time()
+    _, start_bodies, start_evaluations = totals()
+    json.dump([start, start_bodies, start_evaluations], open(baseline, "w"))
+total_bodies = len(runs) * bodies(generations)
+while True:
+    done, bodies_done, evaluations = totals()
+    try:
+        running = sum(1 for line in open(os.path.join(state, "running")) if line.strip())
+        failed = sum(1 for line in open(os.path.join(state, "failed")) if line.strip())
+    except OSError:
+        running = failed = 0
+    elapsed = time.time() - start
+    rate = (evaluations - start_evaluations) / elapsed if elapsed > 0 else 0.0
+    body_rate = (bodies_done - start_bodies) / elapsed if elapsed > 0 else 0.0
+    left = (total_bodies - bodies_done) / body_rate if body_rate > 0 else None
+    line = (f"study: {done}/{len(runs)} runs done, {running} running"
+            + (f", {failed} failed" if failed else "")
+            + f" | {rate:.1f} evaluations/s | {duration(left)} left | {duration(elapsed)} so far")
+    if tty and not once:
+        sys.stdout.write("\r\033[K" + line)
+    else:
+        sys.stdout.write(line + "\n")
+    sys.stdout.flush()
+    if once:
+        break
+    time.sleep(interval)
+PY
+}
+
+: > "$state/failed"
+progress_pid=""
+stop_progress() {
+  if [ -n "$progress_pid" ]; then
+    kill "$progress_pid" 2>/dev/null
+    wait "$progress_pid" 2>/dev/null
+    progress_pid=""
+    $progress_tty && echo
+  fi
+}
+declare -A run_of_pid=()     # roslaunch pid -> "mode seed"
+declare -A start_of_pid=()
+write_running() {
+  if [ ${#run_of_pid[@]} -gt 0 ]; then
+    printf '%s\n' "${run_of_pid[@]}" > "$state/running"
+  else
+    : > "$state/running"
+  fi
+}
+# Ctrl-C or a kill: the running launches shut their nodes down (their bags stay complete on disk
+# and are resumed by the next study command), then the command ends.
+interrupted() {
+  echo "${clear_line}run_study.sh: stopping the running runs; run the same command again to resume" >&2
+  for pid in "${!run_of_pid[@]}"; do
+    kill -TERM "$pid" 2>/dev/null
+  done
+  for pid in "${!run_of_pid[@]}"; do
+    wait "$pid" 2>/dev/null
+  done
+  stop_progress
+  exit 130
+}
+trap interrupted INT TERM
+
+used_ports=" "
+free_port() {
+  local port
+  while :; do
+    port="$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')"
+    [[ "$used_ports" == *" $port "* ]] || break
+  done
+  used_ports+="$port "
+  echo "$port"
+}
+
+start_run() {
+  local mode="$1" seed="$2" bag="$out/$1_$2.bag" log="$out/logs/$1_$2.log" port
+  port="$(free_port)"
+  roslaunch --skip-log-check -p "$port" lamarck_evolution "$mode.launch" config:="$config" seed:="$seed" \
+    bag:="$bag" threads:="$threads" >> "$log" 2>&1 < /dev/null &
+  run_of_pid[$!]="$mode $seed"
+  start_of_pid[$!]=$(date +%s)
+  write_running
+  echo "${clear_line}started $mode seed $seed (log $log)"
+}
+
+failures=()
+fail() {
+  failures+=("$1")
+  echo "$1" >> "$state/failed"
+  echo "${clear_line}FAILED: $1" >&2
+}
+
+finish_run() {
+  local pid="$1" rc mode seed bag log verdict
+  wait "$pid"
+  rc=$?
+  read -r mode seed <<< "${run_of_pid[$pid]}"
+  local seconds=$(( $(date +%s) - start_of_pid[$pid] ))
+  unset "run_of_pid[$pid]" "start_of_pid[$pid]"
+  write_running
+  bag="$out/${mode}_${seed}.bag"
+  log="$out/logs/${mode}_${seed}.log"
+  verdict="$(bag_state "$bag" "$mode" "$seed")"
+  if [ "$rc" -ne 0 ] || [ "$verdict" != finished ]; then
+    case "$verdict" in
+      partial*) read -r _ k g <<< "$verdict"; verdict="its bag has $k of $g generations" ;;
+      missing) verdict="no bag" ;;
+      foreign*) verdict="its bag holds ${verdict#foreign }" ;;
+      finished) verdict="its bag is finished" ;;
+    esac
+    fail "$mode seed $seed: roslaunch exit $rc, $verdict; log $log"
+    grep -E "ERROR|FATAL|died|refused" "$log" | tail -n 3 | sed "s/^/    /" >&2
+  else
+    echo "${clear_line}finished $mode seed $seed in $seconds s"
+  fi
+}
+
+echo "study: $config -> $out: systems $systems, seeds 1-$seeds, $parallel at once, $threads thread(s) each"
+rm -f "$state/baseline"
+progress &
+progress_pid=$!
+pending=("${runs[@]}")
+while [ ${#pending[@]} -gt 0 ] || [ ${#run_of_pid[@]} -gt 0 ]; do
+  while [ ${#pending[@]} -gt 0 ] && [ ${#run_of_pid[@]} -lt "$parallel" ]; do
+    read -r mode seed <<< "${pending[0]}"
+    pending=("${pending[@]:1}")
+    verdict="$(bag_state "$out/${mode}_${seed}.bag" "$mode" "$seed")"
+    case "$verdict" in
+      finished) echo "${clear_line}skipped $mode seed $seed: its bag is finished" ;;
+      foreign*) fail "$mode seed $seed: $out/${mode}_${seed}.bag holds ${verdict#foreign }; move it away to run it" ;;
+      *) start_run "$mode" "$seed" ;;
+    esac
+  done
+  [ ${#run_of_pid[@]} -gt 0 ] || continue
+  sleep 1
+  for pid in "${!run_of_pid[@]}"; do
+    kill -0 "$pid" 2>/dev/null || finish_run "$pid"
+  done
+done
+stop_progress
+(progress --once)
+
+# The report of every finished run.
+bags=()
+for run in "${runs[@]}"; do
+  read -r mode seed <<< "$run"
+  [ "$(bag_state "$out/${mode}_${seed}.bag" "$mode" "$seed")" = finished ] && bags+=("$out/${mode}_${seed}.bag")
+done
+status=0
+if [ ${#failures[@]} -gt 0 ]; then
+  echo "run_study.sh: ${#failures[@]} of ${#runs[@]} runs failed:" >&2
+  printf '  %s\n' "${failures[@]}" >&2
+  status=1
+fi
+if [ ${#bags[@]} -eq 0 ]; then
+  echo "run_study.sh: no finished run to report" >&2
+  exit 1
+fi
+[ ${#failures[@]} -eq 0 ] || echo "the report covers the ${#bags[@]} finished runs only" >&2
+if ! lamarck_evolution/scripts/report.py "${bags[@]}" --out "$out/report" "${report_args[@]}" > "$out/logs/report.log" 2>&1; then
+  echo "run_study.sh: the report failed; see $out/logs/report.log" >&2
+  tail -n 5 "$out/logs/report.log" >&2
+  exit 1
+fi
+echo "report: $out/report/index.html (findings: $out/report/summary.md)"
+exit "$status"
