@@ -49,3 +49,8 @@ echo "wall time of both runs: $((end - start)) s"
 echo "bags:   $out/lamarckian_${seed}.bag $out/darwinian_${seed}.bag"
 echo "report: $out/report/index.html"
 echo "replay the fittest robot in rviz: roslaunch lamarck_evolution replay.launch bag:=$out/lamarckian_${seed}.bag"
+echo
+echo "One run of each system at the demo scale says nothing about the paper's findings: its"
+echo "differences are within the spread between seeds. For a study with the findings stated one by"
+echo "one and how sure each is: scripts/run_study.sh config/pilot.yaml results/pilot --seeds 3"
+echo "(docs/study.md; about two hours on two cores)."

@@ -86,7 +86,8 @@ class EvolutionTest(unittest.TestCase):
         self.assertEqual(sorted(generations), list(range(generation_count)))
         for individual in individuals.values():
             self.assertGreater(len(individual.body.modules), 0)
-            self.assertEqual(len(individual.brain_genotype), (individual.brain_grid_size ** 2 - 1) * 14)
+            # G x G cells of 14 genes, the core's cell included.
+            self.assertEqual(len(individual.brain_genotype), individual.brain_grid_size ** 2 * 14)
             if individual.was_learned:
                 self.assertGreater(individual.evaluations, 0)
                 self.assertGreaterEqual(individual.fitness_after, individual.fitness_before)
@@ -142,12 +143,18 @@ class EvolutionTest(unittest.TestCase):
         self.assertNotEqual(essence(a[0]), essence(c[0]))
 
     def test_resume_after_kill_equals_unbroken_run(self):
-        _, unbroken, unbroken_generations = self.run_to_end("lamarckian", 1, "/a/learn")
+        # A newborn without hinges is recorded as soon as it is bred (it is not learned), so a
+        # generation whose newborns all lack hinges is written at once and cannot be cut: take
+        # the first seed whose second generation has a newborn to learn.
+        population = self.settings["population"]
+        for seed in range(1, 11):
+            _, unbroken, unbroken_generations = self.run_to_end("lamarckian", seed, "/a/learn")
+            if any(m.was_learned for i, m in unbroken.items() if i >= population):
+                break
         bag = os.path.join(self.dir, "killed.bag")
         # One Learn request at a time, so that the bag grows newborn by newborn and the kill
         # lands inside a generation (a deployment setting: the results do not depend on it).
-        process = self.evolver("lamarckian", 1, bag, extra=("_max_in_flight:=1",))
-        population = self.settings["population"]
+        process = self.evolver("lamarckian", seed, bag, extra=("_max_in_flight:=1",))
         deadline = time.time() + 600
         killed_at = None
         while time.time() < deadline and process.poll() is None:
@@ -164,7 +171,7 @@ class EvolutionTest(unittest.TestCase):
         self.assertIsNotNone(killed_at, "the run ended before it could be killed mid-generation")
         self.assertLess(killed_at, self.expected_counts()[0])
         _, before_resume, _ = read_bag(bag)
-        process = self.evolver("lamarckian", 1, bag)
+        process = self.evolver("lamarckian", seed, bag)
         _, err = process.communicate(timeout=900)
         self.assertEqual(process.returncode, 0, err.decode()[-2000:])
         info, resumed, resumed_generations = read_bag(bag)

@@ -72,11 +72,17 @@ class ReplayTest(unittest.TestCase):
         rospy.init_node("test_replay")
         rospy.wait_for_service("/a/learn", timeout=60.0)
         cls.dir = tempfile.mkdtemp(prefix="lamarck_replay_test_")
-        cls.bag = os.path.join(cls.dir, "run.bag")
-        subprocess.run(["rosrun", "lamarck_evolution", "evolver", "__name:=evolver_replay_test",
-                        "_config:=" + rospy.get_param("~config"), "_mode:=lamarckian", "_seed:=2",
-                        "_bag:=" + cls.bag, "_learners:=/a/learn"], check=True, timeout=300)
-        cls.info, cls.individuals, cls.generations, cls.motions = read_run(cls.bag)
+        # The tests replay the two fittest individuals' recorded motions, so they need a run
+        # whose two fittest were learned (bodies with hinges): the first such seed from 2 on.
+        for seed in range(2, 12):
+            cls.bag = os.path.join(cls.dir, "run_%d.bag" % seed)
+            subprocess.run(["rosrun", "lamarck_evolution", "evolver", "__name:=evolver_replay_test_%d" % seed,
+                            "_config:=" + rospy.get_param("~config"), "_mode:=lamarckian", "_seed:=%d" % seed,
+                            "_bag:=" + cls.bag, "_learners:=/a/learn"], check=True, timeout=300)
+            cls.info, cls.individuals, cls.generations, cls.motions = read_run(cls.bag)
+            top = fittest(cls.individuals, cls.generations)[:2]
+            if all(i in cls.motions for i in top):
+                break
         cls.tf = tf2_ros.Buffer(cache_time=rospy.Duration(600))
         cls.listener = tf2_ros.TransformListener(cls.tf)
 
