@@ -2,18 +2,28 @@
 # A study: every system over seeds 1..N for one configuration, several runs at once, then the
 # report of all of them.
 #
-#   scripts/run_study.sh CONFIG OUT_DIR --seeds N [--systems a,b,..] [--parallel K] [--threads T] [--no-pictures]
+#   scripts/run_study.sh CONFIG OUT_DIR --seeds N [--systems a,b,..] [--parallel K] [--threads T]
+#                        [--learn-deadline-floor S] [--no-pictures]
 #
 # e.g. scripts/run_study.sh config/pilot.yaml results/pilot --seeds 3
 #
 # Systems: lamarckian, darwinian, fixed_body_lamarckian, fixed_body_darwinian (default: all
 # four). Runs go seed by seed (every system of seed 1, then of seed 2, ...), K at a time (default
-# 2), each with T simulation threads (default 1; 0 = all cores): on the 2-core machine two runs of
-# one thread each beat one run of two threads (docs/study.md). Every run is its own roslaunch
-# with its own ROS master on a free port, in the namespace /<mode>_<seed> of the launch files,
-# and writes OUT_DIR/<mode>_<seed>.bag and OUT_DIR/logs/<mode>_<seed>.log. A fixed-body control
-# needs nothing from its main run (both breed their initial population from the seed alone), so
-# runs are independent and their order is free.
+# 1), each with T simulation threads (default 0: all cores): on the 2-core machine one run of two
+# threads did the same work in 154 s that two runs of one thread each did in 289 s (docs/study.md;
+# with one thread, learnings queue in the learner past the evolver's deadlines and are sent twice).
+# Every run is its own roslaunch under its own ROS master on a free port, in the namespace
+# /<mode>_<seed> of the launch files, and writes OUT_DIR/<mode>_<seed>.bag and
+# OUT_DIR/logs/<mode>_<seed>.log. A fixed-body control needs nothing from its main run (both
+# breed their initial population from the seed alone), so runs are independent and their order
+# is free.
+#
+# The evolver's deadline for a Learn call is at least S seconds (--learn-deadline-floor, default
+# 14400; the evolver's own floor is 60 s): while the first calls timed are learnings of bodies
+# without hinges, which end at once, the deadline is that floor, a real learning waiting behind
+# others in a learner of one or two threads outlasts it, and it is sent again and done twice. On
+# one machine a crashed learner fails its calls at once and is restarted, so a long deadline only
+# delays noticing a learner that hangs.
 #
 # Resumable: a bag whose run finished (all its generations recorded, the same mode, seed and
 # configuration) is skipped; an unfinished one is resumed by the evolver; so after a crash or
@@ -31,7 +41,8 @@ export PYTHONUNBUFFERED=1
 ALL_SYSTEMS="lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian"
 
 usage() {
-  echo "usage: run_study.sh CONFIG OUT_DIR --seeds N [--systems a,b,..] [--parallel K] [--threads T] [--no-pictures]" >&2
+  echo "usage: run_study.sh CONFIG OUT_DIR --seeds N [--systems a,b,..] [--parallel K] [--threads T]" \
+       "[--learn-deadline-floor S] [--no-pictures]" >&2
   exit 2
 }
 
@@ -39,13 +50,14 @@ usage() {
 config="$(realpath "$1")" || usage
 out="$(realpath -m "$2")"
 shift 2
-seeds="" systems="$ALL_SYSTEMS" parallel=2 threads=1 report_args=()
+seeds="" systems="$ALL_SYSTEMS" parallel=1 threads=0 deadline_floor=14400 report_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds="${2:-}"; shift 2 ;;
     --systems) systems="${2:-}"; systems="${systems//,/ }"; shift 2 ;;
     --parallel) parallel="${2:-}"; shift 2 ;;
     --threads) threads="${2:-}"; shift 2 ;;
+    --learn-deadline-floor) deadline_floor="${2:-}"; shift 2 ;;
     --no-pictures) report_args+=(--no-pictures); shift ;;
     *) echo "run_study.sh: unknown argument '$1'" >&2; usage ;;
   esac
@@ -54,6 +66,7 @@ done
 [[ "$seeds" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --seeds N (a positive number) is required" >&2; usage; }
 [[ "$parallel" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --parallel must be a positive number" >&2; exit 2; }
 [[ "$threads" =~ ^[0-9]+$ ]] || { echo "run_study.sh: --threads must be a number (0: all cores)" >&2; exit 2; }
+[[ "$deadline_floor" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --learn-deadline-floor must be a positive number of seconds" >&2; exit 2; }
 for system in $systems; do
   [[ " $ALL_SYSTEMS " == *" $system "* ]] || { echo "run_study.sh: unknown system '$system' (one of $ALL_SYSTEMS)" >&2; exit 2; }
 done
@@ -294,11 +307,36 @@ free_port() {
   echo "$port"
 }
 
+# run_one MODE SEED PORT (in the background): one run under a master of its own on PORT, with the
+# evolver's Learn deadline floor raised to --learn-deadline-floor before the launch starts it.
+# Its exit status is roslaunch's. SIGTERM stops the launch (its bag stays resumable), then the
+# master.
+run_one() {
+  local mode="$1" seed="$2" port="$3" launch="" core tries
+  export ROS_MASTER_URI="http://localhost:$port"
+  roscore -p "$port" < /dev/null &
+  core=$!
+  trap 'if [ -n "$launch" ]; then kill -TERM "$launch" 2>/dev/null; wait "$launch" 2>/dev/null; fi
+        kill -TERM "$core" 2>/dev/null; wait "$core" 2>/dev/null; exit 143' TERM
+  for tries in $(seq 1 150); do
+    rosparam set "/${mode}_${seed}/evolver/learn_deadline_floor" "$deadline_floor" 2> /dev/null && break
+    [ "$tries" -lt 150 ] || { echo "run_study.sh: the master on port $port did not come up"; kill -TERM "$core"; exit 1; }
+    sleep 0.2
+  done
+  roslaunch --skip-log-check lamarck_evolution "$mode.launch" config:="$config" seed:="$seed" \
+    bag:="$out/${mode}_${seed}.bag" threads:="$threads" < /dev/null &
+  launch=$!
+  wait "$launch"
+  local status=$?
+  kill -TERM "$core" 2>/dev/null
+  wait "$core" 2>/dev/null
+  exit "$status"
+}
+
 start_run() {
-  local mode="$1" seed="$2" bag="$out/$1_$2.bag" log="$out/logs/$1_$2.log" port
+  local mode="$1" seed="$2" log="$out/logs/$1_$2.log" port
   port="$(free_port)"
-  roslaunch --skip-log-check -p "$port" lamarck_evolution "$mode.launch" config:="$config" seed:="$seed" \
-    bag:="$bag" threads:="$threads" >> "$log" 2>&1 < /dev/null &
+  run_one "$mode" "$seed" "$port" >> "$log" 2>&1 &
   run_of_pid[$!]="$mode $seed"
   start_of_pid[$!]=$(date +%s)
   write_running
@@ -337,7 +375,9 @@ finish_run() {
   fi
 }
 
-echo "study: $config -> $out: systems $systems, seeds 1-$seeds, $parallel at once, $threads thread(s) each"
+each="$threads sim threads each"
+[ "$threads" != 0 ] || each="each with all cores"
+echo "study: $config -> $out: systems $systems, seeds 1-$seeds, $parallel run(s) at once, $each"
 rm -f "$state/baseline"
 progress &
 progress_pid=$!
