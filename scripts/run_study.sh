@@ -37,7 +37,8 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
-export PYTHONUNBUFFERED=1
+# The runs' logs get each line as it is written (roscpp buffers its output into a file otherwise).
+export PYTHONUNBUFFERED=1 ROSCONSOLE_STDOUT_LINE_BUFFERED=1
 ALL_SYSTEMS="lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian"
 
 usage() {
