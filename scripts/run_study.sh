@@ -35,7 +35,7 @@
 # command started, and the time left at that pace (redrawn in place on a terminal; into a pipe a
 # line every LAMARCK_STUDY_PROGRESS_INTERVAL seconds, default 60).
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.." || exit 2
 export PATH=/usr/bin:/bin:$PATH
 # The runs' logs get each line as it is written (roscpp buffers its output into a file otherwise).
 export PYTHONUNBUFFERED=1 ROSCONSOLE_STDOUT_LINE_BUFFERED=1
