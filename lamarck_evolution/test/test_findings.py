@@ -234,6 +234,9 @@ class Statistics(unittest.TestCase):
         far = rng.normal(0, 1, 200), rng.normal(2, 1, 200)
         self.assertLess(stats.welch_equivalence(*same), 0.01)
         self.assertGreater(stats.welch_equivalence(*far), 0.99)
+        # Runs without spread (e.g. every body at the module limit): equal, or not.
+        self.assertEqual(stats.welch_equivalence([10, 10, 10], [10, 10, 10]), 0.0)
+        self.assertEqual(stats.welch_equivalence([10, 10], [9, 9]), 1.0)
 
     def test_bootstrap_is_seeded(self):
         a, b = np.array([1.0, 2.0, 4.0]), np.array([0.5, 0.7, 0.9])

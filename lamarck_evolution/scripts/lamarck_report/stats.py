@@ -361,7 +361,8 @@ def welch_equivalence(a, b, bound=EQUIVALENCE_BOUND):
     va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
     difference, margin = float(a.mean() - b.mean()), bound * sd
     if va + vb == 0:
-        return 0.0 if abs(difference) < margin else 1.0
+        # Every run of both systems gave the same value: they are the same, or they differ.
+        return 0.0 if difference == 0 else 1.0
     se = math.sqrt(va + vb)
     df = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1))
     above_lower = stats.t.sf((difference + margin) / se, df)
