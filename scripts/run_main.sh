@@ -53,4 +53,4 @@ echo
 echo "One run of each system at the demo scale says nothing about the paper's findings: its"
 echo "differences are within the spread between seeds. For a study with the findings stated one by"
 echo "one and how sure each is: scripts/run_study.sh config/pilot.yaml results/pilot --seeds 3"
-echo "(docs/study.md; about two hours on two cores)."
+echo "(docs/study.md; about 45 minutes on two cores, 12 runs)."
