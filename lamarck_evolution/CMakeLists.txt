@@ -11,7 +11,8 @@ add_compile_options(-Wall -Wextra)
 # carries the path of the tree it was built in.
 add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=${PROJECT_NAME}/)
 
-find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_conversions lamarck_msgs roscpp rosbag tf2_msgs visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_conversions lamarck_msgs roscpp rosbag roslz4 tf2_msgs visualization_msgs)
+find_package(BZip2 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
@@ -24,8 +25,8 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-add_library(lamarck_evolution_ros src/run_record.cpp src/evolver.cpp src/replay_source.cpp src/replay_scene.cpp)
-target_link_libraries(lamarck_evolution_ros ${catkin_LIBRARIES} mujoco::mujoco)
+add_library(lamarck_evolution_ros src/run_record.cpp src/bag_repair.cpp src/evolver.cpp src/replay_source.cpp src/replay_scene.cpp)
+target_link_libraries(lamarck_evolution_ros ${catkin_LIBRARIES} BZip2::BZip2 mujoco::mujoco)
 add_dependencies(lamarck_evolution_ros ${catkin_EXPORTED_TARGETS})
 
 add_executable(evolver src/evolver_node.cpp)

@@ -12,6 +12,8 @@
   <depend>lamarck_msgs</depend>
   <depend>roscpp</depend>
   <depend>rosbag</depend>
+  <depend>roslz4</depend>
+  <build_depend>libbz2-dev</build_depend>
   <depend>tf2_msgs</depend>
   <depend>visualization_msgs</depend>
   <build_depend>nlohmann-json-dev</build_depend>

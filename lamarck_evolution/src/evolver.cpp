@@ -2,6 +2,8 @@
 
 #include <lamarck_msgs/Learn.h>
 #include <lamarck_msgs/Progress.h>
+#include <lamarck_msgs/ServerInfo.h>
+#include <ros/master.h>
 
 #include <cmath>
 #include <ctime>
@@ -11,6 +13,8 @@
 #include "lamarck_conversions/conversions.hpp"
 #include "lamarck_conversions/default_config.hpp"
 #include "lamarck_core/progress.hpp"
+#include "lamarck_core/request_cost.hpp"
+#include "lamarck_evolution/bag_repair.hpp"
 
 namespace lamarck_evolution {
 
@@ -23,6 +27,52 @@ std::string isoNow() {
   char text[32];
   std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", &utc);
   return text;
+}
+
+/// The simulation threads of every sim server the master knows (their ServerInfo services).
+std::uint32_t simServerThreads() {
+  XmlRpc::XmlRpcValue args;
+  XmlRpc::XmlRpcValue result;
+  XmlRpc::XmlRpcValue payload;
+  args[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", args, result, payload, false) || payload.size() < 3) {
+    return 0;
+  }
+  const std::string suffix = "/server_info";
+  std::uint32_t threads = 0;
+  XmlRpc::XmlRpcValue& services = payload[2];
+  for (int k = 0; k < services.size(); ++k) {
+    const std::string name = services[k][0];
+    if (name.size() < suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+      continue;
+    }
+    lamarck_msgs::ServerInfo info;
+    if (ros::service::call(name, info)) {
+      threads += info.response.threads;
+    }
+  }
+  return threads;
+}
+
+/// Warns when one evaluation costs more than 10 times one of paper.yaml's: a timestep or duration
+/// off by a factor in an experiment file makes a run that much slower without any other sign.
+void warnAboutCost(const lamarck::Config& config) {
+  constexpr double kWarnRatio = 10.0;
+  lamarck::Config paper;
+  try {
+    paper = lamarck::loadConfig(lamarck_conversions::defaultConfigPath());
+  } catch (const std::exception& e) {
+    ROS_WARN("evolver: cannot compare the experiment's cost with paper.yaml's: %s", e.what());
+    return;
+  }
+  const double steps = lamarck::stepsPerEvaluation(config.task.duration, config.physics.timestep);
+  const double paper_steps = lamarck::stepsPerEvaluation(paper.task.duration, paper.physics.timestep);
+  if (steps > kWarnRatio * paper_steps) {
+    ROS_WARN(
+        "evolver: one evaluation takes %.3g physics steps (task.duration %g s / physics.timestep %g s), %.0f times "
+        "paper.yaml's %.3g: the run is that much slower; check the experiment file",
+        steps, config.task.duration, config.physics.timestep, steps / paper_steps, paper_steps);
+  }
 }
 
 }  // namespace
@@ -71,10 +121,22 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   settings_ = lamarck::simulationSettingsYaml(config_);
   settings_digest_ = lamarck::settingsDigest(settings_);
   evolution_ = std::make_unique<lamarck::Evolution>(config_, mode_, seed_);
+  warnAboutCost(config_);
   progress_ = nh.advertise<lamarck_msgs::Progress>("progress", 10, true);
 
   if (std::ifstream(bag).good()) {
-    previous_ = readRun(bag);
+    try {
+      previous_ = readRun(bag);
+    } catch (const std::runtime_error& e) {
+      // Killed during a write (or a power loss): keep the torn file, continue from what it holds.
+      ROS_WARN("evolver: %s; recovering it", e.what());
+      const BagRepair repair = repairTornBag(bag);
+      ROS_WARN(
+          "evolver: recovered %zu messages of the run into %s (%zu others dropped%s%s); the torn file is kept as %s",
+          repair.messages, bag.c_str(), repair.dropped, repair.stopped.empty() ? "" : "; the scan stopped at ",
+          repair.stopped.c_str(), repair.kept.c_str());
+      previous_ = readRun(bag);
+    }
     if (!previous_.info) {
       throw std::runtime_error("the bag " + bag + " holds no run information; not a run of this suite");
     }
@@ -281,9 +343,39 @@ lamarck_msgs::Progress Evolver::publishProgress(std::uint32_t generation, std::s
   return msg;
 }
 
+void Evolver::logWallTimeEstimate(const std::vector<std::uint32_t>& newborns) {
+  const std::uint32_t threads = simServerThreads();
+  for (std::uint32_t id : newborns) {
+    const lamarck::Individual& born = evolution_->individual(id);
+    if (born.body.hinges().empty()) {
+      continue;
+    }
+    // One of the run's own bodies, for a few simulated seconds: evolved bodies differ, so this
+    // is an estimate, and it assumes the servers' cores are as fast as this host's.
+    constexpr double kMeasuredSeconds = 2.0;
+    const double rate = lamarck::measureStepsPerSecond(born.body, born.inherited, config_, kMeasuredSeconds);
+    const double steps =
+        lamarck::runEvaluations(config_) * lamarck::stepsPerEvaluation(config_.task.duration, config_.physics.timestep);
+    if (threads == 0 || !(rate > 0.0)) {
+      ROS_INFO("evolver: the run takes at most %.3g physics steps (%.0f steps/s on one thread here)", steps, rate);
+      return;
+    }
+    ROS_INFO(
+        "evolver: the run takes at most %.3g physics steps: about %s on the %u sim threads found (%.0f steps/s "
+        "measured on one thread here; bodies without hinges are not learned)",
+        steps, lamarck::formatDuration(steps / (rate * threads)).c_str(), threads, rate);
+    return;
+  }
+}
+
 bool Evolver::run() {
+  bool estimated = false;
   while (!evolution_->done() && ros::ok()) {
     const std::vector<std::uint32_t> newborns = evolution_->breed();
+    if (!estimated) {
+      logWallTimeEstimate(newborns);
+      estimated = true;
+    }
     if (!learnNewborns(newborns)) {
       return false;
     }

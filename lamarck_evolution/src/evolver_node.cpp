@@ -1,6 +1,7 @@
 // Runs one evolution; see lamarck_evolution/evolver.hpp.
 #include <ros/ros.h>
 
+#include "lamarck_conversions/master_watch.hpp"
 #include "lamarck_evolution/evolver.hpp"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,9 @@ int main(int argc, char** argv) {
     lamarck_evolution::Evolver evolver(nh, private_nh);
     ros::AsyncSpinner spinner(1);
     spinner.start();
+    double master_probe_period = 1.0;
+    private_nh.param("master_probe_period", master_probe_period, master_probe_period);
+    const lamarck_conversions::MasterWatch master({}, master_probe_period);
     const bool complete = evolver.run();
     ros::shutdown();
     return complete ? 0 : 1;

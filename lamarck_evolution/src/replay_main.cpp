@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "lamarck_conversions/master_watch.hpp"
 #include "lamarck_conversions/scene_publisher.hpp"
 #include "lamarck_evolution/replay_scene.hpp"
 #include "lamarck_evolution/replay_source.hpp"
@@ -98,6 +99,9 @@ int main(int argc, char** argv) {
     private_nh.param<std::string>("fixed_frame", frames.fixed_frame, frames.fixed_frame);
     private_nh.param<std::string>("frame_prefix", frames.prefix, lamarck_conversions::framePrefixOf(nh.getNamespace()));
     lamarck_conversions::ScenePublisher publisher(nh, frames);
+    double master_probe_period = 1.0;
+    private_nh.param("master_probe_period", master_probe_period, master_probe_period);
+    const lamarck_conversions::MasterWatch master({}, master_probe_period);
     // Give rviz and tf listeners a moment to connect before the first frame.
     ros::WallDuration(0.5).sleep();
     while (playOnce(scene, publisher, options) && options.loop) {

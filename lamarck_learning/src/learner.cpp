@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "lamarck_conversions/conversions.hpp"
+#include "lamarck_core/request_cost.hpp"
 
 namespace lamarck_learning {
 
@@ -94,6 +95,10 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   private_nh.param("first_deadline", dispatch_.first_deadline, dispatch_.first_deadline);
   private_nh.param("probe_period", dispatch_.probe_period, dispatch_.probe_period);
   private_nh.param("wait_log_period", dispatch_.log_period, dispatch_.log_period);
+  private_nh.param("max_learning_steps", max_learning_steps_, max_learning_steps_);
+  if (!(max_learning_steps_ > 0.0)) {
+    throw std::runtime_error("~max_learning_steps must be positive");
+  }
   if (!(dispatch_.deadline_factor >= 1.0) || !(dispatch_.deadline_floor > 0.0) || !(dispatch_.first_deadline > 0.0) ||
       !(dispatch_.probe_period > 0.0) || !(dispatch_.log_period > 0.0)) {
     throw std::runtime_error("~deadline_factor must be at least 1, the other periods positive");
@@ -107,7 +112,7 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
            dispatch_.deadline_factor, dispatch_.deadline_floor);
 }
 
-EvaluationDispatcher& Learner::dispatcher(double task_duration) {
+EvaluationDispatcher& Learner::dispatcher(double task_duration, double steps_per_evaluation) {
   const std::lock_guard<std::mutex> lock(dispatcher_mutex_);
   if (dispatcher_) {
     return *dispatcher_;
@@ -123,6 +128,9 @@ EvaluationDispatcher& Learner::dispatcher(double task_duration) {
       piece = static_cast<int>(std::max<std::uint32_t>(1, std::min(info.response.threads, info.response.max_vectors)));
       if (task_duration > 0.0) {
         piece = std::max(1, std::min(piece, static_cast<int>(info.response.max_simulated_seconds / task_duration)));
+      }
+      if (steps_per_evaluation > 0.0 && info.response.max_steps > 0.0) {
+        piece = std::max(1, static_cast<int>(std::min<double>(piece, info.response.max_steps / steps_per_evaluation)));
       }
       ROS_INFO("learner: %s: pieces of %d vectors (%u threads)", name.c_str(), piece, info.response.threads);
     } else {
@@ -147,7 +155,8 @@ std::vector<lamarck::EvaluationResult> Learner::evaluate(const std::shared_ptr<c
   EvaluationDispatcher::Hooks hooks;
   hooks.keep_going = []() { return ros::ok(); };
   hooks.jobs_by_server = &by_server;
-  std::vector<lamarck::EvaluationResult> results = dispatcher(context->task.duration).run(jobs, hooks);
+  std::vector<lamarck::EvaluationResult> results =
+      dispatcher(context->task.duration, context->steps_per_evaluation).run(jobs, hooks);
   for (std::size_t s = 0; s < by_server.size() && s < counts.size(); ++s) {
     counts[s] += by_server[s];
   }
@@ -201,12 +210,21 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
     if (!std::isfinite(req.motion_rate) || req.motion_rate < 0.0) {
       throw std::invalid_argument("motion_rate must be 0 (none) or positive");
     }
+    // Refused before anything runs: RevDE's budget times the task's steps (revde.population,
+    // revde.iterations, physics.timestep and task.duration of the request).
+    const std::string too_long = lamarck::checkStepLimit(
+        lamarck::learningSteps(config, task.duration, req.motion_rate > 0.0), max_learning_steps_,
+        "the learning (RevDE's evaluations times the task's steps)", "~max_learning_steps");
+    if (!too_long.empty()) {
+      throw std::invalid_argument(too_long);
+    }
     auto context = std::make_shared<EvaluationContext>();
     context->body = lamarck_conversions::bodyToMsg(body);
     context->task = req.task;
     // The servers get the settings as this learner reads them, and must run exactly those.
     context->settings = lamarck::simulationSettingsYaml(config);
     context->settings_digest = settings.digest;
+    context->steps_per_evaluation = lamarck::stepsPerEvaluation(task.duration, config.physics.timestep);
     std::vector<long> counts(servers_.size(), 0);
     const lamarck::LearningOutcome outcome = lamarck::learnBrain(
         body, req.inherited.weights, req.seed, config,

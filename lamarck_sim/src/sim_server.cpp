@@ -4,6 +4,7 @@
 
 #include "lamarck_conversions/conversions.hpp"
 #include "lamarck_core/point_navigation.hpp"
+#include "lamarck_core/request_cost.hpp"
 #include "lamarck_core/simulator.hpp"
 
 namespace lamarck_sim {
@@ -23,6 +24,13 @@ void evaluateRequest(const lamarck::Config& config, const std::string& settings_
       throw std::invalid_argument(
           "the request asks for " + std::to_string(simulated) + " simulated seconds; this sim server takes at most " +
           std::to_string(limits.max_simulated_seconds) + " per request (~max_simulated_seconds)");
+    }
+    const std::string too_long =
+        lamarck::checkStepLimit(static_cast<double>(req.brains.size()) *
+                                    lamarck::stepsPerEvaluation(req.task.duration, config.physics.timestep),
+                                limits.max_steps, "the request", "~max_steps");
+    if (!too_long.empty()) {
+      throw std::invalid_argument(too_long);
     }
     const lamarck::Body body = lamarck_conversions::bodyFromMsg(req.body, config.robot.max_modules);
     const std::shared_ptr<const lamarck::Simulator> simulator = models.get(body, config, settings_digest);
@@ -67,8 +75,9 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   private_nh.param("frame_rate", frame_rate_, 30.0);
   private_nh.param("max_vectors", limits_.max_vectors, limits_.max_vectors);
   private_nh.param("max_simulated_seconds", limits_.max_simulated_seconds, limits_.max_simulated_seconds);
-  if (limits_.max_vectors < 1 || !(limits_.max_simulated_seconds > 0.0)) {
-    throw std::runtime_error("~max_vectors and ~max_simulated_seconds must be positive");
+  private_nh.param("max_steps", limits_.max_steps, limits_.max_steps);
+  if (limits_.max_vectors < 1 || !(limits_.max_simulated_seconds > 0.0) || !(limits_.max_steps > 0.0)) {
+    throw std::runtime_error("~max_vectors, ~max_simulated_seconds and ~max_steps must be positive");
   }
   queue_ = std::make_unique<lamarck::EvaluationQueue>(threads);  // 0: every core
   // Frame names carry a prefix (by default the namespace), so that the watch sessions of several
@@ -135,6 +144,7 @@ bool SimServer::info(lamarck_msgs::ServerInfo::Request& /*req*/, lamarck_msgs::S
   res.threads = static_cast<std::uint32_t>(queue_->threads());
   res.max_vectors = static_cast<std::uint32_t>(limits_.max_vectors);
   res.max_simulated_seconds = limits_.max_simulated_seconds;
+  res.max_steps = limits_.max_steps;
   res.pinned_digest = pinned_digest_;
   return true;
 }
@@ -146,6 +156,12 @@ bool SimServer::watch(lamarck_msgs::Watch::Request& req, lamarck_msgs::Watch::Re
     const lamarck::Body body = lamarck_conversions::bodyFromMsg(req.body, config->robot.max_modules);
     const lamarck::Simulator simulator(body, *config);
     const lamarck::TaskConfig task = lamarck_conversions::taskFromMsg(req.task);
+    const std::string too_long =
+        lamarck::checkStepLimit(lamarck::stepsPerEvaluation(task.duration, config->physics.timestep), limits_.max_steps,
+                                "the walk", "~max_steps");
+    if (!too_long.empty()) {
+      throw std::invalid_argument(too_long);
+    }
     if (!std::isfinite(req.speed) || req.speed < 0.0) {
       throw std::invalid_argument("speed must be a non-negative number");
     }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "lamarck_conversions/master_watch.hpp"
 #include "lamarck_sim/sim_server.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,9 @@ int main(int argc, char** argv) {
     private_nh.param("parallel_requests", parallel, parallel);
     ros::AsyncSpinner spinner(static_cast<std::uint32_t>(std::max(1, parallel)));
     spinner.start();
+    double master_probe_period = 1.0;
+    private_nh.param("master_probe_period", master_probe_period, master_probe_period);
+    const lamarck_conversions::MasterWatch master(server.serviceNames(), master_probe_period);
     ros::waitForShutdown();
   } catch (const std::exception& e) {
     ROS_FATAL("sim_server: %s", e.what());

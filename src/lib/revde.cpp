@@ -46,9 +46,10 @@ void validateRevdeConfig(const RevdeConfig& config) {
   throw std::invalid_argument(out.str());
 }
 
-int revdeEvaluationBudget(const RevdeConfig& config) {
+double revdeEvaluationBudget(const RevdeConfig& config) {
   validateRevdeConfig(config);
-  return config.population + (config.iterations - 1) * 3 * config.population;
+  const double population = config.population;
+  return population + (static_cast<double>(config.iterations) - 1.0) * 3.0 * population;
 }
 
 RevDE::RevDE(const RevdeConfig& config, std::vector<double> inherited, std::uint64_t seed)

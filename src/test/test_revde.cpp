@@ -458,7 +458,7 @@ struct Comparison {
 
 Comparison compare(double (*f)(const Vector&)) {
   const RevdeConfig config;
-  const int budget = lamarck::revdeEvaluationBudget(config);
+  const auto budget = static_cast<int>(lamarck::revdeEvaluationBudget(config));
   const int seeds = 30;
   Comparison out;
   for (int seed = 0; seed < seeds; ++seed) {

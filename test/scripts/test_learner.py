@@ -5,6 +5,7 @@ import copy
 import math
 import os
 import sys
+import time
 import unittest
 
 import rospy
@@ -110,6 +111,21 @@ class LearnerTest(unittest.TestCase):
             self.assertFalse(response.success)
             self.assertIn(expected, response.message)
             self.assertEqual(response.failure, response.BAD_REQUEST)
+        self.assert_keeps_serving()
+
+    def test_a_learning_beyond_the_step_budget_is_refused_at_once(self):
+        config = rospy.get_param("~config")
+        for overrides in ({"revde": {"iterations": 1000000000}}, {"revde": {"population": 1000000}},
+                          {"physics": {"timestep": 1e-9}},
+                          {"revde": {"iterations": 1000000000, "population": 1000000}, "physics": {"timestep": 1e-9}}):
+            started = time.time()
+            response = self.two(LearnRequest(settings=load_settings(config, **overrides), body=self.body,
+                                             inherited=self.brain, seed=1, task=self.task))
+            took = time.time() - started
+            self.assertFalse(response.success, overrides)
+            self.assertEqual(response.failure, response.BAD_REQUEST)
+            self.assertIn("~max_learning_steps", response.message)
+            self.assertLess(took, 1.0, "a refusal took %.2f s" % took)
         self.assert_keeps_serving()
 
 

@@ -6,6 +6,7 @@ import glob
 import math
 import os
 import sys
+import time
 import unittest
 
 import rospy
@@ -127,8 +128,8 @@ class SimServerTest(unittest.TestCase):
         info = rospy.ServiceProxy("/free/server_info", ServerInfo)
         rospy.wait_for_service("/free/server_info", timeout=60.0)
         limits = info()
-        self.assertEqual((limits.threads, limits.max_vectors, limits.max_simulated_seconds, limits.pinned_digest),
-                         (1, 8, 12.0, ""))
+        self.assertEqual((limits.threads, limits.max_vectors, limits.max_simulated_seconds, limits.max_steps,
+                          limits.pinned_digest), (1, 8, 12.0, 20000.0, ""))
         self.assertEqual(len(rospy.ServiceProxy("server_info", ServerInfo)().pinned_digest), 16)
         _, body, brain = self.plus
         settings = load_settings(rospy.get_param("~config"))
@@ -142,6 +143,45 @@ class SimServerTest(unittest.TestCase):
         self.assertIn("simulated seconds", response.message)
         response = free(EvaluateRequest(settings=settings, body=body, brains=[brain] * 2, task=self.task))
         self.assertTrue(response.success, response.message)
+
+    def test_requests_beyond_the_step_limit_are_refused_at_once(self):
+        # test.yaml: 4 s at 0.0005 s = 8000 steps a brain; the free server takes 20000 a request.
+        free = rospy.ServiceProxy("/free/evaluate", Evaluate)
+        defaults = rospy.ServiceProxy("/defaults/evaluate", Evaluate)
+        rospy.wait_for_service("/defaults/evaluate", timeout=60.0)
+        self.assertEqual(rospy.ServiceProxy("/defaults/server_info", ServerInfo)().max_steps, 1e8)
+        _, body, brain = self.plus
+        config = rospy.get_param("~config")
+        settings = load_settings(config)
+        tiny_step = load_settings(config, physics={"timestep": 1e-9})  # valid, but 4e9 steps a brain
+        fine_step = load_settings(config, physics={"timestep": 0.0001})  # 40000 steps a brain
+        long_task = copy.deepcopy(self.task)
+        long_task.duration = 5.0
+        cases = [
+            (free, settings, 3, self.task, "physics steps"),  # 24000 steps: only the step limit
+            (free, fine_step, 1, self.task, "physics steps"),
+            (free, tiny_step, 9, long_task, "at most 8"),  # every limit at once: the first named
+            (free, tiny_step, 3, long_task, "simulated seconds"),
+            (defaults, tiny_step, 1, self.task, "physics steps"),  # the default limit (1e8)
+        ]
+        for proxy, request_settings, copies, task, words in cases:
+            started = time.time()
+            response = proxy(EvaluateRequest(settings=request_settings, body=body, brains=[brain] * copies, task=task))
+            took = time.time() - started
+            self.assertFalse(response.success, words)
+            self.assertIn(words, response.message)
+            self.assertLess(took, 1.0, "a refusal took %.2f s" % took)
+            if words == "physics steps":
+                self.assertIn("~max_steps", response.message)
+        response = free(EvaluateRequest(settings=settings, body=body, brains=[brain] * 2, task=self.task))
+        self.assertTrue(response.success, response.message)
+        response = defaults(EvaluateRequest(settings=settings, body=body, brains=[brain], task=self.task))
+        self.assertTrue(response.success, response.message)
+        # A walk to watch is held to the same limit.
+        watch = rospy.ServiceProxy("/defaults/watch", Watch)(
+            WatchRequest(settings=tiny_step, body=body, brain=brain, task=self.task, speed=0.0))
+        self.assertFalse(watch.success)
+        self.assertIn("~max_steps", watch.message)
 
     def test_watch_publishes_frames_and_markers(self):
         frames, arrays = set(), []

@@ -49,6 +49,9 @@ class Evolver {
   /// The learners as the dispatcher sees them (made at first use): a learner that fails or
   /// misses its deadline is set aside and probed, and its newborns go to the others.
   LearnDispatcher& learners();
+  /// Logs the run's cost in physics steps and its wall time on the sim servers the master knows,
+  /// from a short simulation of one of `newborns` here.
+  void logWallTimeEstimate(const std::vector<std::uint32_t>& newborns);
   /// Publishes the run's progress in generation `generation` and returns what it published.
   lamarck_msgs::Progress publishProgress(std::uint32_t generation, std::size_t done, std::size_t total);
   /// Seconds since this process started.

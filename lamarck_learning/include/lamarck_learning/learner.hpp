@@ -27,6 +27,7 @@ struct EvaluationContext {
   std::string settings;
   std::string settings_digest;
   double motion_rate = 0.0;
+  double steps_per_evaluation = 0.0;  ///< the task's duration over the settings' timestep
 };
 
 /// One vector to evaluate, and what it is evaluated with.
@@ -52,14 +53,19 @@ class Learner {
   /// ~calls_per_server (pieces a server holds at once, default 2: the next one is already there
   /// when it finishes one, so it never waits for the learner),
   /// ~deadline_factor (4), ~deadline_floor (s, 10), ~first_deadline (s, before any piece was
-  /// timed, 600), ~probe_period (s, 1), ~wait_log_period (s, 30).
+  /// timed, 600), ~probe_period (s, 1), ~wait_log_period (s, 30), ~max_learning_steps (the
+  /// physics steps one Learn request may cost: RevDE's evaluations times the task's steps;
+  /// default 1e8, about 4 times paper.yaml's 2.25e7).
   Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
+  /// The resolved name of its Learn service.
+  std::string serviceName() const { return service_.getService(); }
 
  private:
   bool learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res);
   /// The dispatcher over the sim servers, made at the first request (pieces are sized by each
-  /// server's threads and limits, asked then).
-  EvaluationDispatcher& dispatcher(double task_duration);
+  /// server's threads and limits, asked then, for evaluations of `steps_per_evaluation` steps
+  /// lasting `task_duration` simulated seconds).
+  EvaluationDispatcher& dispatcher(double task_duration, double steps_per_evaluation);
   /// Evaluates vectors in one context through the dispatcher; adds to counts[s] the vectors
   /// server s evaluated.
   std::vector<lamarck::EvaluationResult> evaluate(const std::shared_ptr<const EvaluationContext>& context,
@@ -73,6 +79,7 @@ class Learner {
   std::vector<std::string> servers_;
   double startup_timeout_ = 30.0;
   int calls_per_server_ = 2;
+  double max_learning_steps_ = 1e8;
   lamarck::DispatchSettings dispatch_;
   lamarck::SettingsCache settings_;
   std::mutex dispatcher_mutex_;

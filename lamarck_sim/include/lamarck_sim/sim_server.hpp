@@ -26,6 +26,9 @@ namespace lamarck_sim {
 struct RequestLimits {
   int max_vectors = 1000;                ///< brains per request
   double max_simulated_seconds = 40000;  ///< brains times the task's duration
+  /// Brains times the task's duration over the timestep: the most max_simulated_seconds allows at
+  /// paper.yaml's timestep (40000 / 0.0005 = 8e7), with a quarter more as margin.
+  double max_steps = 1e8;
 };
 
 /// Evaluates a request with the given settings (whose digest keys the body's compiled model in
@@ -37,13 +40,17 @@ void evaluateRequest(const lamarck::Config& config, const std::string& settings_
 
 class SimServer {
  public:
-  /// Deployment parameters: ~threads (0 = all cores), ~max_vectors and
-  /// ~max_simulated_seconds (RequestLimits), ~frame_rate (Hz of live frames, default 30),
+  /// Deployment parameters: ~threads (0 = all cores), ~max_vectors, ~max_simulated_seconds and
+  /// ~max_steps (RequestLimits), ~frame_rate (Hz of live frames, default 30),
   /// ~fixed_frame (default "world"), ~frame_prefix (before every frame name of a watch;
   /// default: the namespace, e.g. "a/"). ~config (a YAML file, optional) pins the server to
   /// that file's settings: it then refuses requests for other ones, and serves requests that
   /// carry none (by hand, e.g. rosservice call).
   SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
+  /// The resolved names of the services it offers.
+  std::vector<std::string> serviceNames() const {
+    return {evaluate_service_.getService(), watch_service_.getService(), info_service_.getService()};
+  }
 
  private:
   /// The settings a request asks for (or the pinned ones for a request without any); throws

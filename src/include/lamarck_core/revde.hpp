@@ -60,9 +60,10 @@ std::array<std::array<double, 3>, 3> revdeMatrix(double scaling_factor);
 /// finite F > 0, CR in [0, 1]); throws std::invalid_argument naming the bad value.
 void validateRevdeConfig(const RevdeConfig& config);
 
-/// Number of evaluations one run costs: population + (iterations - 1) * 3 * population.
+/// Number of evaluations one run costs: population + (iterations - 1) * 3 * population, in
+/// doubles: absurd settings give a large number (for a server to refuse), not an overflow.
 /// Throws as validateRevdeConfig does.
-int revdeEvaluationBudget(const RevdeConfig& config);
+double revdeEvaluationBudget(const RevdeConfig& config);
 
 struct RevdeResult {
   std::vector<double> best_weights;  ///< best vector seen (the top of the final population)

@@ -1,0 +1,263 @@
+#!/usr/bin/env python3
+"""rostest: what a long run meets on a cluster, with the real nodes.
+
+A torn bag: an evolver is killed during its run and its bag is then cut, inside the last message,
+inside the index, and inside the bag's header. Started again on each of the first two, the run
+recovers what the bag holds, keeps the torn file beside it, and ends with the same individuals
+and generations as a run that was never interrupted; the third is refused with the reason and
+left as it was.
+
+A master that comes back: a sim server, a learner and an evolver run under a master of their
+own, which is killed and started again twice during the run. Every node registers again with
+the new master within a probe interval, and the run ends with the unbroken run's bag."""
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+import xmlrpc.client
+
+import rosbag
+import rospy
+import rostest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lamarck_test_helpers import essence, read_run_bag  # noqa: E402
+
+PROBE = 0.5  # s: the nodes' master probe and the dispatchers' server probe
+SEED = 5
+
+
+def node_binary(package, name):
+    """The node's executable in the workspace: signals then reach the node itself."""
+    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
+        path = os.path.join(prefix, "lib", package, name)
+        if os.access(path, os.X_OK):
+            return path
+    raise RuntimeError("no %s/%s in the workspace" % (package, name))
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def index_pos(path):
+    """Where the bag's index starts (the bag header's index_pos field)."""
+    with open(path, "rb") as stream:
+        data = stream.read(4096 + 13)
+    key = b"index_pos="
+    at = data.index(key) + len(key)
+    return int.from_bytes(data[at:at + 8], "little")
+
+
+def last_chunk_pos(path):
+    with rosbag.Bag(path) as bag:
+        return max(info.pos for info in bag._chunks)
+
+
+class Graph:
+    """A master of the test's own, on a free port, with the suite's nodes under it."""
+
+    def __init__(self, directory, config):
+        self.port = free_port()
+        self.dir = directory
+        self.config = config
+        self.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % self.port, ROS_IP="127.0.0.1")
+        self.env.pop("ROS_HOSTNAME", None)
+        self.master = None
+        self.nodes = []
+        self.start_master()
+
+    def start_master(self):
+        self.master = subprocess.Popen(["rosmaster", "--core", "-p", str(self.port)], env=self.env,
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        deadline = time.time() + 30
+        while time.time() < deadline:
+            try:
+                xmlrpc.client.ServerProxy(self.env["ROS_MASTER_URI"]).getPid("/test")
+                return
+            except OSError:
+                time.sleep(0.1)
+        raise RuntimeError("the test's master does not start")
+
+    def kill_master(self):
+        self.master.kill()
+        self.master.wait()
+
+    def lookup_service(self, name):
+        code, _, _ = xmlrpc.client.ServerProxy(self.env["ROS_MASTER_URI"]).lookupService("/test", name)
+        return code == 1
+
+    def lookup_node(self, name):
+        code, _, _ = xmlrpc.client.ServerProxy(self.env["ROS_MASTER_URI"]).lookupNode("/test", name)
+        return code == 1
+
+    def start(self, argv, **kwargs):
+        process = subprocess.Popen(argv, env=self.env, **kwargs)
+        self.nodes.append(process)
+        return process
+
+    def start_servers(self):
+        self.start([node_binary("lamarck_sim", "sim_server"), "__name:=sim_server", "_threads:=2",
+                    "_master_probe_period:=%g" % PROBE], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.start([node_binary("lamarck_learning", "learner"), "__name:=learner", "_sim_servers:=/evaluate",
+                    "_probe_period:=%g" % PROBE, "_master_probe_period:=%g" % PROBE],
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        deadline = time.time() + 60
+        while not (self.lookup_service("/evaluate") and self.lookup_service("/learn")):
+            if time.time() > deadline:
+                raise RuntimeError("the sim server and the learner do not come up")
+            time.sleep(0.1)
+
+    def evolver(self, bag):
+        """An evolver writing `bag`; its log goes to `bag`.log (a file: a pipe could fill and block it)."""
+        log = open(bag + ".log", "w")
+        process = self.start([node_binary("lamarck_evolution", "evolver"), "__name:=evolver",
+                              "_config:=" + self.config, "_mode:=lamarckian", "_seed:=%d" % SEED, "_bag:=" + bag,
+                              "_learners:=/learn", "_probe_period:=%g" % PROBE, "_master_probe_period:=%g" % PROBE],
+                             stdout=subprocess.DEVNULL, stderr=log)
+        log.close()
+        return process
+
+    def stop(self):
+        for process in self.nodes + [self.master]:
+            if process is not None and process.poll() is None:
+                process.kill()
+                process.wait()
+
+
+def finish(process, bag, timeout):
+    """Waits for an evolver; its exit status and log."""
+    process.wait(timeout=timeout)
+    with open(bag + ".log") as stream:
+        return process.returncode, stream.read()
+
+
+class ReliabilityTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_reliability")
+        cls.config = rospy.get_param("~config")
+        cls.dir = tempfile.mkdtemp(prefix="lamarck_reliability_test_")
+        cls.graph = Graph(cls.dir, cls.config)
+        cls.graph.start_servers()
+        cls.unbroken = os.path.join(cls.dir, "unbroken.bag")
+        process = cls.graph.evolver(cls.unbroken)
+        started = time.time()
+        code, errors = finish(process, cls.unbroken, 600)
+        cls.unbroken_seconds = time.time() - started
+        if code != 0:
+            raise RuntimeError("the unbroken run failed: " + errors[-2000:])
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.graph.stop()
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def assert_same_run(self, bag):
+        _, individuals, generations = read_run_bag(self.unbroken)
+        _, other_individuals, other_generations = read_run_bag(bag)
+        self.assertEqual(sorted(other_individuals), sorted(individuals))
+        for i, individual in individuals.items():
+            self.assertEqual(essence(other_individuals[i]), essence(individual), "individual %d" % i)
+        self.assertEqual([(g.index, tuple(g.population)) for g in other_generations.values()],
+                         [(g.index, tuple(g.population)) for g in generations.values()])
+
+    def killed_run(self, bag, individuals):
+        """A run killed (SIGKILL) once its bag holds `individuals` individuals."""
+        process = self.graph.evolver(bag)
+        deadline = time.time() + 300
+        while time.time() < deadline and process.poll() is None:
+            try:
+                if len(read_run_bag(bag)[1]) >= individuals:
+                    break
+            except Exception:  # not written yet, or between writes
+                pass
+            time.sleep(0.02)
+        process.kill()
+        process.wait()
+        self.assertGreaterEqual(len(read_run_bag(bag)[1]), individuals, "the run ended before it could be killed")
+
+    def test_a_torn_bag_is_recovered_and_the_run_ends_as_the_unbroken_one(self):
+        killed = os.path.join(self.dir, "killed.bag")
+        self.killed_run(killed, 3)
+        size = os.path.getsize(killed)
+        index, last_chunk = index_pos(killed), last_chunk_pos(killed)
+        self.assertLess(last_chunk, index)
+        cuts = {"inside the last message": (last_chunk + index) // 2, "inside the index": (index + size) // 2}
+        for where, offset in cuts.items():
+            torn = os.path.join(self.dir, "torn_%s.bag" % where.replace(" ", "_"))
+            shutil.copy(killed, torn)
+            with open(torn, "r+b") as stream:
+                stream.truncate(offset)
+            with open(torn, "rb") as stream:
+                torn_bytes = stream.read()
+            with self.assertRaises(Exception, msg="the cut bag still reads: not torn"):
+                read_run_bag(torn)
+            code, errors = finish(self.graph.evolver(torn), torn, 600)
+            self.assertEqual(code, 0, "%s: %s" % (where, errors[-2000:]))
+            self.assertIn("recovered", errors)
+            self.assert_same_run(torn)
+            with open(torn + ".torn", "rb") as stream:
+                self.assertEqual(stream.read(), torn_bytes, "%s: the torn file is not kept as it was" % where)
+
+        # Cut inside the bag's header: nothing can be recovered, the file stays untouched.
+        torn = os.path.join(self.dir, "torn_header.bag")
+        shutil.copy(killed, torn)
+        with open(torn, "r+b") as stream:
+            stream.truncate(2000)
+        with open(torn, "rb") as stream:
+            torn_bytes = stream.read()
+        code, errors = finish(self.graph.evolver(torn), torn, 120)
+        self.assertNotEqual(code, 0)
+        self.assertIn("cannot be recovered", errors)
+        with open(torn, "rb") as stream:
+            self.assertEqual(stream.read(), torn_bytes)
+        self.assertFalse(os.path.exists(torn + ".torn"))
+        self.assertFalse(os.path.exists(torn + ".recovering"))
+
+    def test_z_a_restarted_master_loses_the_run_nothing(self):
+        bag = os.path.join(self.dir, "restarted_master.bag")
+        process = self.graph.evolver(bag)
+        started = time.time()
+        outages = 0.0
+        for restart in range(2):
+            # Once the run has recorded some individuals: the master is gone for OUTAGE seconds.
+            deadline = time.time() + 300
+            while time.time() < deadline and process.poll() is None:
+                try:
+                    if len(read_run_bag(bag)[1]) >= 2 + 3 * restart:
+                        break
+                except Exception:
+                    pass
+                time.sleep(0.05)
+            self.assertIsNone(process.poll(), "the run ended before the master could be restarted")
+            gone = time.time()
+            self.graph.kill_master()
+            time.sleep(3.0)
+            self.graph.start_master()
+            back = time.time()
+            outages += back - gone
+            # Every node registers again, its services and itself, within a probe interval
+            # (and the time the nodes need to answer on a loaded machine).
+            while not all([self.graph.lookup_service("/evaluate"), self.graph.lookup_service("/learn"),
+                           self.graph.lookup_node("/evolver")]):
+                self.assertLess(time.time() - back, PROBE + 2.0, "the nodes did not register with the new master")
+                time.sleep(0.05)
+        code, errors = finish(process, bag, 600)
+        self.assertEqual(code, 0, errors[-2000:])
+        self.assertIn("registered", errors)
+        self.assert_same_run(bag)
+        # The time lost is the outages and a probe interval after each, within the machine's noise.
+        lost = (time.time() - started) - self.unbroken_seconds
+        self.assertLess(lost, outages + 2 * (PROBE + 2.0) + 0.5 * self.unbroken_seconds,
+                        "the run took %.1f s longer than the unbroken one" % lost)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("lamarck_tests", "reliability", ReliabilityTest)
