@@ -115,12 +115,12 @@ class Graph:
             time.sleep(0.1)
 
     def evolver(self, bag):
-        """An evolver writing `bag`; its log goes to `bag`.log (a file: a pipe could fill and block it)."""
+        """An evolver writing `bag`; its output goes to `bag`.log (a file: a pipe could fill and block it)."""
         log = open(bag + ".log", "w")
         process = self.start([node_binary("lamarck_evolution", "evolver"), "__name:=evolver",
                               "_config:=" + self.config, "_mode:=lamarckian", "_seed:=%d" % SEED, "_bag:=" + bag,
                               "_learners:=/learn", "_probe_period:=%g" % PROBE, "_master_probe_period:=%g" % PROBE],
-                             stdout=subprocess.DEVNULL, stderr=log)
+                             stdout=log, stderr=subprocess.STDOUT)
         log.close()
         return process
 
@@ -220,6 +220,34 @@ class ReliabilityTest(unittest.TestCase):
             self.assertEqual(stream.read(), torn_bytes)
         self.assertFalse(os.path.exists(torn + ".torn"))
         self.assertFalse(os.path.exists(torn + ".recovering"))
+
+    def test_the_run_says_what_it_costs(self):
+        with open(self.unbroken + ".log") as stream:
+            log = stream.read()
+        # The wall time on the servers the master knows: one sim server of 2 threads.
+        self.assertRegex(log, r"the run takes at most [0-9.e+]+ physics steps: about .* on the 2 sim threads found")
+        self.assertNotIn("times paper.yaml's", log)
+        # An experiment whose evaluations cost 25 times paper.yaml's (40 s at 0.00002 s) is warned
+        # about at once, before anything runs.
+        expensive = os.path.join(self.dir, "expensive.yaml")
+        with open(expensive, "w") as stream:
+            stream.write("base: %s\nphysics:\n  timestep: 0.00002\ntask:\n  duration: 40.0\n" % self.config)
+        bag = os.path.join(self.dir, "expensive.bag")
+        log = open(bag + ".log", "w")
+        process = self.graph.start([node_binary("lamarck_evolution", "evolver"), "__name:=expensive",
+                                    "_config:=" + expensive, "_bag:=" + bag, "_learners:=/nobody/learn"],
+                                   stdout=subprocess.DEVNULL, stderr=log)
+        log.close()
+        deadline = time.time() + 60
+        text = ""
+        while time.time() < deadline and "times paper.yaml's" not in text:
+            time.sleep(0.2)
+            with open(bag + ".log") as stream:
+                text = stream.read()
+        process.kill()
+        process.wait()
+        self.assertIn("25 times paper.yaml's", text)
+        self.assertIn("physics.timestep 2e-05 s", text)
 
     def test_z_a_restarted_master_loses_the_run_nothing(self):
         bag = os.path.join(self.dir, "restarted_master.bag")
