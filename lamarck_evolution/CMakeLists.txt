@@ -17,6 +17,9 @@ find_package(CLI11 REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(mujoco REQUIRED)
 
+# The report's package, lamarck_report (src/lamarck_report, see setup.py), into the Python path.
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES lamarck_evolution_ros
@@ -52,9 +55,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
   catkin_install_python(PROGRAMS scripts/report.py scripts/export_robot scripts/progress_display.py
                         scripts/make_test_bags.py scripts/compare_body_variation scripts/plan_study
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-  # report.py imports its package from beside itself, so it is installed beside it.
-  install(DIRECTORY scripts/lamarck_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
-          PATTERN "__pycache__" EXCLUDE)
 endif()
 
 if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report.py)

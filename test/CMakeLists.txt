@@ -12,4 +12,6 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # A clean clone's install space, built and run on its own (minutes: it builds the whole suite).
   catkin_add_nosetests(test_install_space.py TIMEOUT 3600)
+  # The style of every Python file of the repository (flake8, .flake8).
+  catkin_add_nosetests(test_python_style.py)
 endif()

@@ -108,8 +108,8 @@ class InstallSpaceTest(unittest.TestCase):
         self.assertTrue((share / "lamarck_sim" / "rviz" / "watch.rviz").is_file())
         include = self.install / "include"
         for header in ("lamarck_core/config.hpp", "lamarck_conversions/default_config.hpp",
-                       "lamarck_conversions/conversions.hpp", "lamarck_sim/sim_server.hpp", "lamarck_learning/learner.hpp",
-                       "lamarck_evolution/evolver.hpp"):
+                       "lamarck_conversions/conversions.hpp", "lamarck_sim/sim_server.hpp",
+                       "lamarck_learning/learner.hpp", "lamarck_evolution/evolver.hpp"):
             self.assertTrue((include / header).is_file(), header)
         lib = self.install / "lib"
         for program in ("lamarck_sim/sim_server", "lamarck_sim/evaluate", "lamarck_sim/render", "lamarck_sim/watch",
@@ -119,7 +119,8 @@ class InstallSpaceTest(unittest.TestCase):
                         "lamarck_evolution/export_robot", "lamarck_evolution/progress_display.py",
                         "lamarck_evolution/make_test_bags.py"):
             self.assertTrue(os.access(lib / program, os.X_OK), program)
-        self.assertTrue((lib / "lamarck_evolution" / "lamarck_report" / "command.py").is_file())
+        # The report's package, in the Python path that install/setup.bash sets.
+        self.assertTrue((lib / "python3" / "dist-packages" / "lamarck_report" / "command.py").is_file())
         loader = self.install / "share" / "lamarck_evolution" / "scripts" / "env_loader.sh"
         self.assertTrue(os.access(loader, os.X_OK), loader)
 

@@ -98,7 +98,8 @@ def main():
     cores = os.cpu_count() or 1
     print("tiny run of %s, seed %d, on %d cores" % (os.path.relpath(args.config), args.seed, cores))
     print()
-    print("| sim servers | threads each | evaluations | wall s | evaluations/s | cost of one evaluation (s) | ideal evaluations/s | ratio |")
+    print("| sim servers | threads each | evaluations | wall s | evaluations/s | cost of one evaluation (s) "
+          "| ideal evaluations/s | ratio |")
     print("|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory(prefix="bench_cluster_") as workdir:
         for servers, threads in CASES:
@@ -107,8 +108,8 @@ def main():
             cost = cpu / count
             used = min(cores, servers * threads)
             ideal = used / cost
-            print("| %d | %d | %d | %.1f | %.2f | %.4f | %.2f | %.2f |" % (servers, threads, count, wall, rate, cost,
-                                                                      ideal, rate / ideal))
+            print("| %d | %d | %d | %.1f | %.2f | %.4f | %.2f | %.2f |"
+                  % (servers, threads, count, wall, rate, cost, ideal, rate / ideal))
             sys.stdout.flush()
 
 

@@ -3,7 +3,8 @@
 testing report.py without running a simulation.
 
     make_test_bags.py --out DIR [--runs 2] [--population 8] [--offspring 4]
-                      [--generations 5] [--seed 1] [--systems lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian]
+                      [--generations 5] [--seed 1]
+                      [--systems lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian]
                       [--no-effect] [--trait-shift TRAIT=VALUE ...]
 
 Writes DIR/<mode>_<run>.bag. The numbers come from a small seeded model, not from physics:

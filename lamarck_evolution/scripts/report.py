@@ -25,15 +25,12 @@ A figure the data cannot support (e.g. no trajectories recorded) is skipped with
 Messages are decoded with the definitions stored in the bag, so the report does not need
 lamarck_msgs to be built.
 
-The work is done by the package lamarck_report beside this script (see its __init__).
+The work is done by the Python package lamarck_report (see its __init__).
 """
 
 import sys
-from pathlib import Path
 
-# The report's package sits beside this script (also when it runs through rosrun's relay).
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from lamarck_report.command import main, make_report  # noqa: E402,F401
+from lamarck_report.command import main
 
 if __name__ == "__main__":
     sys.exit(main())

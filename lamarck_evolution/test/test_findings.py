@@ -21,12 +21,11 @@ import unittest
 from pathlib import Path
 
 import numpy as np
+from lamarck_report import findings, stats
+from lamarck_report.runs import Notes, read_run
 from scipy import stats as scipy_stats
 
 SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
-sys.path.insert(0, str(SCRIPTS))
-from lamarck_report import findings, stats  # noqa: E402
-from lamarck_report.runs import Notes, read_run  # noqa: E402
 
 
 def load_script(name):

@@ -93,7 +93,8 @@ class ReportOnThreeSystems(unittest.TestCase):
             self.assertEqual([(r["fitness"], r["bag"], r["id"]) for r in listed], pool)
             self.assertEqual([r["rank"] for r in listed], list(range(1, len(pool) + 1)))
             for r in listed:
-                self.assertEqual(r["replay"], f"roslaunch lamarck_evolution replay.launch bag:={r['bag']} id:={r['id']}")
+                self.assertEqual(r["replay"],
+                                 f"roslaunch lamarck_evolution replay.launch bag:={r['bag']} id:={r['id']}")
                 self.assertIn(r["replay"], page)
 
     def test_counts(self):

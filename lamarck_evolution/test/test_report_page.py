@@ -11,11 +11,8 @@ import tempfile
 import unittest
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.image as mpimg  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.image as mpimg
+import numpy as np
 
 SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
 
@@ -49,8 +46,9 @@ class ReportPageTest(unittest.TestCase):
                                      "--out", str(out), "--video"], capture_output=True, text=True, timeout=900)
             self.assertEqual(result.returncode, 0, result.stderr)
             page = out / "index.html"
-            dom = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
-                                  "--virtual-time-budget=10000", "--dump-dom", page.as_uri()],
+            dom = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu",
+                                  "--allow-file-access-from-files", "--virtual-time-budget=10000", "--dump-dom",
+                                  page.as_uri()],
                                  capture_output=True, text=True, timeout=300)
             self.assertEqual(dom.returncode, 0, dom.stderr[-2000:])
             html = dom.stdout

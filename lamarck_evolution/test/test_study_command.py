@@ -20,12 +20,12 @@ import tempfile
 import unittest
 from pathlib import Path
 
+from lamarck_report.runs import Notes, read_run
+
 REPO = Path(__file__).resolve().parents[2]
 STUDY = REPO / "scripts" / "run_study.sh"
 PLAN = REPO / "lamarck_evolution" / "scripts" / "plan_study"
 TINY = REPO / "config" / "test_evolution.yaml"
-sys.path.insert(0, str(REPO / "lamarck_evolution" / "scripts"))
-from lamarck_report.runs import Notes, read_run  # noqa: E402
 
 
 def study(config, out, *arguments, timeout=600):
@@ -65,8 +65,9 @@ class StudyCommand(unittest.TestCase):
 
     def test_prints_one_progress_line_for_the_study(self):
         lines = [line for line in self.first.stdout.splitlines() if line.startswith("study: ")]
-        progress = [line for line in lines if re.match(r"study: \d+/2 runs done, \d+ running \| [\d.]+ evaluations/s \| "
-                                                       r".* left \| .* so far$", line)]
+        progress = [line for line in lines
+                    if re.match(r"study: \d+/2 runs done, \d+ running \| [\d.]+ evaluations/s \| "
+                                r".* left \| .* so far$", line)]
         self.assertTrue(progress, self.first.stdout)
         self.assertTrue(progress[-1].startswith("study: 2/2 runs done, 0 running"), progress[-1])
         self.assertNotIn("evolver: ", self.first.stdout)       # the runs' own lines go to their logs

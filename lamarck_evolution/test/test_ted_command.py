@@ -3,11 +3,8 @@
 distance on the last line; malformed input gets a message and a non-zero exit. The
 body_measures command, with which the report computes the morphology of older bags, and the
 report's use of it."""
-import importlib.util
 import json
 import os
-import sys
-from pathlib import Path
 import subprocess
 import unittest
 
@@ -92,10 +89,8 @@ class BodyMeasuresTest(unittest.TestCase):
         self.assertIn("no body 9", err)
 
     def test_report_fills_in_older_bags(self):
-        scripts = Path(ROOT) / "lamarck_evolution" / "scripts"
-        sys.path.insert(0, str(scripts))
-        from lamarck_report import morphology, runs  # noqa: E402
-        import numpy as np  # noqa: E402
+        import numpy as np
+        from lamarck_report import morphology, runs
 
         def robot(robot_id, generation, parents, body, fitness):
             return runs.Robot(id=robot_id, generation=generation, parent_ids=parents, fitness_before=0.0,

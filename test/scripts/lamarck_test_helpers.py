@@ -88,7 +88,7 @@ def read_run_bag(path):
     info, individuals, generations = None, {}, {}
     with rosbag.Bag(path) as bag:
         for topic, msg, _ in bag.read_messages(topics=["/lamarck/run_info", "/lamarck/individuals",
-                                                        "/lamarck/generations"]):
+                                                       "/lamarck/generations"]):
             if topic == "/lamarck/individuals":
                 individuals.setdefault(msg.id, msg)
             elif topic == "/lamarck/generations":

@@ -20,7 +20,6 @@ import time
 import unittest
 from urllib.parse import urlparse
 
-import rosbag
 import rospy
 import rostest
 

@@ -15,11 +15,10 @@ import unittest
 import rosbag
 import rospy
 import rostest
-import yaml
+from lamarck_msgs.msg import Progress
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from lamarck_test_helpers import essence, merged_config  # noqa: E402
-from lamarck_msgs.msg import Progress
 
 INDIVIDUALS = "/lamarck/individuals"
 # Where the evolvers started by this test publish their progress (rosrun, no namespace).
@@ -138,7 +137,8 @@ class EvolutionTest(unittest.TestCase):
         _, a, ga = self.run_to_end("lamarckian", 1, "/a/learn")
         _, b, gb = self.run_to_end("lamarckian", 1, "/b/learn")
         self.assertEqual({i: essence(m) for i, m in a.items()}, {i: essence(m) for i, m in b.items()})
-        self.assertEqual({g: tuple(m.population) for g, m in ga.items()}, {g: tuple(m.population) for g, m in gb.items()})
+        self.assertEqual({g: tuple(m.population) for g, m in ga.items()},
+                         {g: tuple(m.population) for g, m in gb.items()})
         _, c, _ = self.run_to_end("lamarckian", 2, "/a/learn")
         self.assertNotEqual(essence(a[0]), essence(c[0]))
 

@@ -2,7 +2,6 @@
 """rostest: a learner with two sim servers learns a robot, both servers get work, and the result
 equals that of a learner with one server; bad requests get an error and the learner keeps serving."""
 import copy
-import math
 import os
 import sys
 import unittest

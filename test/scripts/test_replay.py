@@ -207,7 +207,6 @@ class ReplayTest(unittest.TestCase):
         self.assertGreaterEqual(min(clocks), 1.0 - 1e-6)
         self.assertLessEqual(max(clocks), end + 1e-6)
 
-
     def test_rviz_with_the_shipped_configuration_shows_the_module_colours(self):
         shot = os.path.join(self.dir, "rviz.png")
         number = next(n for n in range(70, 200) if not os.path.exists("/tmp/.X%d-lock" % n)

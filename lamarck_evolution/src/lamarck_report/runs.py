@@ -1,8 +1,12 @@
 """Reading evolution bags into Run, Robot and GenerationRecord, and noting what looks wrong."""
 
+from __future__ import annotations
+
 import math
 import sys
 from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Optional
 
 import numpy as np
 import yaml
@@ -22,10 +26,10 @@ class ReportError(Exception):
 class Notes:
     """Warnings met on the way: printed to stderr at once and listed in the report."""
 
-    def __init__(self):
-        self.items = []
+    def __init__(self) -> None:
+        self.items: list[str] = []
 
-    def add(self, text):
+    def add(self, text: str) -> None:
         self.items.append(text)
         print(f"report.py: warning: {text}", file=sys.stderr)
 
@@ -52,7 +56,7 @@ class Robot:
     times: np.ndarray = None     # simulated time of each sample
 
     @property
-    def learning_delta(self):
+    def learning_delta(self) -> float:
         return self.fitness_after - self.fitness_before
 
 
@@ -85,15 +89,15 @@ class Run:
             self.born.setdefault(robot.generation, []).append(robot)
 
     @property
-    def final(self):
+    def final(self) -> Optional[GenerationRecord]:
         return self.generations[-1] if self.generations else None
 
-    def newborns(self, generation):
+    def newborns(self, generation: int) -> list[Robot]:
         """Robots born in `generation` (Individual.generation says when), in id order."""
         return self.born.get(generation, [])
 
 
-def robot_from_message(msg):
+def robot_from_message(msg: Any) -> Robot:
     path = np.array([(p.x, p.y) for p in msg.trajectory.core], dtype=float).reshape(-1, 2)
     return Robot(id=int(msg.id), generation=int(msg.generation),
                  parent_ids=tuple(int(i) for i in msg.parent_ids),
@@ -106,7 +110,7 @@ def robot_from_message(msg):
                  qpos=recorded_states(msg.trajectory), times=np.array(msg.trajectory.time, dtype=float))
 
 
-def recorded_states(trajectory):
+def recorded_states(trajectory: Any) -> Optional[np.ndarray]:
     """The trajectory's qpos as rows of its width, or None when it holds none."""
     width = int(trajectory.qpos_width)
     values = np.array(trajectory.qpos, dtype=float)
@@ -115,7 +119,7 @@ def recorded_states(trajectory):
     return values.reshape(-1, width)
 
 
-def generation_from_message(msg):
+def generation_from_message(msg: Any) -> GenerationRecord:
     return GenerationRecord(index=int(msg.index), population=tuple(int(i) for i in msg.population),
                             offspring=tuple(int(i) for i in msg.offspring),
                             best_fitness=float(msg.best_fitness),
@@ -125,7 +129,7 @@ def generation_from_message(msg):
                             diversity=report_morphology.diversity_from_message(msg))
 
 
-def read_run(path, notes):
+def read_run(path: str | Path, notes: Notes) -> Run:
     """Read one bag into a Run; ReportError if it is not a readable evolution record."""
     import rosbag  # imported here so that --help works without ROS on the path
 
@@ -142,7 +146,7 @@ def read_run(path, notes):
         raise ReportError(unreadable(path, error)) from error
 
 
-def unreadable(path, error):
+def unreadable(path: str | Path, error: Exception) -> str:
     """The message for a bag rosbag cannot open or decode."""
     if isinstance(error, OSError):
         return f"cannot read bag {path}: {error.strerror or error}"
@@ -152,7 +156,7 @@ def unreadable(path, error):
     return f"cannot read bag {path} ({hint}): {type(error).__name__}: {error}"
 
 
-def collect_run(path, messages, notes):
+def collect_run(path: str | Path, messages: Iterable[tuple[str, Any, Any]], notes: Notes) -> Run:
     """Build a Run from (topic, message, time) tuples, dropping repeats of an id or index.
 
     A resumed run may record an individual or generation again with identical content; the
@@ -181,7 +185,7 @@ def collect_run(path, messages, notes):
     return run
 
 
-def parse_config(text, path, notes):
+def parse_config(text: str, path: str | Path, notes: Notes) -> dict:
     try:
         config = yaml.safe_load(text) if text else {}
     except yaml.YAMLError as error:
@@ -190,7 +194,7 @@ def parse_config(text, path, notes):
     return config if isinstance(config, dict) else {}
 
 
-def keep_final_paths(run):
+def keep_final_paths(run: Run) -> None:
     """Drop the trajectories nobody will plot: only the last population's are drawn."""
     final = set(run.final.population) if run.final else set()
     for robot in run.robots.values():
@@ -199,7 +203,7 @@ def keep_final_paths(run):
             robot.qpos = None
 
 
-def check_run(run, notes):
+def check_run(run: Run, notes: Notes) -> None:
     """Note what looks inconsistent in a run, without stopping the report."""
     if not run.generations:
         notes.add(f"{run.bag}: no completed generation")
@@ -214,7 +218,7 @@ def check_run(run, notes):
                   f"{final.best_fitness:.6g} but its population's best is {max(fitness):.6g}")
 
 
-def system_of(mode, config):
+def system_of(mode: str, config: dict) -> str:
     """The system a run belongs to. Bags of the single fixed-body mode of earlier versions
     name their inheritance in evolution.fixed_body_lamarckian (default true)."""
     if not mode:

@@ -1,18 +1,24 @@
 """The report's figures of fitness, newborns, parents, learning delta and trajectories, and
 their plumbing (Figure, draw_band, save)."""
 
+from __future__ import annotations
+
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Callable, Optional, Sequence
 
-import matplotlib
+import numpy as np
+import yaml
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure as MplFigure
+from matplotlib.ticker import MaxNLocator
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-from matplotlib.ticker import MaxNLocator  # noqa: E402
-import numpy as np  # noqa: E402
-import yaml  # noqa: E402
+from .plotting import plt
+from .stats import CONTROL_OF, TEST_METHOD
 
-from .stats import CONTROL_OF, TEST_METHOD  # noqa: E402
+if TYPE_CHECKING:
+    from .runs import Notes, Robot, Run
+    from .stats import System
 
 TOP_TRAJECTORIES = 20
 CONFIG_DIR = Path(__file__).resolve().parents[3] / "config"
@@ -25,19 +31,19 @@ class Figure:
     caption: str
 
 
-def whole_generations(ax):
+def whole_generations(ax: Axes) -> None:
     """Ticks at whole generations only."""
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
 
 
-def draw_band(ax, x, mean, half, color, alpha):
+def draw_band(ax: Axes, x: np.ndarray, mean: np.ndarray, half: np.ndarray, color: str, alpha: float) -> None:
     ok = np.isfinite(half)
     if ok.any():
         ax.fill_between(x, np.where(ok, mean - half, np.nan), np.where(ok, mean + half, np.nan),
                         color=color, alpha=alpha, linewidth=0)
 
 
-def save(fig, out, name):
+def save(fig: MplFigure, out: Path, name: str) -> None:
     fig.tight_layout()
     fig.savefig(out / name, dpi=110)
     plt.close(fig)
@@ -46,11 +52,11 @@ def save(fig, out, name):
 # --------------------------------------------------------------------------------------------
 # Figures
 
-def with_data(systems, key):
+def with_data(systems: list[System], key: str) -> list[System]:
     return [s for s in systems if np.isfinite(s.series(key)[1]).any()]
 
 
-def plot_fitness(systems, out, eff):
+def plot_fitness(systems: list[System], out: Path, eff: Optional[dict]) -> Optional[Figure]:
     drawn = with_data(systems, "pop_mean")
     if not drawn:
         return None
@@ -81,7 +87,7 @@ def plot_fitness(systems, out, eff):
     return Figure("fitness_mean_max.png", "Fitness over generations", caption)
 
 
-def p_text(tests, name):
+def p_text(tests: list[dict], name: str) -> str:
     test = next((t for t in tests if t["name"] == name), None)
     if test is None:
         return ""
@@ -89,7 +95,7 @@ def p_text(tests, name):
             f"(Bonferroni ×{test['bonferroni_m']}: {test['p_bonferroni']:.3g})")
 
 
-def plot_newborn_before(systems, out, tests):
+def plot_newborn_before(systems: list[System], out: Path, tests: list[dict]) -> Optional[Figure]:
     data = {s.name: {} for s in systems}
     for system in systems:
         for robot in system.newborns():
@@ -128,7 +134,7 @@ def plot_newborn_before(systems, out, tests):
                   "with a " + TEST_METHOD + ".")
 
 
-def plot_parents_offspring(systems, out):
+def plot_parents_offspring(systems: list[System], out: Path) -> Optional[Figure]:
     drawn = with_data(systems, "parents")
     if not drawn:
         return None
@@ -153,7 +159,7 @@ def plot_parents_offspring(systems, out):
                   "runs; bands: 95% confidence intervals.")
 
 
-def plot_learning_delta(systems, out, tests):
+def plot_learning_delta(systems: list[System], out: Path, tests: list[dict]) -> Optional[Figure]:
     drawn = with_data(systems, "delta")
     if not drawn:
         return None
@@ -188,7 +194,7 @@ def plot_learning_delta(systems, out, tests):
     return Figure("learning_delta.png", "Learning delta (morphological intelligence)", caption)
 
 
-def plot_delta_of_delta(ax, pairs):
+def plot_delta_of_delta(ax: Axes, pairs: list[tuple[System, System]]) -> None:
     for system, control in pairs:
         fx, fmean, _, _ = control.series("delta")
         base = dict(zip(fx, fmean))
@@ -203,7 +209,7 @@ def plot_delta_of_delta(ax, pairs):
     ax.grid(alpha=0.3)
 
 
-def task_targets(config, notes, bag):
+def task_targets(config: dict, notes: Notes, bag: str) -> list[tuple[float, float]]:
     """task.targets of a run's configuration as (x, y) pairs; follows `base` into the
     package's config directory when the recorded configuration names one."""
     seen = 0
@@ -220,13 +226,13 @@ def task_targets(config, notes, bag):
     return []
 
 
-def target_xy(target):
+def target_xy(target: dict | Sequence[float]) -> tuple[float, float]:
     if isinstance(target, dict):
         return float(target.get("x", 0.0)), float(target.get("y", 0.0))
     return float(target[0]), float(target[1])
 
 
-def best_final(system, count, usable):
+def best_final(system: System, count: int, usable: Callable[[Robot], bool]) -> list[tuple[Run, Robot]]:
     """The `count` fittest robots for which usable(robot) holds, of the last generations of
     all runs, as (run, robot) pairs; ties by bag, then id."""
     pool = [(run.robots[i].fitness_after, run.bag, run.robots[i].id, run, run.robots[i])
@@ -236,12 +242,12 @@ def best_final(system, count, usable):
     return [(run, robot) for _, _, _, run, robot in pool[:count]]
 
 
-def best_final_robots(system, count=TOP_TRAJECTORIES):
+def best_final_robots(system: System, count: int = TOP_TRAJECTORIES) -> list[Robot]:
     """The `count` fittest robots of the last generations of all runs, with a path."""
     return [robot for _, robot in best_final(system, count, lambda robot: len(robot.path))]
 
 
-def plot_trajectories(systems, out, notes):
+def plot_trajectories(systems: list[System], out: Path, notes: Notes) -> Optional[Figure]:
     chosen = [(s, best_final_robots(s)) for s in systems]
     chosen = [(s, robots) for s, robots in chosen if robots]
     if not chosen:

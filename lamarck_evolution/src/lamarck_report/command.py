@@ -1,32 +1,31 @@
 """The report command: read the bags, draw the figures, write summary.json and the pages."""
 
+from __future__ import annotations
+
 import argparse
 import json
 import sys
 from pathlib import Path
+from typing import Callable, Optional, Sequence
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-
-from . import best_robots as report_best  # noqa: E402
-from . import findings as paper_findings  # noqa: E402
-from . import morphology as report_morphology  # noqa: E402
-from . import pictures  # noqa: E402
-from .figures import (plot_fitness, plot_learning_delta, plot_newborn_before,  # noqa: E402
+from . import best_robots as report_best
+from . import findings as paper_findings
+from . import morphology as report_morphology
+from . import pictures
+from .figures import (Figure, plot_fitness, plot_learning_delta, plot_newborn_before,
                       plot_parents_offspring, plot_trajectories)
-from .page import (TABLE_HEADER, TEST_HEADER, findings, json_clean, markdown_table,  # noqa: E402
+from .page import (TABLE_HEADER, TEST_HEADER, findings, json_clean, markdown_table,
                    method_text, table_rows, test_rows, write_html, write_markdown)
-from .runs import Notes, ReportError, read_run  # noqa: E402
-from .stats import (CONFIDENCE, TEST_METHOD, efficiency, group_systems,  # noqa: E402
+from .plotting import plt
+from .runs import Notes, ReportError, read_run
+from .stats import (CONFIDENCE, TEST_METHOD, efficiency, group_systems,
                     learning_delta_summary, run_tests, system_summary)
 
 
 # --------------------------------------------------------------------------------------------
 # Command
 
-def draw_figure(name, notes, plot, *args):
+def draw_figure(name: str, notes: Notes, plot: Callable[..., Optional[Figure]], *args) -> Optional[Figure]:
     """One figure; a figure that fails or has no data is noted and skipped, so that the
     others and the tables still come out."""
     try:
@@ -40,7 +39,7 @@ def draw_figure(name, notes, plot, *args):
     return figure
 
 
-def make_report(bags, out, video=False, robot_pictures=True):
+def make_report(bags: Sequence[str | Path], out: Path, video: bool = False, robot_pictures: bool = True) -> dict:
     """Read the bags, write figures and pages into `out`, return the summary dict. With
     `video`, also an MP4 of the best robot of each system; `robot_pictures` renders the best
     robots (MuJoCo, offscreen)."""
@@ -97,7 +96,7 @@ def make_report(bags, out, video=False, robot_pictures=True):
     return summary
 
 
-def main(argv=None):
+def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = argparse.ArgumentParser(
         description="Figures, summary table and statistics of evolution runs, from their bags.")
     parser.add_argument("bags", nargs="+", metavar="BAG", help="one bag per run")

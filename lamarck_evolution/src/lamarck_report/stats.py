@@ -2,11 +2,17 @@
 the Lamarckian-vs-Darwinian tests, the efficiency and learning-delta summaries, and each
 system's part of summary.json."""
 
+from __future__ import annotations
+
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Callable, Iterable, Optional, Sequence
 
 import numpy as np
 from scipy import stats
+
+if TYPE_CHECKING:
+    from .runs import GenerationRecord, Robot, Run
 
 SYSTEM_ORDER = ("lamarckian", "darwinian", "fixed_body_lamarckian", "fixed_body_darwinian")
 COLORS = {"lamarckian": "tab:orange", "darwinian": "tab:blue",
@@ -21,7 +27,7 @@ COMPARED = ("lamarckian", "darwinian")
 CONFIDENCE = 0.95
 
 
-def mean_ci(values):
+def mean_ci(values: Iterable[float]) -> tuple[float, float, int]:
     """Mean and half width of its confidence interval (t * SE); half is NaN for n < 2."""
     values = np.asarray([v for v in values if np.isfinite(v)], dtype=float)
     if values.size == 0:
@@ -34,7 +40,7 @@ def mean_ci(values):
     return mean, half, int(values.size)
 
 
-def mean_or_nan(values):
+def mean_or_nan(values: Iterable[float]) -> float:
     values = [v for v in values if np.isfinite(v)]
     return float(np.mean(values)) if values else math.nan
 
@@ -42,12 +48,12 @@ def mean_or_nan(values):
 # --------------------------------------------------------------------------------------------
 # Numbers per run and across runs
 
-def completed_newborns(run):
+def completed_newborns(run: Run) -> list[Robot]:
     """All robots born in a completed generation (an unfinished one is left out)."""
     return [r for g in run.generations for r in run.newborns(g.index)]
 
 
-def generation_row(run, generation):
+def generation_row(run: Run, generation: GenerationRecord) -> dict:
     """The per-generation numbers of one run that the figures average over runs."""
     population = [run.robots[i].fitness_after for i in generation.population if i in run.robots]
     newborns = run.newborns(generation.index)
@@ -79,44 +85,44 @@ class System:
                      for run in self.runs]
 
     @property
-    def color(self):
+    def color(self) -> str:
         return COLORS.get(self.name, "black")
 
-    def series(self, key):
+    def series(self, key: str) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Generation indices, mean over runs, CI half width and run count of `key`."""
         indices = sorted({i for rows in self.rows for i in rows})
         columns = [mean_ci([rows[i][key] for rows in self.rows if i in rows]) for i in indices]
         mean, half, count = (np.array([c[k] for c in columns], dtype=float) for k in range(3))
         return np.array(indices, dtype=float), mean, half, count
 
-    def final_values(self, pick):
+    def final_values(self, pick: Callable[[Run, GenerationRecord], float]) -> list[float]:
         """pick(run, final generation) for each run that completed a generation."""
         return [pick(run, run.final) for run in self.runs if run.final]
 
-    def newborns(self):
+    def newborns(self) -> list[Robot]:
         return [r for run in self.runs for r in completed_newborns(run)]
 
 
-def population_fitness(run, generation):
+def population_fitness(run: Run, generation: GenerationRecord) -> list[float]:
     return [run.robots[i].fitness_after for i in generation.population if i in run.robots]
 
 
-def final_best(run, generation):
+def final_best(run: Run, generation: GenerationRecord) -> float:
     fitness = population_fitness(run, generation)
     return max(fitness) if fitness else math.nan
 
 
-def final_mean(run, generation):
+def final_mean(run: Run, generation: GenerationRecord) -> float:
     return mean_or_nan(population_fitness(run, generation))
 
 
-def evaluations_per_second(run, generation):
+def evaluations_per_second(run: Run, generation: GenerationRecord) -> float:
     if generation.wall_seconds > 0:
         return generation.evaluations / generation.wall_seconds
     return math.nan
 
 
-def group_systems(runs):
+def group_systems(runs: Sequence[Run]) -> list[System]:
     by_mode = {}
     for run in runs:
         by_mode.setdefault(run.mode, []).append(run)
@@ -132,7 +138,8 @@ def group_systems(runs):
 # --------------------------------------------------------------------------------------------
 # Statistics
 
-def compare(name, description, a_name, a_values, b_name, b_values):
+def compare(name: str, description: str, a_name: str, a_values: Iterable[float], b_name: str,
+            b_values: Iterable[float]) -> Optional[dict]:
     """Mann-Whitney U of two samples; None if either is empty."""
     a = np.asarray([v for v in a_values if np.isfinite(v)], dtype=float)
     b = np.asarray([v for v in b_values if np.isfinite(v)], dtype=float)
@@ -146,7 +153,7 @@ def compare(name, description, a_name, a_values, b_name, b_values):
             "u": float(result.statistic), "p": float(result.pvalue)}
 
 
-def run_tests(systems):
+def run_tests(systems: list[System]) -> list[dict]:
     """The Lamarckian-vs-Darwinian tests, Bonferroni-corrected over the tests made."""
     named = {s.name: s for s in systems}
     if not all(n in named for n in COMPARED):
@@ -173,7 +180,7 @@ def run_tests(systems):
     return tests
 
 
-def efficiency(systems):
+def efficiency(systems: list[System]) -> Optional[dict]:
     """When the Lamarckian mean max fitness first reaches the Darwinian final one (the
     paper's 'savings' argument), and the evaluations spent by then."""
     named = {s.name: s for s in systems}
@@ -199,7 +206,7 @@ def efficiency(systems):
     return result
 
 
-def learning_delta_summary(systems):
+def learning_delta_summary(systems: list[System]) -> dict:
     """Mean learning delta per system and, for each system whose fixed-body control is
     present, how much higher its delta is than the control's (the paper's morphological
     intelligence, in percent of the control's)."""
@@ -217,7 +224,7 @@ def learning_delta_summary(systems):
 # --------------------------------------------------------------------------------------------
 # Summary
 
-def system_summary(system):
+def system_summary(system: System) -> dict:
     """The table row and the per-generation data of one system, for summary.json."""
     runs = system.runs
     best, mean = system.final_values(final_best), system.final_values(final_mean)
@@ -251,7 +258,7 @@ def system_summary(system):
     return summary
 
 
-def per_generation(system):
+def per_generation(system: System) -> dict:
     result = {}
     for key, name in (("pop_mean", "population_mean_fitness"),
                       ("pop_max", "population_max_fitness"),
@@ -283,11 +290,11 @@ BOOTSTRAP_SEED = 20230922      # any fixed value: the intervals must not change 
 EQUIVALENCE_BOUND = 0.5
 
 
-def finite(values):
+def finite(values: Iterable[Optional[float]]) -> np.ndarray:
     return np.asarray([v for v in values if v is not None and np.isfinite(v)], dtype=float)
 
 
-def pooled_sd(*groups):
+def pooled_sd(*groups: Iterable[float]) -> float:
     """The pooled standard deviation of groups of at least 2 values each; NaN otherwise."""
     groups = [finite(g) for g in groups]
     if any(g.size < 2 for g in groups):
@@ -296,7 +303,7 @@ def pooled_sd(*groups):
     return math.sqrt(ss / (sum(g.size for g in groups) - len(groups)))
 
 
-def standardised(difference, sd):
+def standardised(difference: float, sd: float) -> float:
     """difference / sd; 0 for no difference without spread, NaN when sd is unknown, and
     +-inf for a difference without any spread (every run gave the same value)."""
     if not np.isfinite(sd) or not np.isfinite(difference):
@@ -306,7 +313,7 @@ def standardised(difference, sd):
     return difference / sd
 
 
-def cohens_d(a, b):
+def cohens_d(a: Iterable[float], b: Iterable[float]) -> float:
     """Cohen's d of mean(a) - mean(b) with the pooled standard deviation."""
     a, b = finite(a), finite(b)
     if a.size == 0 or b.size == 0:
@@ -314,7 +321,7 @@ def cohens_d(a, b):
     return standardised(float(a.mean() - b.mean()), pooled_sd(a, b))
 
 
-def d_interval(d, sizes):
+def d_interval(d: float, sizes: Sequence[int]) -> list[float]:
     """95% interval of a standardised difference of the means of groups of these sizes (a
     contrast with coefficients +-1): Hedges and Olkin's normal approximation, var(d) = sum of
     1/n + d^2 / (2 sum n)."""
@@ -325,7 +332,7 @@ def d_interval(d, sizes):
     return [d - half, d + half]
 
 
-def welch(a, b):
+def welch(a: Iterable[float], b: Iterable[float]) -> tuple[float, float]:
     """Two-sided Welch's t-test of two groups of runs: (p, degrees of freedom); p is NaN with
     fewer than 2 runs in a group. Groups without spread give p 1 (equal) or 0 (different)."""
     a, b = finite(a), finite(b)
@@ -339,7 +346,7 @@ def welch(a, b):
     return float(2 * stats.t.sf(abs(t), df)), float(df)
 
 
-def one_sample(a):
+def one_sample(a: Iterable[float]) -> tuple[float, float]:
     """Two-sided one-sample t-test of mean(a) = 0, and Cohen's d = mean / sd."""
     a = finite(a)
     if a.size < 2:
@@ -351,7 +358,7 @@ def one_sample(a):
     return float(stats.ttest_1samp(a, 0.0).pvalue), d
 
 
-def welch_equivalence(a, b, bound=EQUIVALENCE_BOUND):
+def welch_equivalence(a: Iterable[float], b: Iterable[float], bound: float = EQUIVALENCE_BOUND) -> float:
     """Two one-sided Welch tests (TOST) that |mean(a) - mean(b)| < bound x the pooled sd: p of
     the equivalence (small p: the groups differ by less than the bound); NaN with < 2 runs."""
     a, b = finite(a), finite(b)
@@ -370,7 +377,8 @@ def welch_equivalence(a, b, bound=EQUIVALENCE_BOUND):
     return float(max(above_lower, below_upper))
 
 
-def bootstrap(groups, statistic, replicates=BOOTSTRAP_REPLICATES, seed=BOOTSTRAP_SEED):
+def bootstrap(groups: Sequence[Sequence[float]], statistic: Callable[..., float],
+              replicates: int = BOOTSTRAP_REPLICATES, seed: int = BOOTSTRAP_SEED) -> np.ndarray:
     """statistic(*resampled groups) over `replicates` resamplings of each group's runs with
     replacement (each group on its own, keeping its size). A group is an array of one value
     per run, or a list of per-run records."""
@@ -381,14 +389,14 @@ def bootstrap(groups, statistic, replicates=BOOTSTRAP_REPLICATES, seed=BOOTSTRAP
     return values
 
 
-def pick(group, indices):
+def pick(group: Sequence[float] | np.ndarray, indices: np.ndarray) -> Sequence[float] | np.ndarray:
     """The members of a group (an array, or a list of per-run records) at these indices."""
     if isinstance(group, np.ndarray):
         return group[indices]
     return [group[i] for i in indices]
 
 
-def percentile_interval(values, confidence=CONFIDENCE):
+def percentile_interval(values: Iterable[float], confidence: float = CONFIDENCE) -> list[float]:
     """The percentile interval of bootstrap values (NaN replicates left out)."""
     values = np.asarray(values, dtype=float)
     values = values[~np.isnan(values)]
@@ -398,11 +406,11 @@ def percentile_interval(values, confidence=CONFIDENCE):
     return [float(np.percentile(values, tail)), float(np.percentile(values, 100 - tail))]
 
 
-def bonferroni(p, m):
+def bonferroni(p: float, m: int) -> float:
     return min(1.0, p * m) if np.isfinite(p) else math.nan
 
 
-def t_test_power(d, n, groups, alpha):
+def t_test_power(d: float, n: int, groups: int, alpha: float) -> float:
     """Power of the two-sided t-test at `alpha` for a true standardised effect d with n runs in
     each of `groups` groups (1: one-sample; 2: two groups; 4: a contrast of four means with
     coefficients +-1): the noncentral t with noncentrality d sqrt(n / groups) and
@@ -415,7 +423,7 @@ def t_test_power(d, n, groups, alpha):
     return float(power) if np.isfinite(power) else 0.0
 
 
-def seeds_to_detect(d, m, groups=2, alpha=ALPHA, power=POWER):
+def seeds_to_detect(d: float, m: int, groups: int = 2, alpha: float = ALPHA, power: float = POWER) -> Optional[int]:
     """Runs per system that a two-sided t-test at alpha / m needs to detect a true standardised
     effect d with the given power. The normal approximation n = k (z(1 - alpha / 2m) +
     z(power))^2 / d^2 (k = groups) is where the search starts; it then steps up until the
@@ -435,7 +443,8 @@ def seeds_to_detect(d, m, groups=2, alpha=ALPHA, power=POWER):
     return n
 
 
-def seeds_for_equivalence(d, m, groups=2, bound=EQUIVALENCE_BOUND, alpha=ALPHA, power=POWER):
+def seeds_for_equivalence(d: float, m: int, groups: int = 2, bound: float = EQUIVALENCE_BOUND,
+                          alpha: float = ALPHA, power: float = POWER) -> Optional[int]:
     """Runs per system with which the equivalence test at alpha / m shows |d| < bound when the
     true effect is d (normal approximation, n = k (z(1 - alpha / m) + z(power))^2 /
     (bound - |d|)^2); None when |d| is not below the bound (no number of runs shows it)."""

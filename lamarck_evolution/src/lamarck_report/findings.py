@@ -28,10 +28,13 @@ that parent (the mechanism the paper names: an inherited brain helps only a body
 was learned on).
 """
 
+from __future__ import annotations
+
 import json
 import math
 import shutil
 import subprocess
+from typing import TYPE_CHECKING, Callable, Iterable, Optional, Sequence
 
 import numpy as np
 from scipy import stats as scipy_stats
@@ -42,6 +45,10 @@ from .stats import (ALPHA, BOOTSTRAP_REPLICATES, BOOTSTRAP_SEED, CONFIDENCE, EQU
                     final_mean, mean_ci, mean_or_nan, one_sample, percentile_interval,
                     pooled_sd, seeds_for_equivalence, seeds_to_detect, standardised, welch,
                     welch_equivalence)
+
+if TYPE_CHECKING:
+    from .runs import Notes, Robot, Run
+    from .stats import System
 
 LAM, DAR = "lamarckian", "darwinian"
 FIXED_LAM, FIXED_DAR = "fixed_body_lamarckian", "fixed_body_darwinian"
@@ -69,17 +76,17 @@ HOTELLING = "Hotelling's T^2 of the runs' centroids on PC1 and PC2"
 # --------------------------------------------------------------------------------------------
 # One value per run
 
-def later_newborns(run):
+def later_newborns(run: Run) -> list[Robot]:
     """The newborns of every completed generation after the initial one (generation 0 is the
     same population in every system of one seed, so it can only dilute a difference)."""
     return [r for g in run.generations if g.index > 0 for r in run.newborns(g.index)]
 
 
-def newborn_before(run):
+def newborn_before(run: Run) -> float:
     return mean_or_nan([r.fitness_before for r in later_newborns(run)])
 
 
-def learning_delta(run):
+def learning_delta(run: Run) -> float:
     """Mean after - before over the newborns that were learned: a body without hinges has no
     brain to learn, and the fixed-body controls keep such bodies in every generation (they are
     always dropped, and their bodies handed on), so counting their zero would measure bodies
@@ -87,7 +94,7 @@ def learning_delta(run):
     return mean_or_nan([r.learning_delta for r in later_newborns(run) if r.was_learned])
 
 
-def best_series(run):
+def best_series(run: Run) -> np.ndarray:
     """The population's best fitness after each generation of a run."""
     values = []
     for generation in run.generations:
@@ -96,28 +103,28 @@ def best_series(run):
     return np.array(values, dtype=float)
 
 
-def first_reaching(series, target):
+def first_reaching(series: np.ndarray, target: float) -> Optional[int]:
     """The first generation whose best reaches `target`; len(series) (one past the last) when
     none does, so a run that never gets there counts as the latest."""
     reached = np.nonzero(series >= target)[0]
     return int(reached[0]) if reached.size else len(series)
 
 
-def final_trait(k):
+def final_trait(k: int) -> Callable[[Run], float]:
     def value(run):
         traits = population_traits(run, run.final) if run.final else np.zeros((0, len(TRAITS)))
         return float(traits[:, k].mean()) if traits.size else math.nan
     return value
 
 
-def diversity_change(run):
+def diversity_change(run: Run) -> float:
     """The population's diversity after the last generation minus after the first."""
     if len(run.generations) < 2:
         return math.nan
     return run.generations[-1].diversity - run.generations[0].diversity
 
 
-def distance_fitness_correlation(run):
+def distance_fitness_correlation(run: Run) -> float:
     """Pearson r of the newborns' tree distance to their fitter parent and their fitness."""
     pairs = np.array([(r.tree_distance, r.fitness_after) for r in later_newborns(run)
                       if r.tree_distance is not None and np.isfinite(r.fitness_after)],
@@ -130,7 +137,7 @@ def distance_fitness_correlation(run):
 # --------------------------------------------------------------------------------------------
 # Rows
 
-def row(key, finding, title, paper, claim, test, **fields):
+def row(key: str, finding: str, title: str, paper: str, claim: str, test: str, **fields) -> dict:
     base = {"id": key, "finding": finding, "title": title, "paper": paper, "claim": claim,
             "test": test, "p": math.nan, "p_equivalence": math.nan, "effect": math.nan,
             "effect_name": "Cohen's d", "effect_ci": [math.nan, math.nan],
@@ -140,19 +147,21 @@ def row(key, finding, title, paper, claim, test, **fields):
     return base
 
 
-def summarise(values):
+def summarise(values: Iterable[float]) -> dict:
     mean, half, n = mean_ci(values)
     return {"mean": mean, "ci": half, "runs": n}
 
 
-def missing(key, finding, title, paper, claim, test, names, systems):
+def missing(key: str, finding: str, title: str, paper: str, claim: str, test: str, names: Sequence[str],
+            systems: dict[str, System]) -> dict:
     absent = [n for n in names if n not in systems]
     return row(key, finding, title, paper, claim, test, verdict=NOT_TESTED,
                note="no " + " and no ".join(absent) + " runs in these bags")
 
 
-def two_sample(key, finding, title, paper, claim, systems, a_name, b_name, value, unit="",
-               relative=False):
+def two_sample(key: str, finding: str, title: str, paper: str, claim: str, systems: dict[str, System],
+               a_name: str, b_name: str, value: Callable[[Run], float], unit: str = "",
+               relative: bool = False) -> dict:
     """A row comparing one value per run of system a with that of system b (a - b)."""
     if a_name not in systems or b_name not in systems:
         return missing(key, finding, title, paper, claim, WELCH, (a_name, b_name), systems)
@@ -182,7 +191,8 @@ def two_sample(key, finding, title, paper, claim, systems, a_name, b_name, value
     return result
 
 
-def one_group(key, finding, title, paper, claim, systems, name, value, describe, others=()):
+def one_group(key: str, finding: str, title: str, paper: str, claim: str, systems: dict[str, System], name: str,
+              value: Callable[[Run], float], describe: Callable[..., str], others: Sequence[str] = ()) -> dict:
     """A row on one value per run of one system against 0 (e.g. a change or a correlation);
     `others` are systems whose values are shown beside it, untested."""
     if name not in systems:
@@ -204,7 +214,8 @@ def one_group(key, finding, title, paper, claim, systems, name, value, describe,
     return result
 
 
-def contrast_row(key, finding, title, paper, systems, value):
+def contrast_row(key: str, finding: str, title: str, paper: str, systems: dict[str, System],
+                 value: Callable[[Run], float]) -> dict:
     """(lamarckian - its control) - (darwinian - its control): whether Lamarckism amplifies
     the learning delta's excess over fixed bodies."""
     names = (LAM, FIXED_LAM, DAR, FIXED_DAR)
@@ -237,7 +248,7 @@ def contrast_row(key, finding, title, paper, systems, value):
     return result
 
 
-def efficiency_row(systems):
+def efficiency_row(systems: dict[str, System]) -> dict:
     key, finding = "efficiency", "ii"
     title = "Efficiency: when the Lamarckian best reaches the Darwinian final best"
     generation, of = PAPER_EFFICIENCY
@@ -290,7 +301,7 @@ def efficiency_row(systems):
     return result
 
 
-def hotelling(a, b):
+def hotelling(a: np.ndarray, b: np.ndarray) -> float:
     """Hotelling's two-sample T^2 of the rows of a and b: (p, Mahalanobis distance D of the
     means with the pooled covariance); p NaN when there are too few runs for its F test."""
     na, nb, dims = len(a), len(b), a.shape[1]
@@ -307,7 +318,7 @@ def hotelling(a, b):
     return float(scipy_stats.f.sf(t2 * df2 / (dims * (na + nb - 2)), dims, df2)), distance
 
 
-def pca_row(systems):
+def pca_row(systems: dict[str, System]) -> dict:
     key, finding = "pca", "viii"
     title = "PCA of the traits of the final populations"
     paper = "the principal components of the eight traits do not separate the two systems"
@@ -351,7 +362,7 @@ def pca_row(systems):
                     f"{EQUIVALENCE_BOUND}")
 
 
-def rows_of(systems):
+def rows_of(systems: dict[str, System]) -> list[dict]:
     """Every row of the table, untested for what the bags cannot support."""
     rows = [
         two_sample("final_mean_fitness", "i", "Final mean fitness",
@@ -407,7 +418,7 @@ def rows_of(systems):
     return rows
 
 
-def resolve(rows):
+def resolve(rows: list[dict]) -> int:
     """Bonferroni over the rows the bags can test (every row but those "not tested"; with one run
     per system none has a p yet, but the power calculation is for this same table), then each
     row's verdict and the runs that would resolve it."""
@@ -423,7 +434,7 @@ def resolve(rows):
     return m
 
 
-def verdict_of(r, m):
+def verdict_of(r: dict, m: int) -> dict:
     """The verdict, and when unresolved the runs per system to resolve it (the fewer of those
     that would show the observed effect and, for claims of (no) difference, its equivalence)."""
     if not np.isfinite(r["p"]):
@@ -455,7 +466,7 @@ def verdict_of(r, m):
 # --------------------------------------------------------------------------------------------
 # Inheritance at birth: the newborn and the parent that gave it its brain
 
-def brain_parent(run, robot, rule):
+def brain_parent(run: Run, robot: Robot, rule: str) -> Optional[Robot]:
     """The parent whose brain genotype a newborn inherited: the fitter of its two parents by
     fitness before or after learning (evolution.brain_parent), ties to the first, as the
     evolver chooses it. None without two known parents."""
@@ -468,12 +479,12 @@ def brain_parent(run, robot, rule):
     return second if second.fitness_before > first.fitness_before else first
 
 
-def fitter_after(run, robot):
+def fitter_after(run: Run, robot: Robot) -> Optional[Robot]:
     first, second = (run.robots[p] for p in robot.parent_ids)
     return second if second.fitness_after > first.fitness_after else first
 
 
-def tree_distances(run, pairs, notes):
+def tree_distances(run: Run, pairs: list[tuple[Robot, Robot]], notes: Notes) -> list[float]:
     """Tree edit distances of (child, parent) pairs whose distance the bag does not hold, from
     the core's code (body_measures); NaN for each when it cannot run."""
     if not pairs:
@@ -496,7 +507,7 @@ def tree_distances(run, pairs, notes):
     return [math.nan] * len(pairs)
 
 
-def inheritance_of_run(run, notes):
+def inheritance_of_run(run: Run, notes: Notes) -> tuple[float, float, int]:
     """(share of newborns with their brain parent's body, mean tree distance to it) of a run."""
     evolution = run.config.get("evolution", {}) if isinstance(run.config, dict) else {}
     rule = evolution.get("brain_parent", "before_learning")
@@ -517,7 +528,7 @@ def inheritance_of_run(run, notes):
     return mean_or_nan([float(s) for s in same]), mean_or_nan(list(distances.values())), len(same)
 
 
-def inheritance(systems, notes):
+def inheritance(systems: dict[str, System], notes: Notes) -> dict:
     result = {}
     for name, system in systems.items():
         shares, distances, newborns = [], [], 0
@@ -538,7 +549,7 @@ def inheritance(systems, notes):
 # --------------------------------------------------------------------------------------------
 # The section
 
-def findings_summary(systems, notes):
+def findings_summary(systems: list[System], notes: Notes) -> dict:
     """The findings section of summary.json: its rows, the inheritance table and the method."""
     named = {s.name: s for s in systems}
     rows = rows_of(named)
@@ -556,16 +567,16 @@ INHERITANCE_HEADER = ("system", "runs", "newborns", "same body as the brain pare
                       "tree distance to the brain parent")
 
 
-def number(value):
+def number(value: object) -> bool:
     """True for a finite number (summary.json holds null where the report had NaN)."""
     return isinstance(value, (int, float)) and math.isfinite(value)
 
 
-def fmt(value, spec=".3g"):
+def fmt(value: Optional[float], spec: str = ".3g") -> str:
     return format(value, spec) if number(value) else "–"
 
 
-def verdict_text(r):
+def verdict_text(r: dict) -> str:
     text = r["verdict"]
     if r["verdict"] == NOT_RESOLVED:
         if r.get("seeds_to_resolve"):
@@ -577,7 +588,7 @@ def verdict_text(r):
     return text
 
 
-def finding_cells(r):
+def finding_cells(r: dict) -> tuple[str, ...]:
     low, high = r["effect_ci"]
     effect = f"{r['effect_name']} {fmt(r['effect'])} [{fmt(low)}, {fmt(high)}]"
     if number(r["difference"]) and r["id"] != "pca":
@@ -591,11 +602,11 @@ def finding_cells(r):
             verdict_text(r))
 
 
-def finding_rows(summary):
+def finding_rows(summary: dict) -> list[tuple[str, ...]]:
     return [finding_cells(r) for r in summary["findings"]["rows"]]
 
 
-def inheritance_rows(summary):
+def inheritance_rows(summary: dict) -> list[tuple[str, ...]]:
     rows = []
     for name, s in summary["findings"]["inheritance"].items():
         share = fmt(s["same_body_share"] * 100 if number(s["same_body_share"]) else None, ".1f")
@@ -610,13 +621,13 @@ def inheritance_rows(summary):
     return rows
 
 
-def method_text(summary):
+def method_text(summary: dict) -> str:
     method = summary["findings"]["method"]
     return (f"One value per run (seed) and system; tests and intervals are over runs, never over "
             f"individuals pooled across runs. p: Bonferroni-corrected over the {method['bonferroni_m']} rows of "
-            f"the table that these bags can test (significance at {method['alpha']}); a claim of no difference is tested by two "
-            f"one-sided Welch tests that |d| < {method['equivalence_bound']} (equivalence). Effect: Cohen's d "
-            f"(pooled standard deviation) with the normal-approximation interval; difference: a "
+            f"the table that these bags can test (significance at {method['alpha']}); a claim of no difference "
+            f"is tested by two one-sided Welch tests that |d| < {method['equivalence_bound']} (equivalence). "
+            f"Effect: Cohen's d (pooled standard deviation) with the normal-approximation interval; difference: a "
             f"{method['confidence'] * 100:.0f}% percentile bootstrap over runs ({method['bootstrap_replicates']} "
             f"replicates, seed {method['bootstrap_seed']}). Not resolved: the runs per system with which a "
             f"true effect of the observed size would be resolved with power {method['power']} at the corrected "

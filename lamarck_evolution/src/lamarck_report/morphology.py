@@ -7,20 +7,25 @@ The evolver records each individual's traits and tree distance, and each generat
 diversity; for bags recorded before it did, they are computed from the recorded bodies by the
 same core code (`body_measures`)."""
 
+from __future__ import annotations
+
 import json
 import math
 import shutil
 import subprocess
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Callable, Optional
 
-import matplotlib
+import numpy as np
+from scipy import stats
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-import numpy as np  # noqa: E402
-from scipy import stats  # noqa: E402
+from .figures import Figure, draw_band, save, whole_generations
+from .plotting import plt
+from .stats import mean_ci
 
-from .figures import Figure, draw_band, save, whole_generations  # noqa: E402
-from .stats import mean_ci  # noqa: E402
+if TYPE_CHECKING:
+    from .runs import GenerationRecord, Notes, Run
+    from .stats import System
 
 TRAITS = ("branching", "limbs", "length_of_limbs", "coverage", "joints", "proportion", "size",
           "symmetry")
@@ -31,7 +36,7 @@ TRAIT_TITLES = {"branching": "branching", "limbs": "number of limbs",
 COMPARED = ("lamarckian", "darwinian")
 
 
-def traits_from_message(msg):
+def traits_from_message(msg: Any) -> Optional[tuple[float, ...]]:
     """The eight traits of an Individual message as a tuple, or None for older bags."""
     traits = getattr(msg, "traits", None)
     if traits is None:
@@ -39,18 +44,18 @@ def traits_from_message(msg):
     return tuple(float(getattr(traits, name)) for name in TRAITS)
 
 
-def tree_distance_from_message(msg):
+def tree_distance_from_message(msg: Any) -> Optional[int]:
     """Tree edit distance to the fitter parent, None when unknown (older bags, no parents)."""
     distance = getattr(msg, "tree_distance_to_parent", None)
     return int(distance) if distance is not None and distance >= 0 else None
 
 
-def diversity_from_message(msg):
+def diversity_from_message(msg: Any) -> float:
     value = getattr(msg, "diversity", None)
     return float(value) if value is not None else math.nan
 
 
-def fill_missing(run, notes):
+def fill_missing(run: Run, notes: Notes) -> bool:
     """For a bag recorded before the evolver measured bodies: compute the traits, the tree
     distances to the fitter parents and the diversity from the recorded bodies, with the same
     core code (`rosrun lamarck_evolution body_measures`). Returns True when it filled them in."""
@@ -91,18 +96,19 @@ def fill_missing(run, notes):
     return True
 
 
-def has_traits(system):
+def has_traits(system: System) -> bool:
     return any(r.traits is not None for run in system.runs for r in run.robots.values())
 
 
-def population_traits(run, generation):
+def population_traits(run: Run, generation: GenerationRecord) -> np.ndarray:
     """(n, 8) traits of the population after `generation`'s selection."""
     rows = [run.robots[i].traits for i in generation.population
             if i in run.robots and run.robots[i].traits is not None]
     return np.array(rows, dtype=float).reshape(-1, len(TRAITS))
 
 
-def per_generation_series(system, value_of):
+def per_generation_series(system: System, value_of: Callable[[Run, GenerationRecord], Optional[float]]
+                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Generation indices, mean over runs and CI half width of value_of(run, generation)."""
     by_index = {}
     for run in system.runs:
@@ -116,21 +122,21 @@ def per_generation_series(system, value_of):
             np.array([c[1] for c in columns], dtype=float))
 
 
-def trait_mean(k):
+def trait_mean(k: int) -> Callable[[Run, GenerationRecord], Optional[float]]:
     def value(run, generation):
         traits = population_traits(run, generation)
         return float(traits[:, k].mean()) if traits.size else None
     return value
 
 
-def final_traits(system):
+def final_traits(system: System) -> np.ndarray:
     """Traits of every member of each run's final population, all runs pooled."""
     rows = [population_traits(run, run.final) for run in system.runs if run.final]
     rows = [r for r in rows if r.size]
     return np.vstack(rows) if rows else np.zeros((0, len(TRAITS)))
 
 
-def trait_tests(systems):
+def trait_tests(systems: list[System]) -> list[dict]:
     """Lamarckian vs Darwinian on each trait of the final populations: Welch's t-test (as the
     paper) and the two-sided Mann-Whitney U test, both Bonferroni-corrected over the 8 traits."""
     named = {s.name: s for s in systems}
@@ -157,7 +163,7 @@ def trait_tests(systems):
     return tests
 
 
-def plot_traits(systems, out, tests):
+def plot_traits(systems: list[System], out: Path, tests: list[dict]) -> Optional[Figure]:
     drawn = [s for s in systems if has_traits(s)]
     if not drawn:
         return None
@@ -185,14 +191,14 @@ def plot_traits(systems, out, tests):
                   "corrected over the 8 traits (the Mann-Whitney test is in the table).")
 
 
-def offspring_distances(system):
+def offspring_distances(system: System) -> np.ndarray:
     """(tree distance, fitness after learning) of every newborn with parents."""
     pairs = [(r.tree_distance, r.fitness_after) for run in system.runs for r in run.robots.values()
              if r.tree_distance is not None and np.isfinite(r.fitness_after)]
     return np.array(pairs, dtype=float).reshape(-1, 2)
 
 
-def distance_fitness_summary(systems):
+def distance_fitness_summary(systems: list[System]) -> dict:
     result = {}
     for system in systems:
         pairs = offspring_distances(system)
@@ -205,7 +211,7 @@ def distance_fitness_summary(systems):
     return result
 
 
-def plot_distance_vs_fitness(systems, out, summary):
+def plot_distance_vs_fitness(systems: list[System], out: Path, summary: dict) -> Optional[Figure]:
     drawn = [s for s in systems if len(offspring_distances(s))]
     if not drawn:
         return None
@@ -232,7 +238,9 @@ def plot_distance_vs_fitness(systems, out, summary):
                   "their fitness after learning; red: least-squares line, r: Pearson correlation.")
 
 
-def plot_generation_series(systems, out, value_of, ylabel, figure):
+def plot_generation_series(systems: list[System], out: Path,
+                           value_of: Callable[[Run, GenerationRecord], Optional[float]], ylabel: str,
+                           figure: Figure) -> Optional[Figure]:
     """One value per run and generation, averaged over runs with its 95% band, per system."""
     series = [(s, per_generation_series(s, value_of)) for s in systems]
     series = [(s, xs) for s, xs in series if len(xs[0])]
@@ -251,7 +259,7 @@ def plot_generation_series(systems, out, value_of, ylabel, figure):
     return figure
 
 
-def plot_distance_over_generations(systems, out):
+def plot_distance_over_generations(systems: list[System], out: Path) -> Optional[Figure]:
     def mean_distance(run, generation):
         values = [r.tree_distance for r in run.newborns(generation.index) if r.tree_distance is not None]
         return float(np.mean(values)) if values else None
@@ -263,7 +271,7 @@ def plot_distance_over_generations(systems, out):
                "per generation, averaged over runs; bands: 95% confidence intervals."))
 
 
-def plot_diversity(systems, out):
+def plot_diversity(systems: list[System], out: Path) -> Optional[Figure]:
     return plot_generation_series(
         systems, out, lambda run, generation: generation.diversity, "mean pairwise tree edit distance",
         Figure("diversity.png", "Morphological diversity",
@@ -271,7 +279,7 @@ def plot_diversity(systems, out):
                "selection, per generation, averaged over runs; bands: 95% confidence intervals."))
 
 
-def plot_pca(systems, out):
+def plot_pca(systems: list[System], out: Path) -> Optional[Figure]:
     """PCA of the standardised traits of every individual; a biplot of the first two axes."""
     drawn = [s for s in systems if has_traits(s)]
     rows, labels = [], []
@@ -318,7 +326,7 @@ def plot_pca(systems, out):
     return Figure("pca_traits.png", "PCA of the traits", caption)
 
 
-def morphology_summary(systems):
+def morphology_summary(systems: list[System]) -> dict:
     return {"trait_tests": trait_tests(systems), "distance_vs_fitness": distance_fitness_summary(systems),
             "recorded": {s.name: has_traits(s) for s in systems}}
 
@@ -327,7 +335,7 @@ TRAIT_TEST_HEADER = ("trait", "n", "mean lamarckian / darwinian", "Welch p", "We
                      "Mann-Whitney p", "Mann-Whitney p Bonferroni")
 
 
-def trait_test_rows(summary):
+def trait_test_rows(summary: dict) -> list[tuple[str, ...]]:
     rows = []
     for t in summary["morphology"]["trait_tests"]:
         rows.append((TRAIT_TITLES[t["trait"]], f"{t['n_a']} / {t['n_b']}",

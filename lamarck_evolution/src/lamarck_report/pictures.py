@@ -5,34 +5,38 @@ Both use `rosrun lamarck_sim render` (MuJoCo's renderer, offscreen), under `xvfb
 there is no display. The video is drawn from the states recorded in the bag at the sample rate,
 interpolated to the frame rate: nothing is simulated again."""
 
+from __future__ import annotations
+
 import math
 import os
 import shutil
 import subprocess
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING, Optional
 
-import matplotlib
+import matplotlib.image as mpimg
+import numpy as np
+import yaml
 
-matplotlib.use("Agg")
-import matplotlib.image as mpimg  # noqa: E402  (the backend must be chosen first)
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import yaml  # noqa: E402
+from .figures import Figure, best_final, save, task_targets
+from .plotting import plt
+from .robot_files import write_robot_file
 
-from .figures import Figure, best_final, save, task_targets  # noqa: E402
-from .robot_files import write_robot_file  # noqa: E402
+if TYPE_CHECKING:
+    from .runs import Notes, Robot, Run
+    from .stats import System
 
 BEST_PICTURES = 5
 VIDEO_FPS = 25
 RENDER_TIMEOUT = 600
 
 
-def has_body(robot):
+def has_body(robot: Robot) -> bool:
     return bool(robot.body)
 
 
-def render_command():
+def render_command() -> Optional[list[str]]:
     """The command line that runs the renderer, or None when it cannot run here."""
     rosrun = shutil.which("rosrun")
     if rosrun is None:
@@ -52,23 +56,23 @@ def render_command():
     return command
 
 
-def robot_file(robot, path):
+def robot_file(robot: Robot, path: Path) -> None:
     """Write a robot file of the robot's body and learned brain."""
     write_robot_file(path, f"robot_{robot.id}", robot.body, robot.learned)
 
 
-def config_file(run, path):
+def config_file(run: Run, path: Path) -> None:
     """The run's module geometry: all a picture needs (mass and friction do not show)."""
     robot = run.config.get("robot") if isinstance(run.config, dict) else None
     path.write_text(yaml.safe_dump({"robot": robot} if isinstance(robot, dict) else {}, sort_keys=False))
 
 
-def targets_argument(run, notes):
+def targets_argument(run: Run, notes: Notes) -> str:
     targets = task_targets(run.config, notes, run.bag)
     return ",".join(f"{x:.6g},{y:.6g}" for x, y in targets)
 
 
-def plot_best_robots(systems, out, notes):
+def plot_best_robots(systems: list[System], out: Path, notes: Notes) -> Optional[Figure]:
     command = render_command()
     if command is None:
         notes.add("pictures of the best robots skipped: no renderer (rosrun lamarck_sim render), or neither a "
@@ -120,7 +124,7 @@ def plot_best_robots(systems, out, notes):
                   "starting pose; the single pictures are in robots/.")
 
 
-def interpolated_states(times, qpos, fps):
+def interpolated_states(times: np.ndarray, qpos: Optional[np.ndarray], fps: float) -> Optional[np.ndarray]:
     """States at `fps` from samples: positions and hinge angles linearly, the core's
     orientation quaternion by normalised linear interpolation (on the shorter arc)."""
     if qpos is None or len(qpos) < 2:
@@ -138,7 +142,7 @@ def interpolated_states(times, qpos, fps):
     return out
 
 
-def write_video(systems, out, notes):
+def write_video(systems: list[System], out: Path, notes: Notes) -> list[dict]:
     """One MP4 per system of its best robot walking the recorded path; returns the files."""
     command = render_command()
     ffmpeg = shutil.which("ffmpeg")

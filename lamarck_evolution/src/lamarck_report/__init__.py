@@ -1,5 +1,7 @@
 """The evolution report (scripts/report.py is its command), in modules:
 
+    plotting    matplotlib drawing into files (the backend, chosen once)
+
     runs        reading bags into Run, Robot and GenerationRecord; ReportError, Notes
     stats       confidence intervals, the systems and their per-generation rows, the tests,
                 efficiency, learning delta, each system's summary

@@ -1,8 +1,12 @@
 """The report's pages: the tables, the findings and the method text, written as summary.md
 and index.html."""
 
+from __future__ import annotations
+
 import html
 import math
+from pathlib import Path
+from typing import Any, Optional, Sequence
 
 from . import best_robots as report_best
 from . import findings as paper_findings
@@ -15,7 +19,7 @@ MISSING = "–"
 # --------------------------------------------------------------------------------------------
 # Tables and pages
 
-def json_clean(value):
+def json_clean(value: Any) -> Any:
     """Replace NaN and infinities (not JSON) by null, recursively."""
     if isinstance(value, float) and not math.isfinite(value):
         return None
@@ -26,13 +30,13 @@ def json_clean(value):
     return value
 
 
-def fmt(value, spec=".4g"):
+def fmt(value: Optional[float], spec: str = ".4g") -> str:
     if value is None or (isinstance(value, float) and not math.isfinite(value)):
         return MISSING
     return format(value, spec)
 
 
-def span(values):
+def span(values: Sequence[int]) -> str:
     if not values:
         return "0"
     low, high = min(values), max(values)
@@ -43,7 +47,7 @@ TABLE_HEADER = ("system", "runs", "generations/run", "individuals (all runs)", "
                 "final mean", "evaluations/run", "wall s/run", "evaluations/s")
 
 
-def table_rows(summary):
+def table_rows(summary: dict) -> list[tuple[str, ...]]:
     rows = []
     for name, s in summary["systems"].items():
         rows.append((name, str(s["runs"]), span(s["generations_per_run"]),
@@ -55,12 +59,12 @@ def table_rows(summary):
     return rows
 
 
-def pm(mean, half):
+def pm(mean: Optional[float], half: Optional[float]) -> str:
     text = fmt(mean)
     return text if half is None or not math.isfinite(half) else f"{text} ± {fmt(half, '.2g')}"
 
 
-def markdown_table(header, rows):
+def markdown_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(row) + " |" for row in rows]
     return "\n".join(lines)
@@ -69,13 +73,13 @@ def markdown_table(header, rows):
 TEST_HEADER = ("test", "compared", "n", "median", "U", "p", "p Bonferroni")
 
 
-def test_rows(summary):
+def test_rows(summary: dict) -> list[tuple[str, ...]]:
     return [(t["name"], f"{t['a']} vs {t['b']}", f"{t['n_a']} / {t['n_b']}",
              f"{t['median_a']:.4g} / {t['median_b']:.4g}", f"{t['u']:.1f}", f"{t['p']:.3g}",
              f"{t['p_bonferroni']:.3g}") for t in summary["tests"]]
 
 
-def findings(summary):
+def findings(summary: dict) -> list[str]:
     """Sentences for the paper's headline numbers, computed from the data."""
     lines = []
     systems = summary["systems"]
@@ -105,7 +109,7 @@ def findings(summary):
     return lines
 
 
-def method_text(summary):
+def method_text(summary: dict) -> str:
     m = len(summary["tests"])
     return (f"Tests: {TEST_METHOD}; p-values Bonferroni-corrected over the {m} tests reported "
             f"(p × {m}, capped at 1; significance at 0.05 means p < {0.05 / max(m, 1):.3g} "
@@ -118,7 +122,7 @@ BEST_ROBOTS_NOTE = ("The fittest members of each system's last generations (all 
                     "`rosrun lamarck_evolution export_robot BAG ID --out ROBOT.yaml` makes it a robot file.")
 
 
-def write_markdown(summary, out):
+def write_markdown(summary: dict, out: Path) -> None:
     parts = ["# Evolution report", "", "Bags: " + ", ".join(f"`{b}`" for b in summary["bags"]),
              "", "## Systems", "", markdown_table(TABLE_HEADER, table_rows(summary)), "",
              "Final best / mean: of the last generation's population (fitness after learning), "
@@ -153,18 +157,18 @@ def write_markdown(summary, out):
     (out / "summary.md").write_text("\n".join(parts) + "\n")
 
 
-def html_table(header, rows):
+def html_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
     head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>"
                    for row in rows)
     return f"<table><tr>{head}</tr>{body}</table>"
 
 
-def anchor(file_name):
+def anchor(file_name: str) -> str:
     return file_name.rsplit(".", 1)[0]
 
 
-def contents(summary):
+def contents(summary: dict) -> str:
     """The page's contents list: its sections and every figure."""
     esc = html.escape
     items = ["<li><a href='#systems'>Systems</a></li>"]
@@ -184,7 +188,7 @@ def contents(summary):
     return "<nav><h2>Contents</h2><ol>" + "".join(items) + "</ol></nav>"
 
 
-def write_html(summary, out):
+def write_html(summary: dict, out: Path) -> None:
     esc = html.escape
     parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Evolution report</title>",
              "<style>body{font-family:sans-serif;max-width:1300px;margin:auto}"
@@ -222,7 +226,8 @@ def write_html(summary, out):
                   f"<p>{esc(BEST_ROBOTS_NOTE)}</p>"]
     parts.append("<h2 id='figures'>Figures</h2>")
     for figure in summary["figures"]:
-        parts.append(f"<figure id='{esc(anchor(figure['file']))}'><h3>{esc(figure['title'])}</h3><img src='{esc(figure['file'])}' "
+        parts.append(f"<figure id='{esc(anchor(figure['file']))}'><h3>{esc(figure['title'])}</h3>"
+                     f"<img src='{esc(figure['file'])}' "
                      f"alt='{esc(figure['title'])}'><figcaption>{esc(figure['caption'])}"
                      "</figcaption></figure>")
     if summary.get("videos"):

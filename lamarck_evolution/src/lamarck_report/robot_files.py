@@ -1,11 +1,16 @@
 """Robot files (the YAML that evaluate, learn, watch and render read) from recorded bodies."""
 
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Sequence
+
 import yaml
 
 TYPE_NAMES = {0: "core", 1: "brick", 2: "hinge"}
 
 
-def robot_document(name, body, brain):
+def robot_document(name: str, body: Sequence[Sequence[int]], brain: Sequence[float]) -> dict:
     """A robot file's content: `body` as (type, rotation, parent, slot) per module, in the
     recorded order (rotation in quarter turns), and `brain` the CPG weights."""
     modules = []
@@ -17,6 +22,6 @@ def robot_document(name, body, brain):
     return {"name": name, "body": modules, "brain": [float(w) for w in brain]}
 
 
-def write_robot_file(path, name, body, brain):
+def write_robot_file(path: str | Path, name: str, body: Sequence[Sequence[int]], brain: Sequence[float]) -> None:
     with open(path, "w") as stream:
         yaml.safe_dump(robot_document(name, body, brain), stream, default_flow_style=None, sort_keys=False)

@@ -1,14 +1,21 @@
 """The report's list of the best robots of each system: the fittest of the last generations,
 with what a user needs to look at one (its bag and id, and the command that replays it)."""
+
+from __future__ import annotations
+
 import html
+from typing import TYPE_CHECKING
 
 from .figures import best_final
+
+if TYPE_CHECKING:
+    from .stats import System
 
 BEST_LISTED = 5
 HEADER = ("system", "rank", "id", "generation", "fitness", "bag", "replay")
 
 
-def best_robots(systems):
+def best_robots(systems: list[System]) -> list[dict]:
     """Per system, the BEST_LISTED fittest robots of the last generations of all its runs."""
     rows = []
     for system in systems:
@@ -19,18 +26,18 @@ def best_robots(systems):
     return rows
 
 
-def cells(row):
+def cells(row: dict) -> tuple[str, ...]:
     return (row["system"], str(row["rank"]), str(row["id"]), str(row["generation"]), f"{row['fitness']:.4g}",
             row["bag"], row["replay"])
 
 
-def markdown(rows):
+def markdown(rows: list[dict]) -> str:
     lines = ["| " + " | ".join(HEADER) + " |", "|" + "---|" * len(HEADER)]
     lines += ["| " + " | ".join(f"`{c}`" if k >= 5 else c for k, c in enumerate(cells(row))) + " |" for row in rows]
     return "\n".join(lines)
 
 
-def html_table(rows):
+def html_table(rows: list[dict]) -> str:
     esc = html.escape
     head = "".join(f"<th>{esc(h)}</th>" for h in HEADER)
     body = "".join("<tr>" + "".join(f"<td><code>{esc(c)}</code></td>" if k >= 5 else f"<td>{esc(c)}</td>"
