@@ -136,6 +136,7 @@ lamarck_msgs::Individual individualToMsg(const lamarck::Individual& individual,
   msg.trajectory = trajectory;
   msg.traits = traitsToMsg(individual.traits);
   msg.tree_distance_to_parent = individual.tree_distance_to_parent;
+  msg.written_back = individual.written_back;
   return msg;
 }
 

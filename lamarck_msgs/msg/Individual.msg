@@ -17,3 +17,5 @@ float64[] learning_curve        # best fitness after each RevDE iteration
 Trajectory trajectory           # the path of the learned brain
 MorphologicalTraits traits      # of the body
 int32 tree_distance_to_parent   # tree edit distance to the fitter parent's body; -1 in generation 0
+float64 written_back            # fraction of the learned change written into brain_genotype
+                                # (evolution.inheritance): 0 none (Darwinian), 1 the learned weights

@@ -36,6 +36,12 @@ const std::vector<std::pair<CppnBiasInput, std::string>>& enumNames(CppnBiasInpu
   return names;
 }
 
+const std::vector<std::pair<InheritanceRule, std::string>>& enumNames(InheritanceRule*) {
+  static const std::vector<std::pair<InheritanceRule, std::string>> names{
+      {InheritanceRule::kFraction, "fraction"}, {InheritanceRule::kProbability, "probability"}};
+  return names;
+}
+
 namespace {
 
 template <typename T>
@@ -257,6 +263,8 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("mutation_probability", e.mutation_probability);
     s.read("brain_parent", e.brain_parent);
     s.read("darwinian_initial_write_back", e.darwinian_initial_write_back);
+    s.read("inheritance", e.inheritance);
+    s.read("inheritance_amount", e.inheritance_amount);
     s.read("max_in_flight", e.max_in_flight);
     s.finish();
   }
@@ -338,6 +346,8 @@ void validateConfig(const Config& c) {
   }
   require(c.revde.triples == "permutations" || c.revde.triples == "distinct",
           "revde.triples must be permutations or distinct");
+  require(c.evolution.inheritance_amount >= 0.0 && c.evolution.inheritance_amount <= 1.0,
+          "evolution.inheritance_amount must be in [0, 1]");
   require(c.evolution.brain_parent == "before_learning" || c.evolution.brain_parent == "after_learning",
           "evolution.brain_parent must be before_learning or after_learning");
   require(c.evolution.crossover_probability >= 0.0 && c.evolution.crossover_probability <= 1.0 &&

@@ -141,6 +141,36 @@ Rng Evolution::stream(std::uint64_t generation, std::uint64_t newborn, RandomPur
   return Rng(deriveSeed(seed_, {generation, newborn, static_cast<std::uint64_t>(purpose)}));
 }
 
+double Evolution::writtenBackFraction(std::uint32_t id) const {
+  const double amount = config_.evolution.inheritance_amount;
+  switch (config_.evolution.inheritance) {
+    case InheritanceRule::kFraction:
+      return amount;
+    case InheritanceRule::kProbability: {
+      // A stream of its own per newborn: the draw changes no other random choice of the run.
+      Rng rng(deriveSeed(seed_, {id, static_cast<std::uint64_t>(RandomPurpose::kInheritance)}));
+      return rng.uniform() < amount ? 1.0 : 0.0;
+    }
+  }
+  throw std::logic_error("writtenBackFraction: an inheritance rule without a case");
+}
+
+std::vector<double> blendWeights(const std::vector<double>& inherited, const std::vector<double>& learned,
+                                 double fraction) {
+  if (inherited.size() != learned.size()) {
+    throw std::invalid_argument("blendWeights: " + std::to_string(inherited.size()) + " inherited and " +
+                                std::to_string(learned.size()) + " learned weights");
+  }
+  if (fraction == 1.0) {
+    return learned;  // exactly the learned weights, as the paper's Lamarckian system writes them
+  }
+  std::vector<double> blended(inherited.size());
+  for (std::size_t k = 0; k < blended.size(); ++k) {
+    blended[k] = inherited[k] + fraction * (learned[k] - inherited[k]);
+  }
+  return blended;
+}
+
 std::uint64_t Evolution::learningSeed(std::uint32_t id) const {
   return deriveSeed(seed_, {id, static_cast<std::uint64_t>(RandomPurpose::kLearning)});
 }
@@ -159,6 +189,7 @@ Individual Evolution::makeIndividual(std::uint32_t generation, std::vector<std::
                   std::move(inherited),
                   MorphologicalTraits{},
                   -1,
+                  0.0,
                   false,
                   LearningResult{}};
   born.traits = morphologicalTraits(born.body);
@@ -255,10 +286,14 @@ void Evolution::setLearned(std::uint32_t id, const LearningResult& result) {
                                 std::to_string(result.weights.size()));
   }
   // Darwinian runs may, as the original code did, keep the learned brains of the initial population.
-  const bool write_back =
-      isLamarckian(mode_) || (born.generation == 0 && config_.evolution.darwinian_initial_write_back);
-  if (write_back && result.learned) {
-    born.brain.writeBack(CpgLayout::fromBody(born.body, config_.cpg), result.weights);
+  const bool darwinian_leak =
+      !isLamarckian(mode_) && born.generation == 0 && config_.evolution.darwinian_initial_write_back;
+  if (result.learned && (isLamarckian(mode_) || darwinian_leak)) {
+    born.written_back = darwinian_leak ? 1.0 : writtenBackFraction(id);
+    if (born.written_back > 0.0) {
+      born.brain.writeBack(CpgLayout::fromBody(born.body, config_.cpg),
+                           blendWeights(born.inherited, result.weights, born.written_back));
+    }
   }
   born.result = result;
   born.has_result = true;

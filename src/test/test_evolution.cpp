@@ -330,6 +330,88 @@ TEST(Inheritance, LamarckianWritesBackExactlyTheLearnedCells) {
   }
 }
 
+TEST(Inheritance, AFractionMovesTheReadGenesByExactlyThatFraction) {
+  for (double fraction : {0.0, 0.25, 0.5, 1.0}) {
+    Config config = smallConfig();
+    config.evolution.inheritance = lamarck::InheritanceRule::kFraction;
+    config.evolution.inheritance_amount = fraction;
+    Evolution evolution(config, EvolutionMode::kLamarckian, 11);
+    int learned = 0;
+    for (std::uint32_t id : evolution.breed()) {
+      const lamarck::BrainGenotype born = evolution.individual(id).brain;
+      const LearningResult result = fakeLearning(evolution.individual(id));
+      evolution.setLearned(id, result);
+      const lamarck::Individual& after = evolution.individual(id);
+      const lamarck::CpgLayout layout = lamarck::CpgLayout::fromBody(after.body, config.cpg);
+      std::set<std::size_t> read_genes;
+      for (const auto& key : layout.parameterKeys()) {
+        read_genes.insert(born.flatIndex(key));
+      }
+      const std::vector<double> now = after.brain.read(layout);
+      EXPECT_EQ(now, lamarck::blendWeights(after.inherited, result.weights, fraction)) << id;
+      for (std::size_t k = 0; k < now.size(); ++k) {
+        // fakeLearning moves every weight by 0.25: the genes move by the fraction of it.
+        EXPECT_NEAR(now[k] - after.inherited[k], fraction * 0.25, 1e-12) << id;
+      }
+      for (std::size_t g = 0; g < born.values().size(); ++g) {
+        if (read_genes.count(g) == 0 || fraction == 0.0) {
+          EXPECT_EQ(born.values()[g], after.brain.values()[g]) << "gene " << g << " of individual " << id;
+        }
+      }
+      EXPECT_EQ(after.written_back, result.learned ? fraction : 0.0);
+      learned += result.learned ? 1 : 0;
+    }
+    EXPECT_GT(learned, 0);
+  }
+}
+
+TEST(Inheritance, AProbabilityWritesBackWholeBrainsThatShareOfTheTime) {
+  Config config = smallConfig();
+  config.evolution.population = 300;
+  config.evolution.inheritance = lamarck::InheritanceRule::kProbability;
+  config.evolution.inheritance_amount = 0.3;
+  const auto firstGeneration = [&config](Evolution& evolution) {
+    std::vector<double> written;
+    for (std::uint32_t id : evolution.breed()) {
+      const LearningResult result = fakeLearning(evolution.individual(id));
+      evolution.setLearned(id, result);
+      const lamarck::Individual& after = evolution.individual(id);
+      if (!result.learned) {
+        continue;
+      }
+      const std::vector<double> now = after.brain.read(lamarck::CpgLayout::fromBody(after.body, config.cpg));
+      EXPECT_TRUE(after.written_back == 1.0 || after.written_back == 0.0) << id;
+      EXPECT_EQ(now, after.written_back == 1.0 ? result.weights : after.inherited) << id;
+      written.push_back(after.written_back);
+    }
+    return written;
+  };
+  Evolution a(config, EvolutionMode::kLamarckian, 5);
+  Evolution b(config, EvolutionMode::kLamarckian, 5);
+  const std::vector<double> written = firstGeneration(a);
+  EXPECT_EQ(firstGeneration(b), written);  // the same seed draws the same newborns
+  ASSERT_GT(written.size(), 100U);
+  double share = 0.0;
+  for (double w : written) {
+    share += w / static_cast<double>(written.size());
+  }
+  // Binomial: 3.5 standard errors of a share of 0.3 over 100 or more newborns is below 0.17.
+  EXPECT_NEAR(share, 0.3, 3.5 * std::sqrt(0.3 * 0.7 / static_cast<double>(written.size())));
+}
+
+TEST(Inheritance, TheDialIsReadAndCheckedWithTheConfiguration) {
+  const Config parsed = lamarck::parseConfig("evolution: {inheritance: probability, inheritance_amount: 0.5}");
+  EXPECT_EQ(parsed.evolution.inheritance, lamarck::InheritanceRule::kProbability);
+  EXPECT_EQ(parsed.evolution.inheritance_amount, 0.5);
+  EXPECT_EQ(lamarck::parseConfig(lamarck::configToYaml(parsed)).evolution.inheritance,
+            lamarck::InheritanceRule::kProbability);
+  EXPECT_THROW(lamarck::parseConfig("evolution: {inheritance_amount: 1.5}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("evolution: {inheritance: half}"), std::runtime_error);
+  // The default is the paper's Lamarckian write-back: the learned weights, whole.
+  EXPECT_EQ(Config().evolution.inheritance, lamarck::InheritanceRule::kFraction);
+  EXPECT_EQ(Config().evolution.inheritance_amount, 1.0);
+}
+
 TEST(Evolution, SameSeedSameRunInAnyResultOrder) {
   for (EvolutionMode mode : {EvolutionMode::kLamarckian, EvolutionMode::kDarwinian, EvolutionMode::kFixedBodyLamarckian,
                              EvolutionMode::kFixedBodyDarwinian}) {

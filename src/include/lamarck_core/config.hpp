@@ -196,6 +196,17 @@ struct RevdeConfig {
   bool force_one_dimension = false;
 };
 
+/// How a Lamarckian system writes the learned brain back (evolution.inheritance), with
+/// evolution.inheritance_amount a in [0, 1]. Darwinian systems write nothing back.
+enum class InheritanceRule : std::uint8_t {
+  /// The genes a body reads move by the fraction a of the learned change: w + a (w' - w). At
+  /// a = 1 they take the learned weights exactly (the paper's Lamarckian system).
+  kFraction,
+  /// The learned weights are written back whole with probability a, otherwise not at all.
+  kProbability,
+};
+const std::vector<std::pair<InheritanceRule, std::string>>& enumNames(InheritanceRule*);
+
 struct EvolutionConfig {
   int population = 50;
   int offspring = 25;
@@ -212,7 +223,9 @@ struct EvolutionConfig {
   /// Darwinian runs: write the learned weights of the initial population back into its brain
   /// genotypes, as the original code did by accident (later generations are not written back).
   bool darwinian_initial_write_back = false;
-  int max_in_flight = 25;  ///< Learn requests in flight at once
+  InheritanceRule inheritance = InheritanceRule::kFraction;
+  double inheritance_amount = 1.0;  ///< a: the fraction written back, or its probability
+  int max_in_flight = 25;           ///< Learn requests in flight at once
 };
 
 /// What a run records besides what the experiment computes. Changes no result.

@@ -48,6 +48,11 @@ std::string evolutionModeName(EvolutionMode mode);
 bool isFixedBody(EvolutionMode mode);
 /// True when learned weights are written back into the genotype (Lamarckian inheritance).
 bool isLamarckian(EvolutionMode mode);
+/// The genes a body reads after a partial write-back: inherited + fraction x (learned - inherited)
+/// for each weight, and the learned weights themselves at fraction 1. Throws
+/// std::invalid_argument for vectors of different lengths.
+std::vector<double> blendWeights(const std::vector<double>& inherited, const std::vector<double>& learned,
+                                 double fraction);
 
 /// What learning made of a newborn.
 struct LearningResult {
@@ -72,6 +77,9 @@ struct Individual {
   /// and the body of its fitter parent (fitness after learning; ties: the first); -1 without
   /// parents.
   int tree_distance_to_parent = -1;
+  /// The fraction of the learned change written back into `brain` (evolution.inheritance): 0
+  /// when nothing was (Darwinian, or not learned), 1 when the learned weights were written whole.
+  double written_back = 0.0;
   bool has_result = false;
   LearningResult result;
   double fitness() const { return result.fitness_after; }
@@ -135,6 +143,9 @@ class Evolution {
 
   /// The seed of a newborn's learning.
   std::uint64_t learningSeed(std::uint32_t id) const;
+  /// The fraction of newborn `id`'s learned change that a Lamarckian system writes back
+  /// (evolution.inheritance): the amount itself, or 1 or 0 by a draw of the newborn's own stream.
+  double writtenBackFraction(std::uint32_t id) const;
 
   /// Stores a newborn's learning result; Lamarckian: writes the weights back into its brain
   /// genotype. Throws std::invalid_argument for an unknown id or weights of the wrong length.

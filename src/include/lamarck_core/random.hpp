@@ -43,6 +43,7 @@ enum class RandomPurpose : std::uint64_t {
   kBrainMutation = 6,
   kLearning = 7,
   kTest = 8,
+  kInheritance = 9,  ///< whether a newborn's learned brain is written back (evolution.inheritance)
 };
 
 /// xoshiro256** generator with hand-written distributions.
