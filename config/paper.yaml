@@ -59,6 +59,7 @@ cpg:
   stacked_hinges: separate             # hinges stacked in one 2D cell each learn their own weights (the code)
 
 task:
+  kind: point_navigation       # the paper's task; or undirected_locomotion, directed_locomotion (beyond the paper)
   duration: 40.0
   control_rate: 5.0
   sample_rate: 5.0
@@ -68,6 +69,8 @@ task:
   steering_exponent: 7.0
   steering: true
   control_timing: delayed      # first control at 0.2 s, steering by the previous sample (the code)
+  heading: -1.5707963267948966 # directed_locomotion: toward -y (rad from +x toward +y)
+  lateral_penalty: 1.0         # directed_locomotion: per metre of drift across the heading
 
 brain:
   grid_size: 21                # 21 x 21 cells x 14 weights (the text; the code used 22); the core's cell

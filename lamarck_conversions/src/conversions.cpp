@@ -29,6 +29,7 @@ lamarck_msgs::RobotBody bodyToMsg(const lamarck::Body& body) {
 
 lamarck::TaskConfig taskFromMsg(const lamarck_msgs::TaskSettings& msg) {
   lamarck::TaskConfig task;
+  task.kind = lamarck::taskKindFromName(msg.kind);
   task.duration = msg.duration;
   task.control_rate = msg.control_rate;
   task.sample_rate = msg.sample_rate;
@@ -41,11 +42,14 @@ lamarck::TaskConfig taskFromMsg(const lamarck_msgs::TaskSettings& msg) {
   task.steering_exponent = msg.steering_exponent;
   task.steering = msg.steering;
   task.control_timing = msg.control_timing;
+  task.heading = msg.heading;
+  task.lateral_penalty = msg.lateral_penalty;
   return task;
 }
 
 lamarck_msgs::TaskSettings taskToMsg(const lamarck::TaskConfig& task) {
   lamarck_msgs::TaskSettings msg;
+  msg.kind = lamarck::taskKindName(task.kind);
   msg.duration = task.duration;
   msg.control_rate = task.control_rate;
   msg.sample_rate = task.sample_rate;
@@ -60,6 +64,8 @@ lamarck_msgs::TaskSettings taskToMsg(const lamarck::TaskConfig& task) {
   msg.steering_exponent = task.steering_exponent;
   msg.steering = task.steering;
   msg.control_timing = task.control_timing;
+  msg.heading = task.heading;
+  msg.lateral_penalty = task.lateral_penalty;
   return msg;
 }
 

@@ -1,4 +1,5 @@
-# The point-navigation task of one evaluation.
+# The task of one evaluation.
+string kind                     # point_navigation, undirected_locomotion or directed_locomotion
 float64 duration                # simulated seconds
 float64 control_rate            # Hz
 float64 sample_rate             # Hz
@@ -8,3 +9,5 @@ float64 path_penalty            # omega of the fitness
 float64 steering_exponent       # g = ((pi - |theta|) / pi) ^ exponent
 bool steering                   # steer toward the targets
 string control_timing          # "delayed" (first control after one period, steering by the previous sample) or "immediate"
+float64 heading                 # directed_locomotion: the direction (rad from +x toward +y)
+float64 lateral_penalty         # directed_locomotion: per metre of drift across the heading

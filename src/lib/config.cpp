@@ -36,6 +36,14 @@ const std::vector<std::pair<CppnBiasInput, std::string>>& enumNames(CppnBiasInpu
   return names;
 }
 
+const std::vector<std::pair<TaskKind, std::string>>& enumNames(TaskKind*) {
+  static const std::vector<std::pair<TaskKind, std::string>> names{
+      {TaskKind::kPointNavigation, "point_navigation"},
+      {TaskKind::kUndirectedLocomotion, "undirected_locomotion"},
+      {TaskKind::kDirectedLocomotion, "directed_locomotion"}};
+  return names;
+}
+
 const std::vector<std::pair<InheritanceRule, std::string>>& enumNames(InheritanceRule*) {
   static const std::vector<std::pair<InheritanceRule, std::string>> names{
       {InheritanceRule::kFraction, "fraction"}, {InheritanceRule::kProbability, "probability"}};
@@ -194,6 +202,7 @@ void visitConfig(Config& c, Visitor&& section_of) {
   {
     auto s = section_of("task");
     auto& t = c.task;
+    s.read("kind", t.kind);
     s.read("duration", t.duration);
     s.read("control_rate", t.control_rate);
     s.read("sample_rate", t.sample_rate);
@@ -203,6 +212,8 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("steering_exponent", t.steering_exponent);
     s.read("steering", t.steering);
     s.read("control_timing", t.control_timing);
+    s.read("heading", t.heading);
+    s.read("lateral_penalty", t.lateral_penalty);
     s.finish();
   }
   {
@@ -287,6 +298,19 @@ Config fromNode(const YAML::Node& root) {
 
 }  // namespace
 
+TaskKind taskKindFromName(const std::string& name) {
+  std::string known;
+  for (const auto& [kind, kind_name] : enumNames(static_cast<TaskKind*>(nullptr))) {
+    if (kind_name == name) {
+      return kind;
+    }
+    known += (known.empty() ? "" : ", ") + kind_name;
+  }
+  throw std::invalid_argument("task.kind is '" + name + "'; it must be one of " + known);
+}
+
+const std::string& taskKindName(TaskKind kind) { return enumName(kind); }
+
 void validateTask(const TaskConfig& t) {
   require(std::isfinite(t.duration) && t.duration > 0.0 && t.duration <= 3600.0,
           "task.duration must be in (0, 3600] s");
@@ -304,6 +328,8 @@ void validateTask(const TaskConfig& t) {
           "task.steering_exponent must be non-negative");
   require(t.control_timing == "delayed" || t.control_timing == "immediate",
           "task.control_timing must be delayed or immediate");
+  require(std::isfinite(t.heading), "task.heading must be finite");
+  require(std::isfinite(t.lateral_penalty) && t.lateral_penalty >= 0.0, "task.lateral_penalty must be non-negative");
 }
 
 void validateConfig(const Config& c) {

@@ -73,15 +73,30 @@ FitnessResult pointNavigationFitness(const std::vector<Vec2>& samples, const Tas
 void Steering::update(const Vec2& core, double& left_factor, double& right_factor) {
   left_factor = 1.0;
   right_factor = 1.0;
-  const auto n = static_cast<int>(task_.targets.size());
-  while (next_ < n && targetReached(core, task_.targets[static_cast<std::size_t>(next_)], task_.target_tolerance)) {
-    previous_ = task_.targets[static_cast<std::size_t>(next_)];
-    ++next_;
+  double theta = 0.0;
+  switch (task_.kind) {
+    case TaskKind::kUndirectedLocomotion:
+      return;  // any direction will do
+    case TaskKind::kDirectedLocomotion:
+      if (!task_.steering) {
+        return;
+      }
+      // As toward a target: the direction travelled from the start against the heading.
+      theta = steeringAngle(core, Vec2{0.0, 0.0}, Vec2{std::cos(task_.heading), std::sin(task_.heading)});
+      break;
+    case TaskKind::kPointNavigation: {
+      const auto n = static_cast<int>(task_.targets.size());
+      while (next_ < n && targetReached(core, task_.targets[static_cast<std::size_t>(next_)], task_.target_tolerance)) {
+        previous_ = task_.targets[static_cast<std::size_t>(next_)];
+        ++next_;
+      }
+      if (!task_.steering || next_ >= n) {
+        return;
+      }
+      theta = steeringAngle(core, previous_, task_.targets[static_cast<std::size_t>(next_)]);
+      break;
+    }
   }
-  if (!task_.steering || next_ >= n) {
-    return;
-  }
-  const double theta = steeringAngle(core, previous_, task_.targets[static_cast<std::size_t>(next_)]);
   const double g = steeringFactor(theta, task_.steering_exponent);
   // The target lies to the side the robot turns away from: slow the joints on that side.
   if (theta < 0.0) {

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lamarck_core/locomotion.hpp"
 #include "lamarck_core/point_navigation.hpp"
 #include "lamarck_core/worker_pool.hpp"
 
@@ -297,7 +298,7 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   for (const auto& p : result.core_positions) {
     path.push_back(Vec2{p[0], p[1]});
   }
-  const FitnessResult fitness = pointNavigationFitness(path, task);
+  const FitnessResult fitness = taskFitness(path, task);
   result.fitness = fitness.fitness;
   result.targets_reached = fitness.targets_reached;
   return result;

@@ -7,6 +7,7 @@ that are wrong in one way each. The text seeds are copies of the robot and confi
 Needs the catkin workspace's environment (source devel/setup.bash) for lamarck_msgs.
 """
 import io
+import math
 import pathlib
 import shutil
 import sys
@@ -61,7 +62,8 @@ def main():
                         targets=[Point(x=x, y=y, z=0.0) for x, y in task_cfg["targets"]],
                         target_tolerance=task_cfg["target_tolerance"], path_penalty=task_cfg["path_penalty"],
                         steering_exponent=task_cfg["steering_exponent"], steering=task_cfg["steering"],
-                        control_timing=task_cfg["control_timing"])
+                        control_timing=task_cfg["control_timing"], kind="point_navigation",
+                        heading=-math.pi / 2, lateral_penalty=1.0)
     for path in sorted((ROOT / "config" / "robots").glob("*.yaml")):
         robot = yaml.safe_load(path.read_text())
         modules = modules_of(robot)

@@ -1,4 +1,5 @@
 """Helpers shared by the rostest nodes: robot files and configs as messages."""
+import math
 import os
 
 import yaml
@@ -45,6 +46,9 @@ def load_task(config_path):
     task.steering_exponent = merged["steering_exponent"]
     task.steering = merged["steering"]
     task.control_timing = merged["control_timing"]
+    task.kind = merged.get("kind", "point_navigation")
+    task.heading = merged.get("heading", -math.pi / 2)
+    task.lateral_penalty = merged.get("lateral_penalty", 1.0)
     return task
 
 

@@ -21,6 +21,7 @@ namespace lamarck_conversions {
 lamarck::Body bodyFromMsg(const lamarck_msgs::RobotBody& msg, int max_modules);
 lamarck_msgs::RobotBody bodyToMsg(const lamarck::Body& body);
 
+/// Throws std::invalid_argument for a kind that is not a task.kind.
 lamarck::TaskConfig taskFromMsg(const lamarck_msgs::TaskSettings& msg);
 lamarck_msgs::TaskSettings taskToMsg(const lamarck::TaskConfig& task);
 

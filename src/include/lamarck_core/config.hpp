@@ -95,8 +95,20 @@ struct CpgConfig {
   StackedHinges stacked_hinges = StackedHinges::kSeparate;
 };
 
-/// The point-navigation task (docs/reference.md, "task").
+/// What an evaluation is scored on (task.kind; docs/reference.md, "task").
+enum class TaskKind : std::uint8_t {
+  kPointNavigation,       ///< the paper's: steer toward task.targets in turn, eq. 5 of the paper
+  kUndirectedLocomotion,  ///< the core's displacement |p_T - p_0| in any direction; no steering
+  kDirectedLocomotion,    ///< progress along task.heading, less lateral_penalty times the drift across it
+};
+const std::vector<std::pair<TaskKind, std::string>>& enumNames(TaskKind*);
+/// The kind named `name`; throws std::invalid_argument listing the kinds.
+TaskKind taskKindFromName(const std::string& name);
+const std::string& taskKindName(TaskKind kind);
+
+/// The task of an evaluation (docs/reference.md, "task").
 struct TaskConfig {
+  TaskKind kind = TaskKind::kPointNavigation;
   double duration = 40.0;
   double control_rate = 5.0;
   double sample_rate = 5.0;
@@ -110,6 +122,10 @@ struct TaskConfig {
   /// control period earlier (the last sample taken before that instant). "immediate": control
   /// from t = 0 with the current position.
   std::string control_timing = "delayed";
+  /// Directed locomotion: the direction to walk, in radians from +x toward +y (default -pi/2,
+  /// toward -y, where the paper's targets lie).
+  double heading = -1.5707963267948966;
+  double lateral_penalty = 1.0;  ///< directed locomotion: per metre of drift across the heading
 };
 
 /// Brain genotype: a G x G grid of cells (all but the centre), 14 weights each.

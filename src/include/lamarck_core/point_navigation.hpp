@@ -31,7 +31,9 @@ struct FitnessResult {
 /// samples[0] is the start; throws std::invalid_argument when there are no samples.
 FitnessResult pointNavigationFitness(const std::vector<Vec2>& samples, const TaskConfig& task);
 
-/// Steering state during one evaluation: which target is next and which waypoint was last.
+/// Steering state during one evaluation: which target is next and which waypoint was last. For
+/// directed locomotion it steers toward the heading as seen from the start; for undirected
+/// locomotion it never steers.
 class Steering {
  public:
   explicit Steering(const TaskConfig& task) : task_(task) {}

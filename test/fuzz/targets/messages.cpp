@@ -89,12 +89,15 @@ bool evaluateRequestFits(LengthWalker& walker) {
       return false;
     }
   }
+  if (!fixedVectorFits(walker, 1)) {  // the task's kind
+    return false;
+  }
   walker.skip(kTaskRatesBytes);
   if (!fixedVectorFits(walker, kPointBytes)) {
     return false;
   }
   walker.skip(kTaskScalarsBytes);
-  return fixedVectorFits(walker, 1);  // control_timing; motion_rate follows
+  return fixedVectorFits(walker, 1);  // control_timing; heading, lateral_penalty and motion_rate follow
 }
 
 template <typename Message>
@@ -161,6 +164,8 @@ int fuzzEvaluateRequest(const std::uint8_t* data, std::size_t size) {
   try {
     const lamarck::TaskConfig task = lamarck_conversions::taskFromMsg(req.task);
     lamarck::validateTask(task);
+  } catch (const std::invalid_argument&) {
+    // taskFromMsg's documented rejection of an unknown kind.
   } catch (const std::runtime_error&) {
     // validateTask's documented rejection.
   }

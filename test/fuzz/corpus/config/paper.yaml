@@ -31,6 +31,10 @@ robot:                         # RoboGen "v1" modules
   # masses); "modules" uses the module masses above.
   root_body_mass: density
   root_body_density: 1000.0
+  # The bodies behind a hinge: "exact" inertia from their boxes; the original code's URDF kept
+  # only part of the parallel-axis terms and turned boxes about the wrong axes ("original",
+  # paper_code.yaml). A bug is not the experiment, so the paper's profile keeps exact inertia.
+  inertia: exact
 
 physics:
   # Chosen by measurement (README, "Physics timestep"): Euler at 0.0005 s ranks robots and moves
@@ -52,8 +56,10 @@ cpg:
   neighbour_distance: 2
   output: tanh                         # joint target = tanh(x) (eq. 2 of the paper); the code clipped
   output_limit: 1.0                    # rad
+  stacked_hinges: separate             # hinges stacked in one 2D cell each learn their own weights (the code)
 
 task:
+  kind: point_navigation       # the paper's task; or undirected_locomotion, directed_locomotion (beyond the paper)
   duration: 40.0
   control_rate: 5.0
   sample_rate: 5.0
@@ -63,9 +69,12 @@ task:
   steering_exponent: 7.0
   steering: true
   control_timing: delayed      # first control at 0.2 s, steering by the previous sample (the code)
+  heading: -1.5707963267948966 # directed_locomotion: toward -y (rad from +x toward +y)
+  lateral_penalty: 1.0         # directed_locomotion: per metre of drift across the heading
 
 brain:
-  grid_size: 21                # 21 x 21 -> 440 cells x 14 weights (the text; the code used 22)
+  grid_size: 21                # 21 x 21 cells x 14 weights (the text; the code used 22); the core's cell
+                               # is used only by a hinge straight above or below the core
   init_sigma: 1.0
   mutation_probability: 0.8
   mutation_sigma: 0.5
@@ -80,6 +89,14 @@ cppn:                          # MultiNEAT settings of the paper's code
   weight_mutation_max_power: 0.2
   weight_replacement_max_power: 1.0
   mutate_activation_prob: 0.03
+  weight_replacement_rate: 0.2   # MultiNEAT's default: the share of links a weight mutation redraws
+  severe_mutation_prob: 0.25     # MultiNEAT's default; its "severe" weight mutation changes nothing
+  min_activation_slope: 0.05     # hidden nodes' slope A ~ U(0.05, 6) (the code); outputs 3.025
+  max_activation_slope: 6.0
+  mutate_slope_prob: 0.0         # the code's MutateActivationAProb: slopes never mutate
+  slope_mutation_max_power: 0.5
+  mutation_operator: multineat   # MultiNEAT 0.10's operators as they ran, quirks included (the code)
+  bias_input: chain_length       # MultiNEAT's bias is the last input, the chain length (the code)
   initial_mutations: 10
   crossover: neat              # NEAT crossover (the paper); the code's was a copy of the first parent
   output_choice: highest       # the paper; the code took the lowest output

@@ -2,6 +2,8 @@
 # published. Only what differs from paper.yaml is here; docs/paper_vs_code.md gives the evidence
 # (file and line of the original) for every key.
 base: paper.yaml
+robot:
+  inertia: original            # the URDF's inertia of the bodies behind a hinge, bugs included
 physics:
   integrator: RK4              # the code's 0.0005 s RK4 (paper.yaml: Euler, chosen by measurement)
 cpg:
