@@ -9,4 +9,3 @@ evolution:
   population: 6
   offspring: 3
   generations: 2
-  max_in_flight: 3

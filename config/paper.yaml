@@ -3,8 +3,8 @@
 # config/paper_code.yaml reproduces the original code's effective behaviour, bugs included.
 # docs/reference.md gives every parameter and formula, docs/paper_vs_code.md the evidence for
 # each choice. Other configurations name this file as their `base` and change a few keys.
-
-threads: 0                     # simulation threads per sim server; 0 = the machine's cores
+# How a run is deployed (simulation threads, Learn requests in flight) is not part of the
+# experiment: those are parameters of the nodes and arguments of the launch files.
 
 robot:                         # RoboGen "v1" modules
   max_modules: 10
@@ -77,7 +77,6 @@ brain:
   mutation_sigma: 0.5
 
 cppn:                          # MultiNEAT settings of the paper's code
-  overall_mutation_rate: 0.15
   add_link_prob: 0.08
   remove_link_prob: 0.02
   add_neuron_prob: 0.01
@@ -118,7 +117,6 @@ evolution:
   mutation_probability: 0.8     # of the body genome (the paper's table)
   brain_parent: before_learning # the parent with the better fitness before learning gives the brain (the code)
   darwinian_initial_write_back: false   # the paper: no Darwinian individual inherits learned weights
-  max_in_flight: 25             # Learn requests in flight at once (a whole generation)
 
 recording:                      # what the bag keeps besides the results (changes no result)
   motion_rate: 25               # Hz of each individual's whole recorded state, for replay in rviz; 0: none

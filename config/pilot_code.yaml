@@ -23,4 +23,3 @@ evolution:
   population: 10
   offspring: 5
   generations: 8               # 10 + 7 x 5 = 45 bodies per run
-  max_in_flight: 2             # one sim thread per run: more requests would only queue (and outlast their deadlines)

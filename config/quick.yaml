@@ -17,4 +17,3 @@ evolution:
   population: 10
   offspring: 5
   generations: 3               # 10 + 2 x 5 = 20 bodies per run
-  max_in_flight: 5

@@ -9,4 +9,3 @@ evolution:
   population: 4
   offspring: 2
   generations: 2               # the initial population and one generation of offspring
-  max_in_flight: 2

@@ -18,6 +18,7 @@
   <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag"/>
   <arg name="ns" default="$(arg mode)_$(arg seed)"/>
   <arg name="threads" default="0"/>  <!-- sim threads per host; 0: all of its cores -->
+  <arg name="max_in_flight" default="0"/>  <!-- Learn requests in flight at once; 0: a generation -->
   <arg name="host_a" default="localhost"/>
   <arg name="host_b" default="localhost"/>
   <arg name="host_c" default="localhost"/>
@@ -61,6 +62,7 @@
     </group>
     <!-- The only reader of the experiment file: it sends the settings with every request. -->
     <node pkg="lamarck_evolution" type="evolver" name="evolver" output="screen" required="true">
+      <param name="max_in_flight" value="$(arg max_in_flight)"/>
       <param name="config" value="$(arg config)"/>
       <param name="mode" value="$(arg mode)"/>
       <param name="seed" value="$(arg seed)"/>

@@ -6,6 +6,7 @@
   <arg name="seed" default="1"/>
   <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag"/>
   <arg name="threads" default="0"/>        <!-- sim threads; 0: the machine's cores -->
+  <arg name="max_in_flight" default="0"/>  <!-- Learn requests in flight at once; 0: a generation -->
   <arg name="ns" default="$(arg mode)_$(arg seed)"/>
   <!-- seconds between the evolver's progress lines: at most one per min, at least one per max -->
   <arg name="progress_min_interval" default="30.0"/>
@@ -25,6 +26,7 @@
       <param name="config" value="$(arg config)"/>
       <param name="mode" value="$(arg mode)"/>
       <param name="seed" value="$(arg seed)"/>
+      <param name="max_in_flight" value="$(arg max_in_flight)"/>
       <param name="bag" value="$(arg bag)"/>
       <param name="progress_min_interval" value="$(arg progress_min_interval)"/>
       <param name="progress_max_interval" value="$(arg progress_max_interval)"/>

@@ -4,11 +4,13 @@
   <arg name="seed" default="1"/>
   <arg name="bag" default="$(env PWD)/results/fixed_body_darwinian_$(arg seed).bag"/>
   <arg name="threads" default="0"/>
+  <arg name="max_in_flight" default="0"/>
   <include file="$(find lamarck_evolution)/launch/experiment.launch">
     <arg name="mode" value="fixed_body_darwinian"/>
     <arg name="config" value="$(arg config)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="bag" value="$(arg bag)"/>
     <arg name="threads" value="$(arg threads)"/>
+    <arg name="max_in_flight" value="$(arg max_in_flight)"/>
   </include>
 </launch>

@@ -3,7 +3,7 @@
 # report of all of them.
 #
 #   scripts/run_study.sh CONFIG OUT_DIR --seeds N [--systems a,b,..] [--parallel K] [--threads T]
-#                        [--learn-deadline-floor S] [--no-pictures]
+#                        [--max-in-flight M] [--learn-deadline-floor S] [--no-pictures]
 #
 # e.g. scripts/run_study.sh config/pilot.yaml results/pilot --seeds 3
 #
@@ -12,6 +12,8 @@
 # 1), each with T simulation threads (default 0: all cores): on the 2-core machine one run of two
 # threads did the same work in 154 s that two runs of one thread each did in 289 s (docs/study.md;
 # with one thread, learnings queue in the learner past the evolver's deadlines and are sent twice).
+# Each run keeps M Learn requests in flight (default 2: with one or two sim threads a run has, more
+# would only queue, and outlast their deadlines; 0: a whole generation).
 # Every run is its own roslaunch under its own ROS master on a free port, in the namespace
 # /<mode>_<seed> of the launch files, and writes OUT_DIR/<mode>_<seed>.bag and
 # OUT_DIR/logs/<mode>_<seed>.log. A fixed-body control needs nothing from its main run (both
@@ -43,7 +45,7 @@ ALL_SYSTEMS="lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian"
 
 usage() {
   echo "usage: run_study.sh CONFIG OUT_DIR --seeds N [--systems a,b,..] [--parallel K] [--threads T]" \
-       "[--learn-deadline-floor S] [--no-pictures]" >&2
+       "[--max-in-flight M] [--learn-deadline-floor S] [--no-pictures]" >&2
   exit 2
 }
 
@@ -51,13 +53,14 @@ usage() {
 config="$(realpath "$1")" || usage
 out="$(realpath -m "$2")"
 shift 2
-seeds="" systems="$ALL_SYSTEMS" parallel=1 threads=0 deadline_floor=14400 report_args=()
+seeds="" systems="$ALL_SYSTEMS" parallel=1 threads=0 max_in_flight=2 deadline_floor=14400 report_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds="${2:-}"; shift 2 ;;
     --systems) systems="${2:-}"; systems="${systems//,/ }"; shift 2 ;;
     --parallel) parallel="${2:-}"; shift 2 ;;
     --threads) threads="${2:-}"; shift 2 ;;
+    --max-in-flight) max_in_flight="${2:-}"; shift 2 ;;
     --learn-deadline-floor) deadline_floor="${2:-}"; shift 2 ;;
     --no-pictures) report_args+=(--no-pictures); shift ;;
     *) echo "run_study.sh: unknown argument '$1'" >&2; usage ;;
@@ -67,6 +70,7 @@ done
 [[ "$seeds" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --seeds N (a positive number) is required" >&2; usage; }
 [[ "$parallel" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --parallel must be a positive number" >&2; exit 2; }
 [[ "$threads" =~ ^[0-9]+$ ]] || { echo "run_study.sh: --threads must be a number (0: all cores)" >&2; exit 2; }
+[[ "$max_in_flight" =~ ^[0-9]+$ ]] || { echo "run_study.sh: --max-in-flight must be a number (0: a generation)" >&2; exit 2; }
 [[ "$deadline_floor" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --learn-deadline-floor must be a positive number of seconds" >&2; exit 2; }
 for system in $systems; do
   [[ " $ALL_SYSTEMS " == *" $system "* ]] || { echo "run_study.sh: unknown system '$system' (one of $ALL_SYSTEMS)" >&2; exit 2; }
@@ -105,7 +109,6 @@ import json, math, sys
 import yaml
 
 plan_path, bag_path, mode, seed = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
-DEPLOYMENT = {("threads",), ("evolution", "max_in_flight")}   # change no result
 
 
 def leaves(tree, prefix=()):
@@ -144,8 +147,6 @@ if info.mode != mode or int(info.seed) != seed:
     print(f"foreign a run of mode {info.mode}, seed {info.seed}")
     sys.exit(0)
 for path, value in leaves(wanted):
-    if path in DEPLOYMENT:
-        continue
     node = recorded
     for key in path:
         node = node.get(key) if isinstance(node, dict) else None
@@ -325,7 +326,7 @@ run_one() {
     sleep 0.2
   done
   roslaunch --skip-log-check lamarck_evolution "$mode.launch" config:="$config" seed:="$seed" \
-    bag:="$out/${mode}_${seed}.bag" threads:="$threads" < /dev/null &
+    bag:="$out/${mode}_${seed}.bag" threads:="$threads" max_in_flight:="$max_in_flight" < /dev/null &
   launch=$!
   wait "$launch"
   local status=$?

@@ -1,5 +1,7 @@
 #include "lamarck_conversions/conversions.hpp"
 
+#include <stdexcept>
+
 namespace lamarck_conversions {
 
 lamarck::Body bodyFromMsg(const lamarck_msgs::RobotBody& msg, int max_modules) {
@@ -40,7 +42,11 @@ lamarck::TaskConfig taskFromMsg(const lamarck_msgs::TaskSettings& msg) {
   task.path_penalty = msg.path_penalty;
   task.steering_exponent = msg.steering_exponent;
   task.steering = msg.steering;
-  task.control_timing = msg.control_timing;
+  // The message carries the configuration's word; one the option lacks fails as validateTask does.
+  if (!lamarck::enumFromName(msg.control_timing, task.control_timing)) {
+    throw std::runtime_error("TaskSettings: control_timing is '" + msg.control_timing + "'; it must be " +
+                                lamarck::enumChoices<lamarck::ControlTiming>());
+  }
   return task;
 }
 
@@ -59,7 +65,7 @@ lamarck_msgs::TaskSettings taskToMsg(const lamarck::TaskConfig& task) {
   msg.path_penalty = task.path_penalty;
   msg.steering_exponent = task.steering_exponent;
   msg.steering = task.steering;
-  msg.control_timing = task.control_timing;
+  msg.control_timing = lamarck::enumName(task.control_timing);
   return msg;
 }
 

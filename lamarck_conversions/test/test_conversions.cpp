@@ -85,7 +85,7 @@ TEST(Conversions, TaskRoundTrip) {
   task.path_penalty = 0.05;
   task.steering_exponent = 3.0;
   task.steering = false;
-  task.control_timing = "immediate";
+  task.control_timing = lamarck::ControlTiming::kImmediate;
 
   const lamarck_msgs::TaskSettings msg = lamarck_conversions::taskToMsg(task);
   EXPECT_EQ(msg.duration, task.duration);
@@ -108,6 +108,18 @@ TEST(Conversions, TaskRoundTrip) {
   EXPECT_EQ(back.steering_exponent, task.steering_exponent);
   EXPECT_EQ(back.steering, task.steering);
   EXPECT_EQ(back.control_timing, task.control_timing);
+}
+
+TEST(Conversions, TaskFromMsgRefusesAControlTimingWithoutAName) {
+  lamarck_msgs::TaskSettings msg = lamarck_conversions::taskToMsg(lamarck::TaskConfig());
+  EXPECT_EQ(msg.control_timing, "delayed");  // the message carries the configuration's word
+  msg.control_timing = "late";
+  try {
+    lamarck_conversions::taskFromMsg(msg);
+    FAIL() << "a word the option lacks was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'late'; it must be delayed or immediate"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Conversions, TaskFromMsgWithoutTargetsHasNone) {

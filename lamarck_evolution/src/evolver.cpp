@@ -38,7 +38,7 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   private_nh.param<std::string>("bag", bag, "");
   learners_ = lamarck_conversions::readNameList(private_nh, "learners", {"learn"});
   config_ = lamarck::loadConfig(config_path);
-  private_nh.param("max_in_flight", max_in_flight_, config_.evolution.max_in_flight);
+  private_nh.param("max_in_flight", max_in_flight_, 0);
   // A Learn request's deadline: the measured time of one learning times a factor, so that a
   // frozen learner is noticed; a dead one fails at once.
   dispatch_.first_deadline = 3600.0;
@@ -59,7 +59,9 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   if (seed < 0) {
     throw std::runtime_error("~seed must be non-negative");
   }
-  max_in_flight_ = std::max(1, max_in_flight_);
+  if (max_in_flight_ <= 0) {
+    max_in_flight_ = config_.evolution.offspring;  // a whole generation
+  }
   dispatch_.max_in_flight = max_in_flight_;
   if (!(dispatch_.deadline_factor >= 1.0) || !(dispatch_.deadline_floor > 0.0) || !(dispatch_.first_deadline > 0.0) ||
       !(dispatch_.probe_period > 0.0)) {
@@ -79,14 +81,13 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
       throw std::runtime_error("the bag " + bag + " holds no run information; not a run of this suite");
     }
     const lamarck_msgs::RunInfo& info = *previous_.info;
-    // Deployment settings (threads, max_in_flight) may differ: they change no result.
     std::string recorded_experiment;
     try {
-      recorded_experiment = lamarck::experimentYaml(lamarck::parseConfig(info.config_yaml));
+      recorded_experiment = lamarck::configToYaml(lamarck::parseRecordedConfig(info.config_yaml));
     } catch (const std::exception& e) {
       recorded_experiment = "unreadable: " + std::string(e.what());
     }
-    if (info.mode != mode || info.seed != seed_ || recorded_experiment != lamarck::experimentYaml(config_)) {
+    if (info.mode != mode || info.seed != seed_ || recorded_experiment != config_yaml_) {
       throw std::runtime_error("the bag " + bag + " holds a different run (mode " + info.mode + ", seed " +
                                std::to_string(info.seed) + ", or another configuration); give a new bag path");
     }

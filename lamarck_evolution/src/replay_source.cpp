@@ -27,7 +27,7 @@ ReplaySource::ReplaySource(std::string bag_path) : path_(std::move(bag_path)) {
   }
   info_ = *run.info;
   try {
-    config_ = lamarck::parseConfig(info_.config_yaml);
+    config_ = lamarck::parseRecordedConfig(info_.config_yaml);
   } catch (const std::exception& e) {
     throw std::runtime_error(path_ + ": the recorded configuration: " + e.what());
   }

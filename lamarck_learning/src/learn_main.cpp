@@ -21,15 +21,12 @@ int main(int argc, char** argv) {
   int threads = 0;
   app.add_option("robot", robot_path, "robot file (YAML: body and inherited brain)")->required();
   app.add_option("--seed", seed, "RevDE's seed");
-  app.add_option("--threads", threads, "simulation threads (0: the config's, or all cores)");
+  app.add_option("--threads", threads, "simulation threads (0: all cores)");
   app.add_option("--config", config_path, "configuration file (default: config/paper.yaml of lamarck_core)");
   app.add_option("--out", out_path, "write the robot with its learned brain to this file");
   CLI11_PARSE(app, argc, argv);
   try {
     const lamarck::Config config = lamarck::loadConfig(lamarck_conversions::configPathOrDefault(config_path));
-    if (threads == 0) {
-      threads = config.threads;
-    }
     lamarck::RobotFile robot = lamarck::loadRobotFile(robot_path);
     const lamarck::Body body = lamarck::Body::fromSpecs(robot.modules, config.robot.max_modules);
     const auto start = std::chrono::steady_clock::now();

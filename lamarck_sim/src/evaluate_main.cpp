@@ -28,9 +28,6 @@ int main(int argc, char** argv) {
 
   try {
     const lamarck::Config config = lamarck::loadConfig(lamarck_conversions::configPathOrDefault(config_path));
-    if (threads == 0) {
-      threads = config.threads;
-    }
     const lamarck::RobotFile robot = lamarck::loadRobotFile(robot_path);
     const lamarck::Body body = lamarck::Body::fromSpecs(robot.modules, config.robot.max_modules);
     const lamarck::Simulator simulator(body, config);
@@ -69,7 +66,7 @@ int main(int argc, char** argv) {
     }
     out["stepping_seconds_per_evaluation"] = stepping / repeat;
     out["timestep"] = config.physics.timestep;
-    out["integrator"] = config.physics.integrator;
+    out["integrator"] = lamarck::enumName(config.physics.integrator);
     std::cout << out.dump() << std::endl;
     return r.stable ? 0 : 3;
   } catch (const std::exception& e) {

@@ -88,7 +88,7 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   info_spinner_->start();
   if (pinned_) {
     ROS_INFO("sim_server: %d threads, pinned to the settings of %s (timestep %g s, %s; digest %s)", queue_->threads(),
-             pinned_path_.c_str(), pinned_->physics.timestep, pinned_->physics.integrator.c_str(),
+             pinned_path_.c_str(), pinned_->physics.timestep, lamarck::enumName(pinned_->physics.integrator).c_str(),
              pinned_digest_.c_str());
   } else {
     ROS_INFO("sim_server: %d threads, settings from each request", queue_->threads());

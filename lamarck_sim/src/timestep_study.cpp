@@ -72,12 +72,12 @@ constexpr double kFlownOff = 10.0;             // m: a core this far from the st
 
 struct Setting {
   double timestep = 0.0005;
-  std::string integrator = "RK4";
+  lamarck::Integrator integrator = lamarck::Integrator::kRk4;
   double armature = 0.0;
 
   std::string label() const {
     std::ostringstream out;
-    out << integrator << " " << timestep << " s";
+    out << lamarck::enumName(integrator) << " " << timestep << " s";
     if (armature > 0.0) {
       out << ", armature " << armature;
     }
@@ -422,29 +422,31 @@ int main(int argc, char** argv) {
       robot_dir = (std::filesystem::path(config_path).parent_path() / "robots").string();
     }
 
-    const Setting reference{0.0005, "RK4", 0.0};
-    const Setting fine{0.00025, "RK4", 0.0};
-    const Setting screening{screen_timestep, screen_integrator, 0.0};
+    using lamarck::Integrator;
+    const Setting reference{0.0005, Integrator::kRk4, 0.0};
+    const Setting fine{0.00025, Integrator::kRk4, 0.0};
+    const Setting screening{screen_timestep, lamarck::parseEnum<Integrator>("--screen-integrator", screen_integrator),
+                            0.0};
     std::vector<Setting> settings{reference, fine};
     for (double dt : {0.001, 0.002, 0.0025, 0.004, 0.005}) {
-      settings.push_back(Setting{dt, "RK4", 0.0});
+      settings.push_back(Setting{dt, Integrator::kRk4, 0.0});
     }
-    for (const char* integrator : {"Euler", "implicit"}) {
+    for (const Integrator integrator : {Integrator::kEuler, Integrator::kImplicit}) {
       for (double dt : {0.0005, 0.001, 0.002, 0.004}) {
         settings.push_back(Setting{dt, integrator, 0.0});
       }
     }
     // Armature changes the model itself: its effect alone at the reference timestep, and the
     // larger timesteps it is meant to make stable.
-    settings.push_back(Setting{0.0005, "RK4", 0.002});
-    for (const Setting& s : std::vector<Setting>{{0.002, "RK4", 0.002},
-                                                 {0.0025, "RK4", 0.002},
-                                                 {0.004, "RK4", 0.002},
-                                                 {0.005, "RK4", 0.002},
-                                                 {0.002, "Euler", 0.002},
-                                                 {0.004, "Euler", 0.002},
-                                                 {0.002, "implicit", 0.002},
-                                                 {0.004, "implicit", 0.002}}) {
+    settings.push_back(Setting{0.0005, Integrator::kRk4, 0.002});
+    for (const Setting& s : std::vector<Setting>{{0.002, Integrator::kRk4, 0.002},
+                                                 {0.0025, Integrator::kRk4, 0.002},
+                                                 {0.004, Integrator::kRk4, 0.002},
+                                                 {0.005, Integrator::kRk4, 0.002},
+                                                 {0.002, Integrator::kEuler, 0.002},
+                                                 {0.004, Integrator::kEuler, 0.002},
+                                                 {0.002, Integrator::kImplicit, 0.002},
+                                                 {0.004, Integrator::kImplicit, 0.002}}) {
       settings.push_back(s);
     }
     std::vector<Setting> checked = settings;
@@ -590,8 +592,8 @@ int main(int argc, char** argv) {
     if (choice == nullptr) {
       std::cout << "choice: none (not even the reference passed)\n";
     } else {
-      std::cout << "choice: timestep " << choice->setting.timestep << " integrator " << choice->setting.integrator
-                << " armature " << choice->setting.armature << "\n";
+      std::cout << "choice: timestep " << choice->setting.timestep << " integrator "
+                << lamarck::enumName(choice->setting.integrator) << " armature " << choice->setting.armature << "\n";
     }
 
     if (!details_path.empty()) {
@@ -604,9 +606,9 @@ int main(int argc, char** argv) {
           std::string problem = o.problem;
           std::replace(problem.begin(), problem.end(), ',', ';');
           csv << robots[r].name << "," << robots[r].origin << "," << robots[r].body.size() << ","
-              << robots[r].body.hinges().size() << "," << settings[s].timestep << "," << settings[s].integrator << ","
-              << settings[s].armature << "," << o.fitness << "," << o.distance << "," << (o.stable ? 1 : 0) << ","
-              << o.seconds << "," << problem << "\n";
+              << robots[r].body.hinges().size() << "," << settings[s].timestep << ","
+              << lamarck::enumName(settings[s].integrator) << "," << settings[s].armature << "," << o.fitness << ","
+              << o.distance << "," << (o.stable ? 1 : 0) << "," << o.seconds << "," << problem << "\n";
         }
       }
       if (!csv) {

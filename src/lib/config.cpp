@@ -2,13 +2,17 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+
+#include "yaml_values.hpp"
 
 namespace lamarck {
 
@@ -30,6 +34,54 @@ const std::vector<std::pair<StackedHinges, std::string>>& enumNames(StackedHinge
   return names;
 }
 
+const std::vector<std::pair<RootBodyMass, std::string>>& enumNames(RootBodyMass*) {
+  static const std::vector<std::pair<RootBodyMass, std::string>> names{{RootBodyMass::kModules, "modules"},
+                                                                       {RootBodyMass::kDensity, "density"}};
+  return names;
+}
+
+const std::vector<std::pair<Integrator, std::string>>& enumNames(Integrator*) {
+  static const std::vector<std::pair<Integrator, std::string>> names{
+      {Integrator::kEuler, "Euler"}, {Integrator::kRk4, "RK4"}, {Integrator::kImplicit, "implicit"}};
+  return names;
+}
+
+const std::vector<std::pair<CpgOutput, std::string>>& enumNames(CpgOutput*) {
+  static const std::vector<std::pair<CpgOutput, std::string>> names{{CpgOutput::kTanh, "tanh"},
+                                                                    {CpgOutput::kClip, "clip"}};
+  return names;
+}
+
+const std::vector<std::pair<ControlTiming, std::string>>& enumNames(ControlTiming*) {
+  static const std::vector<std::pair<ControlTiming, std::string>> names{{ControlTiming::kDelayed, "delayed"},
+                                                                        {ControlTiming::kImmediate, "immediate"}};
+  return names;
+}
+
+const std::vector<std::pair<CppnCrossover, std::string>>& enumNames(CppnCrossover*) {
+  static const std::vector<std::pair<CppnCrossover, std::string>> names{{CppnCrossover::kNeat, "neat"},
+                                                                        {CppnCrossover::kFirstParent, "first_parent"}};
+  return names;
+}
+
+const std::vector<std::pair<OutputChoice, std::string>>& enumNames(OutputChoice*) {
+  static const std::vector<std::pair<OutputChoice, std::string>> names{{OutputChoice::kHighest, "highest"},
+                                                                       {OutputChoice::kLowest, "lowest"}};
+  return names;
+}
+
+const std::vector<std::pair<RevdeTriples, std::string>>& enumNames(RevdeTriples*) {
+  static const std::vector<std::pair<RevdeTriples, std::string>> names{{RevdeTriples::kPermutations, "permutations"},
+                                                                       {RevdeTriples::kDistinct, "distinct"}};
+  return names;
+}
+
+const std::vector<std::pair<ParentFitness, std::string>>& enumNames(ParentFitness*) {
+  static const std::vector<std::pair<ParentFitness, std::string>> names{
+      {ParentFitness::kBeforeLearning, "before_learning"}, {ParentFitness::kAfterLearning, "after_learning"}};
+  return names;
+}
+
 const std::vector<std::pair<CppnBiasInput, std::string>>& enumNames(CppnBiasInput*) {
   static const std::vector<std::pair<CppnBiasInput, std::string>> names{{CppnBiasInput::kChainLength, "chain_length"},
                                                                         {CppnBiasInput::kConstant, "constant"}};
@@ -38,72 +90,65 @@ const std::vector<std::pair<CppnBiasInput, std::string>>& enumNames(CppnBiasInpu
 
 namespace {
 
-template <typename T>
-T enumFromName(const std::string& key, const std::string& text) {
-  std::string known;
-  for (const auto& [value, name] : enumNames(static_cast<T*>(nullptr))) {
-    if (name == text) {
-      return value;
-    }
-    known += (known.empty() ? "" : ", ") + name;
-  }
-  throw std::runtime_error("config: '" + key + "' is '" + text + "'; it must be one of " + known);
-}
-
-template <typename T>
-const std::string& enumName(T value) {
-  for (const auto& [v, name] : enumNames(static_cast<T*>(nullptr))) {
-    if (v == value) {
-      return name;
-    }
-  }
-  throw std::logic_error("enumName: a value without a name");
-}
+/// Which file each key of a merged configuration came from (dotted key -> path), for errors.
+struct Origins {
+  std::string top;  ///< the file that was loaded: its lines need no file name
+  std::map<std::string, std::string> files;
+};
 
 /// Reads the keys of one YAML map into fields, remembering which keys it consumed so that
 /// unknown keys can be reported.
 class Section {
  public:
-  Section(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
+  Section(const YAML::Node& node, std::string path, const Origins* origins = nullptr)
+      : node_(node), path_(std::move(path)), origins_(origins) {
     if (node_ && !node_.IsMap()) {
-      throw std::runtime_error("config: '" + path_ + "' must be a map");
+      throw std::runtime_error("config: '" + path_ + "' (" + where(path_, node_) + ") must be a map, not " +
+                               yaml_values::describe(node_));
     }
   }
 
   template <typename T>
   void read(const std::string& key, T& value) {
-    used_.insert(key);
+    used_.push_back(key);
     if (!node_ || !node_[key]) {
       return;
     }
-    try {
-      if constexpr (std::is_enum_v<T>) {
-        value = enumFromName<T>(name(key), node_[key].as<std::string>());
-      } else {
-        value = node_[key].as<T>();
+    const YAML::Node item = node_[key];
+    if constexpr (std::is_enum_v<T>) {
+      const auto word = yaml_values::valueAs<std::string>(item, "config", name(key), at(key));
+      if (!enumFromName(word, value)) {
+        throw std::runtime_error("config: '" + name(key) + "' (" + at(key) + ") is '" + word + "'; it must be " +
+                                 enumChoices<T>());
       }
-    } catch (const YAML::Exception& e) {
-      throw std::runtime_error("config: '" + name(key) + "' has the wrong type: " + e.what());
+    } else {
+      value = yaml_values::valueAs<T>(item, "config", name(key), at(key));
     }
   }
 
   void read(const std::string& key, std::vector<Vec2>& value) {
-    used_.insert(key);
+    used_.push_back(key);
     if (!node_ || !node_[key]) {
       return;
     }
+    const YAML::Node list = node_[key];
+    if (!list.IsSequence()) {
+      throw std::runtime_error("config: '" + name(key) + "' (" + at(key) + ") must be a list of [x, y] pairs, not " +
+                               yaml_values::describe(list));
+    }
     value.clear();
-    for (const auto& item : node_[key]) {
+    for (const auto& item : list) {
       if (!item.IsSequence() || item.size() != 2) {
-        throw std::runtime_error("config: '" + name(key) + "' must be a list of [x, y] pairs");
+        throw std::runtime_error("config: '" + name(key) + "' (" + at(key) + ") must be a list of [x, y] pairs");
       }
-      value.push_back(Vec2{item[0].as<double>(), item[1].as<double>()});
+      value.push_back(Vec2{yaml_values::valueAs<double>(item[0], "config", name(key) + " x", at(key)),
+                           yaml_values::valueAs<double>(item[1], "config", name(key) + " y", at(key))});
     }
   }
 
   Section child(const std::string& key) {
-    used_.insert(key);
-    return Section(node_ ? node_[key] : YAML::Node(), name(key));
+    used_.push_back(key);
+    return Section(node_ ? node_[key] : YAML::Node(), name(key), origins_);
   }
 
   void finish() const {
@@ -112,18 +157,33 @@ class Section {
     }
     for (const auto& item : node_) {
       const auto key = item.first.as<std::string>();
-      if (used_.count(key) == 0) {
-        throw std::runtime_error("config: unknown key '" + name(key) + "'");
+      if (std::find(used_.begin(), used_.end(), key) == used_.end()) {
+        throw std::runtime_error("config: unknown key '" + name(key) + "' (" + where(name(key), item.first) +
+                                 "); valid keys: " + yaml_values::listWords(used_));
       }
     }
   }
 
  private:
   std::string name(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string at(const std::string& key) const { return where(name(key), node_[key]); }
+
+  /// "line N" of a node, with its file when that is not the file loaded.
+  std::string where(const std::string& dotted, const YAML::Node& node) const {
+    std::string line = yaml_values::lineOf(node);
+    if (origins_ != nullptr) {
+      const auto it = origins_->files.find(dotted);
+      if (it != origins_->files.end() && it->second != origins_->top) {
+        line += (line.empty() ? "in " : " of ") + it->second;
+      }
+    }
+    return line.empty() ? "no line" : line;
+  }
 
   YAML::Node node_;
   std::string path_;
-  std::set<std::string> used_;
+  const Origins* origins_;
+  std::vector<std::string> used_;  ///< in the order read: the order of the documentation
 };
 
 void require(bool ok, const std::string& what) {
@@ -210,7 +270,6 @@ void visitConfig(Config& c, Visitor&& section_of) {
   {
     auto s = section_of("cppn");
     auto& n = c.cppn;
-    s.read("overall_mutation_rate", n.overall_mutation_rate);
     s.read("add_link_prob", n.add_link_prob);
     s.read("remove_link_prob", n.remove_link_prob);
     s.read("add_neuron_prob", n.add_neuron_prob);
@@ -257,7 +316,6 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("mutation_probability", e.mutation_probability);
     s.read("brain_parent", e.brain_parent);
     s.read("darwinian_initial_write_back", e.darwinian_initial_write_back);
-    s.read("max_in_flight", e.max_in_flight);
     s.finish();
   }
   {
@@ -267,10 +325,9 @@ void visitConfig(Config& c, Visitor&& section_of) {
   }
 }
 
-Config fromNode(const YAML::Node& root) {
+Config fromNode(const YAML::Node& root, const Origins* origins = nullptr) {
   Config c;
-  Section top(root, "");
-  top.read("threads", c.threads);
+  Section top(root, "", origins);
   visitConfig(c, [&top](const std::string& key) { return top.child(key); });
   top.finish();
   validateConfig(c);
@@ -294,19 +351,13 @@ void validateTask(const TaskConfig& t) {
   require(std::isfinite(t.path_penalty) && t.path_penalty >= 0.0, "task.path_penalty must be non-negative");
   require(std::isfinite(t.steering_exponent) && t.steering_exponent >= 0.0,
           "task.steering_exponent must be non-negative");
-  require(t.control_timing == "delayed" || t.control_timing == "immediate",
-          "task.control_timing must be delayed or immediate");
 }
 
 void validateConfig(const Config& c) {
   require(c.robot.max_modules >= 1, "robot.max_modules must be at least 1");
-  require(c.robot.root_body_mass == "modules" || c.robot.root_body_mass == "density",
-          "robot.root_body_mass must be modules or density");
   require(std::isfinite(c.robot.root_body_density) && c.robot.root_body_density > 0.0,
           "robot.root_body_density must be positive");
   require(c.physics.timestep > 0.0 && c.physics.timestep <= 0.05, "physics.timestep must be in (0, 0.05] s");
-  require(c.physics.integrator == "Euler" || c.physics.integrator == "RK4" || c.physics.integrator == "implicit",
-          "physics.integrator must be Euler, RK4 or implicit");
   require(c.physics.armature >= 0.0, "physics.armature must be non-negative");
   for (int k = 0; k < 3; ++k) {
     require(std::isfinite(c.physics.friction[k]) && c.physics.friction[k] >= 0.0 &&
@@ -317,11 +368,6 @@ void validateConfig(const Config& c) {
           "robot.hinge_effort must be positive when physics.actuator_force_limited is true");
   require(c.cpg.neighbour_distance >= 0, "cpg.neighbour_distance must be non-negative");
   require(c.cpg.output_limit > 0.0, "cpg.output_limit must be positive");
-  require(c.cpg.output == "tanh" || c.cpg.output == "clip", "cpg.output must be tanh or clip");
-  require(c.cppn.crossover == "neat" || c.cppn.crossover == "first_parent",
-          "cppn.crossover must be neat or first_parent");
-  require(c.cppn.output_choice == "highest" || c.cppn.output_choice == "lowest",
-          "cppn.output_choice must be highest or lowest");
   require(c.cppn.weight_replacement_rate >= 0.0 && c.cppn.weight_replacement_rate <= 1.0,
           "cppn.weight_replacement_rate must be in [0, 1]");
   require(c.cppn.severe_mutation_prob >= 0.0 && c.cppn.severe_mutation_prob <= 1.0,
@@ -336,10 +382,6 @@ void validateConfig(const Config& c) {
     require(c.cppn.core_slot_order.size() == 4 && slots == std::set<std::string>{"front", "right", "back", "left"},
             "cppn.core_slot_order must list front, right, back and left once each");
   }
-  require(c.revde.triples == "permutations" || c.revde.triples == "distinct",
-          "revde.triples must be permutations or distinct");
-  require(c.evolution.brain_parent == "before_learning" || c.evolution.brain_parent == "after_learning",
-          "evolution.brain_parent must be before_learning or after_learning");
   require(c.evolution.crossover_probability >= 0.0 && c.evolution.crossover_probability <= 1.0 &&
               c.evolution.mutation_probability >= 0.0 && c.evolution.mutation_probability <= 1.0,
           "evolution.crossover_probability and evolution.mutation_probability must be in [0, 1]");
@@ -351,8 +393,6 @@ void validateConfig(const Config& c) {
           "evolution: population >= 2, offspring >= 1, generations >= 1");
   require(c.evolution.tournament_size >= 1, "evolution.tournament_size must be at least 1");
   require(c.evolution.offspring <= c.evolution.population, "evolution.offspring must not exceed the population");
-  require(c.evolution.max_in_flight >= 1, "evolution.max_in_flight must be at least 1");
-  require(c.threads >= 0, "threads must be non-negative");
   const double motion_rate = c.recording.motion_rate;
   require(std::isfinite(motion_rate) && motion_rate >= 0.0 && motion_rate <= 1000.0,
           "recording.motion_rate must be in [0, 1000] Hz");
@@ -378,20 +418,32 @@ Config parseConfig(const std::string& yaml_text) {
 
 namespace {
 
-/// Copies `overrides` onto `base`, descending into maps; other values are replaced.
+/// Notes `file` as the origin of every key under `node` (dotted, below `prefix`).
+void noteOrigins(const YAML::Node& node, const std::string& prefix, const std::string& file, Origins& origins) {
+  for (const auto& item : node) {
+    const auto key = prefix + item.first.as<std::string>();
+    origins.files[key] = file;
+    if (item.second.IsMap()) {
+      noteOrigins(item.second, key + ".", file, origins);
+    }
+  }
+}
+
+/// Copies `overrides` onto `base`, descending into maps; other values are replaced (the nodes
+/// themselves, which keep their lines for error messages).
 void mergeInto(YAML::Node base, const YAML::Node& overrides) {
   for (const auto& item : overrides) {
     const auto key = item.first.as<std::string>();
     if (item.second.IsMap() && base[key] && base[key].IsMap()) {
       mergeInto(base[key], item.second);
     } else {
-      base[key] = YAML::Clone(item.second);
+      base[key] = item.second;
     }
   }
 }
 
 /// Loads a file and, when it names a `base` file (relative to itself), that file beneath it.
-YAML::Node loadMerged(const std::string& path, int depth) {
+YAML::Node loadMerged(const std::string& path, int depth, Origins& origins) {
   if (depth > 8) {
     throw std::runtime_error("config: 'base' files nest too deeply at " + path);
   }
@@ -414,13 +466,18 @@ YAML::Node loadMerged(const std::string& path, int depth) {
     throw std::runtime_error(path + ": config: the top level must be a map");
   }
   if (!root["base"]) {
+    noteOrigins(root, "", path, origins);
     return root;
   }
-  const auto base_name = root["base"].as<std::string>();
+  const auto base_name = yaml_values::valueAs<std::string>(root["base"], path + ": config", "base");
+  if (base_name.empty()) {
+    throw std::runtime_error(path + ": config: 'base' (" + yaml_values::lineOf(root["base"]) + ") names no file");
+  }
   const std::size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  YAML::Node merged = loadMerged(base_name.front() == '/' ? base_name : dir + base_name, depth + 1);
+  YAML::Node merged = loadMerged(base_name.front() == '/' ? base_name : dir + base_name, depth + 1, origins);
   root.remove("base");
+  noteOrigins(root, "", path, origins);
   mergeInto(merged, root);
   return merged;
 }
@@ -428,9 +485,10 @@ YAML::Node loadMerged(const std::string& path, int depth) {
 }  // namespace
 
 Config loadConfig(const std::string& path) {
-  const YAML::Node root = loadMerged(path, 0);
+  Origins origins{path, {}};
+  const YAML::Node root = loadMerged(path, 0, origins);
   try {
-    return fromNode(root);
+    return fromNode(root, &origins);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
@@ -483,14 +541,11 @@ class Writer {
 
 /// The configuration as YAML text, with only the sections `keep` accepts.
 template <typename Keep>
-std::string sectionsToYaml(const Config& config, bool with_threads, Keep&& keep) {
+std::string sectionsToYaml(const Config& config, Keep&& keep) {
   Config copy = config;
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap;
-  if (with_threads) {
-    out << YAML::Key << "threads" << YAML::Value << copy.threads;
-  }
   visitConfig(copy, [&out, &keep](const std::string& key) {
     const bool enabled = keep(key);
     if (enabled) {
@@ -510,18 +565,29 @@ bool isSimulationSection(const std::string& key) {
 }  // namespace
 
 std::string configToYaml(const Config& config) {
-  return sectionsToYaml(config, true, [](const std::string&) { return true; });
+  return sectionsToYaml(config, [](const std::string&) { return true; });
 }
 
-std::string experimentYaml(const Config& config) {
-  Config copy = config;
-  // Deployment, not experiment: neither changes a result.
-  copy.threads = Config().threads;
-  copy.evolution.max_in_flight = EvolutionConfig().max_in_flight;
-  return sectionsToYaml(copy, false, [](const std::string&) { return true; });
-}
+std::string simulationSettingsYaml(const Config& config) { return sectionsToYaml(config, isSimulationSection); }
 
-std::string simulationSettingsYaml(const Config& config) { return sectionsToYaml(config, false, isSimulationSection); }
+Config parseRecordedConfig(const std::string& yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(std::string("config: not valid YAML: ") + e.what());
+  }
+  if (root.IsMap()) {
+    root.remove("threads");
+    for (const auto& [section, key] : {std::pair<const char*, const char*>{"evolution", "max_in_flight"},
+                                       std::pair<const char*, const char*>{"cppn", "overall_mutation_rate"}}) {
+      if (root[section] && root[section].IsMap()) {
+        root[section].remove(key);
+      }
+    }
+  }
+  return parseConfig(YAML::Dump(root));
+}
 
 Config configFromSimulationSettings(const std::string& yaml_text) {
   YAML::Node root;

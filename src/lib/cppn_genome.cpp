@@ -368,10 +368,6 @@ int CppnGenome::hiddenCount() const {
                                         [](const CppnNodeGene& n) { return n.kind == CppnNodeKind::kHidden; }));
 }
 
-int CppnGenome::enabledLinkCount() const {
-  return static_cast<int>(std::count_if(links_.begin(), links_.end(), [](const CppnLinkGene& l) { return l.enabled; }));
-}
-
 void CppnGenome::insertNode(const CppnNodeGene& node) {
   const auto it = std::lower_bound(nodes_.begin(), nodes_.end(), node.id,
                                    [](const CppnNodeGene& n, std::uint32_t v) { return n.id < v; });

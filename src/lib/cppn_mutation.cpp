@@ -126,14 +126,6 @@ std::optional<CppnMutation> CppnGenome::mutate(InnovationDatabase& innovations, 
   return std::nullopt;
 }
 
-std::optional<CppnMutation> CppnGenome::mutateAfterCrossover(InnovationDatabase& innovations, Rng& rng,
-                                                             const CppnConfig& config) {
-  if (!rng.bernoulli(config.overall_mutation_rate)) {
-    return std::nullopt;
-  }
-  return mutate(innovations, rng, config);
-}
-
 bool CppnGenome::applyMutation(CppnMutation mutation, InnovationDatabase& innovations, Rng& rng,
                                const CppnConfig& config) {
   const bool multineat = config.mutation_operator == CppnMutationOperator::kMultiNeat;

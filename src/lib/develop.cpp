@@ -71,7 +71,7 @@ std::vector<ModuleSpec> developSpecs(const CppnGenome& genome, const RobotConfig
   std::set<GridPosition> claimed{GridPosition{0, 0, 0}};
   std::deque<Growing> queue{Growing{0, ModuleType::kCore, 0, GridPosition{0, 0, 0}, rotationZ(0)}};
   const auto full = [&specs, &robot] { return static_cast<int>(specs.size()) >= robot.max_modules; };
-  const bool lowest = cppn.output_choice == "lowest";
+  const bool lowest = cppn.output_choice == OutputChoice::kLowest;
   const std::array<std::vector<int>, 3> orders{
       visitOrder(ModuleType::kCore, cppn), visitOrder(ModuleType::kBrick, cppn), visitOrder(ModuleType::kHinge, cppn)};
   while (!queue.empty() && !full()) {

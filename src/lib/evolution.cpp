@@ -15,7 +15,7 @@ namespace lamarck {
 namespace {
 
 /// The fitness tournaments and survivor selection use, as a fitterParent rule.
-const char* const kSelectionFitness = "after_learning";
+constexpr ParentFitness kSelectionFitness = ParentFitness::kAfterLearning;
 
 }  // namespace
 
@@ -31,11 +31,6 @@ EvolutionMode parseEvolutionMode(const std::string& name) {
   }
   if (name == "fixed_body_darwinian") {
     return EvolutionMode::kFixedBodyDarwinian;
-  }
-  if (name == "fixed_body") {
-    throw std::invalid_argument(
-        "the evolution mode 'fixed_body' has become two controls, one per system: fixed_body_lamarckian and "
-        "fixed_body_darwinian");
   }
   throw std::invalid_argument("unknown evolution mode '" + name +
                               "' (lamarckian, darwinian, fixed_body_lamarckian or fixed_body_darwinian)");
@@ -109,14 +104,14 @@ std::pair<std::size_t, std::size_t> selectParents(const std::vector<double>& fit
   return {first, second};
 }
 
-const Individual& fitterParent(const Individual& first, const Individual& second, const std::string& rule) {
-  if (rule == "before_learning") {
-    return second.result.fitness_before > first.result.fitness_before ? second : first;
+const Individual& fitterParent(const Individual& first, const Individual& second, ParentFitness rule) {
+  switch (rule) {
+    case ParentFitness::kBeforeLearning:
+      return second.result.fitness_before > first.result.fitness_before ? second : first;
+    case ParentFitness::kAfterLearning:
+      return second.fitness() > first.fitness() ? second : first;
   }
-  if (rule == "after_learning") {
-    return second.fitness() > first.fitness() ? second : first;
-  }
-  throw std::invalid_argument("fitterParent: unknown rule '" + rule + "' (before_learning or after_learning)");
+  throw std::invalid_argument("fitterParent: an unknown rule");
 }
 
 std::vector<std::size_t> nonSurvivors(const std::vector<double>& fitness, std::size_t keep) {
@@ -176,12 +171,19 @@ CppnGenome Evolution::breedBody(const Individual& first, const Individual& secon
   // NEAT crossover takes the disjoint and excess genes of the fitter parent (by the fitness that
   // selection uses); without crossover the fitter parent's genome is copied.
   const bool first_fitter = &fitterParent(first, second, kSelectionFitness) == &first;
-  const bool from_first = config_.cppn.crossover == "first_parent" || first_fitter;
-  CppnGenome genome = from_first ? first.body_genome : second.body_genome;
-  if (config_.cppn.crossover == "neat") {
-    Rng crossover = stream(generation, newborn, RandomPurpose::kCrossover);
-    if (crossover.bernoulli(e.crossover_probability)) {
-      genome = CppnGenome::crossover(first.body_genome, second.body_genome, first_fitter, crossover);
+  CppnGenome genome = first.body_genome;
+  switch (config_.cppn.crossover) {
+    case CppnCrossover::kFirstParent:
+      break;
+    case CppnCrossover::kNeat: {
+      if (!first_fitter) {
+        genome = second.body_genome;
+      }
+      Rng crossover = stream(generation, newborn, RandomPurpose::kCrossover);
+      if (crossover.bernoulli(e.crossover_probability)) {
+        genome = CppnGenome::crossover(first.body_genome, second.body_genome, first_fitter, crossover);
+      }
+      break;
     }
   }
   Rng mutation = stream(generation, newborn, RandomPurpose::kBodyMutation);

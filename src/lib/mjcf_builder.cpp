@@ -153,7 +153,7 @@ class Builder {
     // takes the larger of the two geoms' values in each component for a contact.
     xml << "<mujoco model=\"lamarck_robot\">\n"
         << "<compiler angle=\"radian\"/>\n"
-        << "<option timestep=\"" << numbers({physics_.timestep}) << "\" integrator=\"" << physics_.integrator
+        << "<option timestep=\"" << numbers({physics_.timestep}) << "\" integrator=\"" << enumName(physics_.integrator)
         << "\" gravity=\"0 0 " << numbers({physics_.gravity}) << "\"/>\n"
         << "<default><geom friction=\"" << numbers({physics_.friction[0], physics_.friction[1], physics_.friction[2]})
         << "\"/></default>\n"
@@ -246,7 +246,7 @@ class Builder {
     }
     // The original code's URDF import dropped the masses of the core's rigid body and gave its
     // geoms MuJoCo's default density instead (robot.root_body_mass "density").
-    const bool by_density = owner == 0 && robot_.root_body_mass == "density";
+    const bool by_density = owner == 0 && robot_.root_body_mass == RootBodyMass::kDensity;
     const auto mass = [&](double module_mass) { return by_density ? -robot_.root_body_density : module_mass; };
     for (std::size_t m = 0; m < body_.size(); ++m) {
       if (owner_[m] != owner || (static_cast<int>(m) == owner && owner != 0)) {

@@ -38,8 +38,6 @@ void validateRevdeConfig(const RevdeConfig& config) {
     out << "RevDE: scaling_factor F is " << config.scaling_factor << " (must be finite and positive)";
   } else if (!(config.crossover_rate >= 0.0 && config.crossover_rate <= 1.0)) {
     out << "RevDE: crossover_rate CR is " << config.crossover_rate << " (must be in [0, 1])";
-  } else if (config.triples != "permutations" && config.triples != "distinct") {
-    out << "RevDE: triples is '" << config.triples << "' (permutations or distinct)";
   } else {
     return;
   }
@@ -132,7 +130,7 @@ void RevDE::makeOffspring() {
   const auto r = revdeMatrix(config_.scaling_factor);
   // The triples: member t with the t-th entries of two independent random permutations (the
   // original code; a triple may repeat a member), or consecutive members of one permutation.
-  const bool independent = config_.triples == "permutations";
+  const bool independent = config_.triples == RevdeTriples::kPermutations;
   const std::vector<int> perm = rng_.permutation(static_cast<int>(mu));
   const std::vector<int> perm_k = independent ? rng_.permutation(static_cast<int>(mu)) : std::vector<int>{};
   candidates_.clear();

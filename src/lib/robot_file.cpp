@@ -2,16 +2,33 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "yaml_values.hpp"
 
 namespace lamarck {
 
 namespace {
 
-int moduleTypeFrom(const YAML::Node& node, std::size_t index) {
-  const auto text = node.as<std::string>();
+constexpr const char* kWhat = "robot file";
+
+/// Refuses keys of `map` that are not in `valid`, naming the key, its line and the valid ones.
+void requireKnownKeys(const YAML::Node& map, const std::vector<std::string>& valid, const std::string& where) {
+  for (const auto& item : map) {
+    const auto key = yaml_values::valueAs<std::string>(item.first, kWhat, "a key " + where);
+    if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
+      throw std::runtime_error(std::string(kWhat) + ": unknown key '" + key + "' " + where + " (" +
+                               yaml_values::lineOf(item.first) + "); valid keys: " + yaml_values::listWords(valid));
+    }
+  }
+}
+
+/// A module type by name (core, brick, hinge) or by number.
+int moduleTypeFrom(const YAML::Node& node, const std::string& key) {
+  const auto text = yaml_values::valueAs<std::string>(node, kWhat, key);
   for (int t = 0; t < 3; ++t) {
     if (text == moduleTypeName(static_cast<ModuleType>(t))) {
       return t;
@@ -20,13 +37,14 @@ int moduleTypeFrom(const YAML::Node& node, std::size_t index) {
   try {
     return node.as<int>();
   } catch (const YAML::Exception&) {
-    throw std::runtime_error("robot file: module " + std::to_string(index) + " has unknown type '" + text +
-                             "' (core, brick or hinge)");
+    throw std::runtime_error(std::string(kWhat) + ": '" + key + "' (" + yaml_values::lineOf(node) +
+                             ") is the unknown type '" + text + "' (core, brick or hinge)");
   }
 }
 
-int slotFrom(const YAML::Node& node, int parent_type, std::size_t index) {
-  const auto text = node.as<std::string>();
+/// A slot by its name on the parent's type or by number.
+int slotFrom(const YAML::Node& node, int parent_type, const std::string& key) {
+  const auto text = yaml_values::valueAs<std::string>(node, kWhat, key);
   if (parent_type >= 0 && parent_type < 3) {
     const auto type = static_cast<ModuleType>(parent_type);
     for (int s = 0; s < slotCount(type); ++s) {
@@ -38,8 +56,8 @@ int slotFrom(const YAML::Node& node, int parent_type, std::size_t index) {
   try {
     return node.as<int>();
   } catch (const YAML::Exception&) {
-    throw std::runtime_error("robot file: module " + std::to_string(index) + " names slot '" + text +
-                             "', which its parent does not have");
+    throw std::runtime_error(std::string(kWhat) + ": '" + key + "' (" + yaml_values::lineOf(node) + ") names slot '" +
+                             text + "', which its parent does not have");
   }
 }
 
@@ -55,40 +73,41 @@ RobotFile parseRobotFile(const std::string& yaml_text) {
   if (!root.IsMap() || !root["body"] || !root["body"].IsSequence()) {
     throw std::runtime_error("robot file: needs a 'body' list of modules");
   }
+  requireKnownKeys(root, {"name", "body", "brain"}, "at the top level");
   RobotFile robot;
-  try {
-    if (root["name"]) {
-      robot.name = root["name"].as<std::string>();
+  if (root["name"]) {
+    robot.name = yaml_values::valueAs<std::string>(root["name"], kWhat, "name");
+  }
+  const YAML::Node body = root["body"];
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    const YAML::Node m = body[i];
+    const std::string module = "body[" + std::to_string(i) + "]";
+    if (!m.IsMap() || !m["type"]) {
+      throw std::runtime_error("robot file: module " + std::to_string(i) + " (" + yaml_values::lineOf(m) +
+                               ") needs a type");
     }
-    const YAML::Node body = root["body"];
-    for (std::size_t i = 0; i < body.size(); ++i) {
-      const YAML::Node m = body[i];
-      if (!m.IsMap() || !m["type"]) {
-        throw std::runtime_error("robot file: module " + std::to_string(i) + " needs a type");
-      }
-      ModuleSpec spec;
-      spec.type = moduleTypeFrom(m["type"], i);
-      spec.parent = m["parent"] ? m["parent"].as<int>() : -1;
-      const int degrees = m["rotation"] ? m["rotation"].as<int>() : 0;
-      if (degrees != 0 && degrees != 90) {
-        throw std::runtime_error("robot file: module " + std::to_string(i) + " has rotation " +
-                                 std::to_string(degrees) + " (0 or 90 degrees)");
-      }
-      spec.rotation = degrees / 90;
-      if (m["slot"]) {
-        const int parent_type = (spec.parent >= 0 && static_cast<std::size_t>(spec.parent) < body.size() &&
-                                 body[static_cast<std::size_t>(spec.parent)]["type"])
-                                    ? moduleTypeFrom(body[static_cast<std::size_t>(spec.parent)]["type"], i)
-                                    : -1;
-        spec.slot = slotFrom(m["slot"], parent_type, i);
-      }
-      robot.modules.push_back(spec);
+    requireKnownKeys(m, {"type", "parent", "slot", "rotation"}, "in module " + std::to_string(i));
+    ModuleSpec spec;
+    spec.type = moduleTypeFrom(m["type"], module + ".type");
+    spec.parent = m["parent"] ? yaml_values::valueAs<int>(m["parent"], kWhat, module + ".parent") : -1;
+    const int degrees = m["rotation"] ? yaml_values::valueAs<int>(m["rotation"], kWhat, module + ".rotation") : 0;
+    if (degrees != 0 && degrees != 90) {
+      throw std::runtime_error("robot file: module " + std::to_string(i) + " (" + yaml_values::lineOf(m["rotation"]) +
+                               ") has rotation " + std::to_string(degrees) + " (0 or 90 degrees)");
     }
-    if (root["brain"]) {
-      robot.brain = root["brain"].as<std::vector<double>>();
+    spec.rotation = degrees / 90;
+    if (m["slot"]) {
+      const bool parent_listed = spec.parent >= 0 && static_cast<std::size_t>(spec.parent) < body.size();
+      const YAML::Node parent = parent_listed ? body[static_cast<std::size_t>(spec.parent)] : YAML::Node();
+      const int parent_type = parent_listed && parent.IsMap() && parent["type"]
+                                  ? moduleTypeFrom(parent["type"], "body[" + std::to_string(spec.parent) + "].type")
+                                  : -1;
+      spec.slot = slotFrom(m["slot"], parent_type, module + ".slot");
     }
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(std::string("robot file: ") + e.what());
+    robot.modules.push_back(spec);
+  }
+  if (root["brain"]) {
+    robot.brain = yaml_values::valueAs<std::vector<double>>(root["brain"], kWhat, "brain");
   }
   return robot;
 }

@@ -190,7 +190,7 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   const std::size_t hinges = hinge_qpos_.size();
   // The original code's timing ("delayed"): the first control step comes one control period
   // into the simulation, and each steers by the core position sampled one period before.
-  const bool delayed = task.control_timing == "delayed";
+  const bool delayed = task.control_timing == ControlTiming::kDelayed;
   // Side of each hinge, fixed at the first control step as the original code did: +1 "left"
   // (world anchor x > 0, i.e. ahead of the core), -1 "right" (x < 0), 0 neither (never steered).
   std::vector<int> side(hinges, 0);
@@ -231,8 +231,17 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   if (on_frame) {
     on_frame(m, d);
   }
-  const bool use_tanh = config_.cpg.output == "tanh";
   const double limit = config_.cpg.output_limit;
+  const CpgOutput output = config_.cpg.output;
+  const auto jointTarget = [limit, output](double x) {
+    switch (output) {
+      case CpgOutput::kTanh:
+        return limit * std::tanh(x / limit);
+      case CpgOutput::kClip:
+        return std::clamp(x, -limit, limit);
+    }
+    throw std::logic_error("jointTarget: an unknown cpg.output");
+  };
   // The core position the steering sees: the current one, or (delayed) the last sample taken
   // before this instant; the original code sampled after controlling in the same step.
   const auto steeringPosition = [&]() {
@@ -258,7 +267,7 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
       for (std::size_t i = 0; i < hinges; ++i) {
         const double x = cpg.x(static_cast<int>(i));
         // eq. 2 of the paper (tanh), or the original code's clip.
-        double target = use_tanh ? limit * std::tanh(x / limit) : std::clamp(x, -limit, limit);
+        double target = jointTarget(x);
         target *= side[i] > 0 ? left : (side[i] < 0 ? right : 1.0);
         d->ctrl[2 * i] = target;
         d->ctrl[2 * i + 1] = 0.0;

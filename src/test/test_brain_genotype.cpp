@@ -14,6 +14,9 @@
 #include "lamarck_core/cpg.hpp"
 #include "lamarck_core/random.hpp"
 
+/// The random stream of this test's own draws (a value no lamarck::RandomPurpose takes).
+constexpr std::uint64_t kTestStream = 8;
+
 using lamarck::Body;
 using lamarck::BrainConfig;
 using lamarck::BrainGenotype;
@@ -345,7 +348,7 @@ TEST(BrainGenotype, WriteBackRejectsBadVectorsAndWritesNothing) {
 // hinge's cell, slot 0; a coupling at the cell of larger index, at the slot of the other cell's
 // relative position".
 TEST(BrainGenotype, WriteBackThenReadIsExactOverRandomBodies) {
-  Rng rng(lamarck::deriveSeed(2024, {static_cast<std::uint64_t>(lamarck::RandomPurpose::kTest)}));
+  Rng rng(lamarck::deriveSeed(2024, {kTestStream}));
   const BrainConfig config;
   int bodies = 0;
   int with_hinges = 0;

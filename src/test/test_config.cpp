@@ -41,12 +41,11 @@ TEST(Config, BaseFileIsOverridden) {
 }
 
 TEST(Config, RoundTripsThroughYaml) {
-  lamarck::Config c = lamarck::parseConfig("task: {duration: 7.5, targets: [[2, 3]]}\nthreads: 3\n");
+  lamarck::Config c = lamarck::parseConfig("task: {duration: 7.5, targets: [[2, 3]]}\n");
   const lamarck::Config back = lamarck::parseConfig(lamarck::configToYaml(c));
   EXPECT_DOUBLE_EQ(back.task.duration, 7.5);
   ASSERT_EQ(back.task.targets.size(), 1U);
   EXPECT_DOUBLE_EQ(back.task.targets[0].x, 2.0);
-  EXPECT_EQ(back.threads, 3);
   EXPECT_EQ(back.physics.integrator, c.physics.integrator);
 }
 
@@ -57,25 +56,25 @@ TEST(Config, TheTwoProfilesDifferWhereThePaperAndItsCodeDo) {
   for (const lamarck::Config* c : {&paper, &code}) {
     EXPECT_DOUBLE_EQ(c->physics.ground_friction[0], 1.0);
     EXPECT_FALSE(c->physics.actuator_force_limited);
-    EXPECT_EQ(c->robot.root_body_mass, "density");
-    EXPECT_EQ(c->task.control_timing, "delayed");
-    EXPECT_EQ(c->evolution.brain_parent, "before_learning");
+    EXPECT_EQ(c->robot.root_body_mass, lamarck::RootBodyMass::kDensity);
+    EXPECT_EQ(c->task.control_timing, lamarck::ControlTiming::kDelayed);
+    EXPECT_EQ(c->evolution.brain_parent, lamarck::ParentFitness::kBeforeLearning);
     EXPECT_TRUE(c->evolution.distinct_parents);
-    EXPECT_EQ(c->revde.triples, "permutations");
+    EXPECT_EQ(c->revde.triples, lamarck::RevdeTriples::kPermutations);
     EXPECT_FALSE(c->revde.force_one_dimension);
     EXPECT_EQ(c->cppn.core_slot_order, (std::vector<std::string>{"front", "left", "back", "right"}));
   }
-  EXPECT_EQ(paper.physics.integrator, "Euler");  // the timestep study's choice
-  EXPECT_EQ(code.physics.integrator, "RK4");
+  EXPECT_EQ(paper.physics.integrator, lamarck::Integrator::kEuler);  // the timestep study's choice
+  EXPECT_EQ(code.physics.integrator, lamarck::Integrator::kRk4);
   EXPECT_DOUBLE_EQ(code.physics.timestep, 0.0005);
-  EXPECT_EQ(paper.cpg.output, "tanh");
-  EXPECT_EQ(code.cpg.output, "clip");
+  EXPECT_EQ(paper.cpg.output, lamarck::CpgOutput::kTanh);
+  EXPECT_EQ(code.cpg.output, lamarck::CpgOutput::kClip);
   EXPECT_NEAR(paper.cpg.initial_state, 0.7071067811865475, 1e-15);
   EXPECT_NEAR(code.cpg.initial_state, 0.7853981633974483, 1e-15);
-  EXPECT_EQ(paper.cppn.crossover, "neat");
-  EXPECT_EQ(code.cppn.crossover, "first_parent");
-  EXPECT_EQ(paper.cppn.output_choice, "highest");
-  EXPECT_EQ(code.cppn.output_choice, "lowest");
+  EXPECT_EQ(paper.cppn.crossover, lamarck::CppnCrossover::kNeat);
+  EXPECT_EQ(code.cppn.crossover, lamarck::CppnCrossover::kFirstParent);
+  EXPECT_EQ(paper.cppn.output_choice, lamarck::OutputChoice::kHighest);
+  EXPECT_EQ(code.cppn.output_choice, lamarck::OutputChoice::kLowest);
   EXPECT_DOUBLE_EQ(paper.evolution.mutation_probability, 0.8);
   EXPECT_DOUBLE_EQ(code.evolution.mutation_probability, 1.0);
   EXPECT_FALSE(paper.evolution.darwinian_initial_write_back);
@@ -121,13 +120,95 @@ TEST(Config, SimulationSettingsTravelAsTextAndTheirDigestTellsThemApart) {
   EXPECT_THROW(lamarck::configFromSimulationSettings("[1, 2"), std::runtime_error);
 }
 
-TEST(Config, DeploymentSettingsAreNotPartOfTheExperiment) {
+TEST(Config, DeploymentSettingsAreNotPartOfTheExperimentFile) {
+  // Simulation threads and Learn requests in flight are node parameters, not configuration.
+  EXPECT_THROW(lamarck::parseConfig("threads: 2\n"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("evolution: {max_in_flight: 2}\n"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("cppn: {overall_mutation_rate: 0.15}\n"), std::runtime_error);
+}
+
+TEST(Config, AConfigurationRecordedByAnEarlierVersionStillReads) {
   const lamarck::Config paper = lamarck::loadConfig(std::string(LAMARCK_CONFIG_DIR) + "/paper.yaml");
-  lamarck::Config deployed = paper;
-  deployed.threads = 7;
-  deployed.evolution.max_in_flight = 3;
-  EXPECT_EQ(lamarck::experimentYaml(deployed), lamarck::experimentYaml(paper));
-  EXPECT_NE(lamarck::configToYaml(deployed), lamarck::configToYaml(paper));
-  deployed.evolution.offspring = 24;
-  EXPECT_NE(lamarck::experimentYaml(deployed), lamarck::experimentYaml(paper));
+  const std::string recorded = lamarck::configToYaml(paper);
+  // What a bag of an earlier version holds: the same experiment and the keys since retired.
+  std::string earlier = "threads: 4\n" + recorded;
+  for (const auto& [section, retired] :
+       {std::pair<std::string, std::string>{"\nevolution:\n", "  max_in_flight: 25\n"},
+        std::pair<std::string, std::string>{"\ncppn:\n", "  overall_mutation_rate: 0.15\n"}}) {
+    const std::size_t at = earlier.find(section);
+    ASSERT_NE(at, std::string::npos) << section;
+    earlier.insert(at + section.size(), retired);
+  }
+  EXPECT_THROW(lamarck::parseConfig(earlier), std::runtime_error);
+  EXPECT_EQ(lamarck::configToYaml(lamarck::parseRecordedConfig(earlier)), recorded);
+  EXPECT_EQ(lamarck::configToYaml(lamarck::parseRecordedConfig(recorded)), recorded);
+  EXPECT_THROW(lamarck::parseRecordedConfig("evolution: {generations: three}\n"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseRecordedConfig("evolution: {max_in_flights: 2}\n"), std::runtime_error);
+}
+
+namespace {
+
+/// The message of the error that parsing `yaml` raises ("" if it raises none).
+std::string parseError(const std::string& yaml) {
+  try {
+    lamarck::parseConfig(yaml);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Config, AValueErrorNamesTheKeyItsLineAndTheTypeExpected) {
+  EXPECT_EQ(parseError("task:\n  duration: 3\nevolution:\n  generations: three\n"),
+            "config: 'evolution.generations' (line 4) must be an integer, not 'three'");
+  EXPECT_EQ(parseError("task: {duration: fast}"), "config: 'task.duration' (line 1) must be a number, not 'fast'");
+  EXPECT_EQ(parseError("\ntask:\n  steering: [1]\n"),
+            "config: 'task.steering' (line 3) must be true or false, not a list of 1");
+  EXPECT_EQ(parseError("robot:\n  core_size: [1, 2]\n"),
+            "config: 'robot.core_size' (line 2) must be a list of 3 numbers, not a list of 2");
+  EXPECT_EQ(parseError("task:\n  targets: [[1, x]]\n"), "config: 'task.targets y' (line 2) must be a number, not 'x'");
+  EXPECT_EQ(parseError("physics:\n\n  integrator: Verlet\n"),
+            "config: 'physics.integrator' (line 3) is 'Verlet'; it must be Euler, RK4 or implicit");
+  EXPECT_EQ(parseError("physics: 3\n"), "config: 'physics' (line 1) must be a map, not '3'");
+}
+
+TEST(Config, AnUnknownKeyIsNamedWithItsLineAndTheValidKeys) {
+  EXPECT_EQ(parseError("recording:\n  motion_rat: 5\n"),
+            "config: unknown key 'recording.motion_rat' (line 2); valid keys: motion_rate");
+  EXPECT_EQ(parseError("evolutoin: {}\n"),
+            "config: unknown key 'evolutoin' (line 1); valid keys: robot, physics, cpg, task, brain, cppn, revde, "
+            "evolution and recording");
+}
+
+TEST(Config, AValueErrorInABaseFileNamesThatFile) {
+  const std::string base = "/tmp/lamarck_test_config_bad_base.yaml";
+  const std::string top = "/tmp/lamarck_test_config_on_bad_base.yaml";
+  {
+    std::ofstream out(base);
+    out << "# a base with a bad value\nrevde:\n  iterations: many\n";
+  }
+  {
+    std::ofstream out(top);
+    out << "base: lamarck_test_config_bad_base.yaml\n\ntask:\n  duration: slow\n";
+  }
+  const auto error = [](const std::string& path) {
+    try {
+      lamarck::loadConfig(path);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // The value of the top file: its own line, without a file name.
+  EXPECT_EQ(error(top), top + ": config: 'task.duration' (line 4) must be a number, not 'slow'");
+  {
+    std::ofstream out(top);
+    out << "base: lamarck_test_config_bad_base.yaml\ntask:\n  duration: 3\n";
+  }
+  // The value of the base file: its line there, and the file.
+  EXPECT_EQ(error(top), top +
+                            ": config: 'revde.iterations' (line 3 of /tmp/lamarck_test_config_bad_base.yaml) must "
+                            "be an integer, not 'many'");
 }

@@ -516,19 +516,6 @@ TEST(CppnMutation, NothingHappensWithZeroProbabilities) {
   EXPECT_EQ(g, before);
 }
 
-TEST(CppnMutation, MutateAfterCrossoverUsesTheOverallRate) {
-  CppnConfig config;
-  InnovationDatabase db;
-  Rng rng(9);
-  int mutated = 0;
-  constexpr int kTrials = 4000;
-  for (int k = 0; k < kTrials; ++k) {
-    CppnGenome g = CppnGenome::minimal(db);
-    mutated += g.mutateAfterCrossover(db, rng, config).has_value() ? 1 : 0;
-  }
-  EXPECT_NEAR(static_cast<double>(mutated) / kTrials, config.overall_mutation_rate, 0.03);
-}
-
 TEST(CppnInnovations, SameSplitInTwoGenomesGetsTheSameNumbers) {
   const CppnConfig config;
   InnovationDatabase db;

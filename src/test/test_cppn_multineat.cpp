@@ -290,7 +290,7 @@ TEST(CppnMultiNeat, AddNeuronDeletesTheLinkItSplits) {
   CppnGenome child = parent;
   ASSERT_TRUE(child.applyMutation(CppnMutation::kAddNeuron, db, rng, config));
   EXPECT_EQ(child.links().size(), parent.links().size() + 1);
-  EXPECT_EQ(child.enabledLinkCount(), static_cast<int>(child.links().size()));
+  EXPECT_TRUE(std::all_of(child.links().begin(), child.links().end(), [](const CppnLinkGene& l) { return l.enabled; }));
   // The two new links come last, in the genome's order: into the node (weight 1), out of it.
   const CppnLinkGene& in = child.links()[child.links().size() - 2];
   const CppnLinkGene& out = child.links().back();

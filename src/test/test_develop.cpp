@@ -8,6 +8,9 @@
 #include "lamarck_core/cppn_genome.hpp"
 #include "lamarck_core/develop.hpp"
 
+/// The random stream of this test's own draws (a value no lamarck::RandomPurpose takes).
+constexpr std::uint64_t kTestStream = 8;
+
 using lamarck::Body;
 using lamarck::CppnConfig;
 using lamarck::CppnGenome;
@@ -128,7 +131,7 @@ TEST(Develop, LowestOutputChoiceIsTheOriginalsArgmin) {
   // Brick is the highest output and empty ties hinge for the lowest: the first, empty, wins.
   const CppnGenome g = handMade({{cppn::kInputConstant, cppn::kOutputBrick, 1.0}});
   CppnConfig lowest;
-  lowest.output_choice = "lowest";
+  lowest.output_choice = lamarck::OutputChoice::kLowest;
   EXPECT_EQ(lamarck::developBody(g, RobotConfig{}, lowest).size(), 1U);
   // A negative brick output is the lowest: every slot becomes a brick.
   const CppnGenome negative = handMade({{cppn::kInputConstant, cppn::kOutputBrick, -1.0}});
@@ -204,7 +207,7 @@ TEST(Develop, RandomGenomesGiveValidVariedBodies) {
   int out_of_plane = 0;
   for (std::uint64_t seed = 0; seed < kGenomes; ++seed) {
     InnovationDatabase db;
-    Rng rng(lamarck::deriveSeed(seed, {static_cast<std::uint64_t>(lamarck::RandomPurpose::kTest)}));
+    Rng rng(lamarck::deriveSeed(seed, {kTestStream}));
     const CppnGenome g = CppnGenome::random(db, rng, config);
     const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, robot, CppnConfig{});
     Body body = Body::fromSpecs(specs, robot.max_modules);  // throws if invalid
@@ -254,7 +257,7 @@ TEST(Develop, HingesStraightAboveOrBelowTheCoreAreBuilt) {
   // The original code builds them (and reads their brain genes from its array's core cell);
   // so does development here, for some random genomes.
   lamarck::InnovationDatabase db;
-  Rng rng(lamarck::deriveSeed(77, {static_cast<std::uint64_t>(lamarck::RandomPurpose::kTest)}));
+  Rng rng(lamarck::deriveSeed(77, {kTestStream}));
   int above = 0;
   for (int trial = 0; trial < 50000 && above == 0; ++trial) {
     const Body body = lamarck::developBody(CppnGenome::random(db, rng, CppnConfig{}), RobotConfig{}, CppnConfig{});

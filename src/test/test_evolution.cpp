@@ -126,7 +126,7 @@ TEST(Inheritance, BrainComesFromTheFitterParent) {
     }
     const lamarck::Individual& first = run.individual(born.parents[0]);
     const lamarck::Individual& second = run.individual(born.parents[1]);
-    const lamarck::Individual& expected = lamarck::fitterParent(first, second, "before_learning");
+    const lamarck::Individual& expected = lamarck::fitterParent(first, second, lamarck::ParentFitness::kBeforeLearning);
     EXPECT_GE(expected.result.fitness_before, std::min(first.result.fitness_before, second.result.fitness_before));
     // Darwinian: the newborn's genotype is the parent's, mutated: most genes differ (p = 0.8),
     // and every gene is within a few sigma of the parent's.
@@ -142,7 +142,8 @@ TEST(Inheritance, BrainComesFromTheFitterParent) {
   }
   EXPECT_EQ(checked, 12);  // 3 generations of 4 newborns
   // Ties go to the first parent.
-  EXPECT_EQ(&lamarck::fitterParent(run.individual(0), run.individual(0), "before_learning"), &run.individual(0));
+  EXPECT_EQ(&lamarck::fitterParent(run.individual(0), run.individual(0), lamarck::ParentFitness::kBeforeLearning),
+            &run.individual(0));
 }
 
 TEST(Inheritance, BrainParentRuleDecidesWhenTheTwoFitnessesDisagree) {
@@ -154,17 +155,17 @@ TEST(Inheritance, BrainParentRuleDecidesWhenTheTwoFitnessesDisagree) {
   first.result.fitness_after = 1.0;
   second.result.fitness_before = 0.1;  // ... the better learner
   second.result.fitness_after = 2.0;
-  EXPECT_EQ(&lamarck::fitterParent(first, second, "before_learning"), &first);
-  EXPECT_EQ(&lamarck::fitterParent(first, second, "after_learning"), &second);
-  EXPECT_EQ(&lamarck::fitterParent(second, first, "before_learning"), &first);
-  EXPECT_EQ(&lamarck::fitterParent(second, first, "after_learning"), &second);
+  EXPECT_EQ(&lamarck::fitterParent(first, second, lamarck::ParentFitness::kBeforeLearning), &first);
+  EXPECT_EQ(&lamarck::fitterParent(first, second, lamarck::ParentFitness::kAfterLearning), &second);
+  EXPECT_EQ(&lamarck::fitterParent(second, first, lamarck::ParentFitness::kBeforeLearning), &first);
+  EXPECT_EQ(&lamarck::fitterParent(second, first, lamarck::ParentFitness::kAfterLearning), &second);
   second.result.fitness_before = first.result.fitness_before;
-  EXPECT_EQ(&lamarck::fitterParent(first, second, "before_learning"), &first);  // ties: the first
-  EXPECT_THROW(lamarck::fitterParent(first, second, "average"), std::invalid_argument);
+  EXPECT_EQ(&lamarck::fitterParent(first, second, lamarck::ParentFitness::kBeforeLearning), &first);  // ties: the first
 }
 
 TEST(Inheritance, EachRuleHoldsInAWholeRun) {
-  for (const char* rule : {"before_learning", "after_learning"}) {
+  for (const lamarck::ParentFitness rule :
+       {lamarck::ParentFitness::kBeforeLearning, lamarck::ParentFitness::kAfterLearning}) {
     Config config = smallConfig();
     config.evolution.brain_parent = rule;
     config.brain.mutation_probability = 0.0;  // the newborn's brain is its parent's, unchanged
@@ -185,7 +186,8 @@ TEST(Inheritance, EachRuleHoldsInAWholeRun) {
       }
       const lamarck::Individual& first = run.individual(born.parents[0]);
       const lamarck::Individual& second = run.individual(born.parents[1]);
-      EXPECT_TRUE(born.brain == lamarck::fitterParent(first, second, rule).brain) << rule << " " << id;
+      EXPECT_TRUE(born.brain == lamarck::fitterParent(first, second, rule).brain)
+          << lamarck::enumName(rule) << " " << id;
       const bool before_says_first = first.result.fitness_before >= second.result.fitness_before;
       const bool after_says_first = first.fitness() >= second.fitness();
       disagreeing += before_says_first != after_says_first ? 1 : 0;
@@ -218,7 +220,7 @@ TEST(Selection, DistinctParentsNeverRepeatAnIndividual) {
 
 TEST(BodyInheritance, FirstParentCrossoverCopiesTheFirstWinner) {
   Config config = smallConfig();
-  config.cppn.crossover = "first_parent";
+  config.cppn.crossover = lamarck::CppnCrossover::kFirstParent;
   config.evolution.mutation_probability = 0.0;
   const Evolution run = runAll(EvolutionMode::kLamarckian, 8, false, config);
   int checked = 0;
@@ -231,7 +233,7 @@ TEST(BodyInheritance, FirstParentCrossoverCopiesTheFirstWinner) {
   }
   EXPECT_EQ(checked, 12);
   // NEAT crossover, always on and without mutation, recombines: some newborn is neither parent.
-  config.cppn.crossover = "neat";
+  config.cppn.crossover = lamarck::CppnCrossover::kNeat;
   config.evolution.crossover_probability = 1.0;
   const Evolution mixed = runAll(EvolutionMode::kLamarckian, 8, false, config);
   int recombined = 0;
@@ -246,7 +248,7 @@ TEST(BodyInheritance, FirstParentCrossoverCopiesTheFirstWinner) {
 
 TEST(BodyInheritance, MutationProbabilityOneMutatesEveryNewborn) {
   Config config = smallConfig();
-  config.cppn.crossover = "first_parent";
+  config.cppn.crossover = lamarck::CppnCrossover::kFirstParent;
   config.evolution.mutation_probability = 1.0;
   config.cppn.mutation_operator = lamarck::CppnMutationOperator::kUniform;  // every mutation changes the genome
   const Evolution run = runAll(EvolutionMode::kLamarckian, 8, false, config);
@@ -259,7 +261,7 @@ TEST(BodyInheritance, MutationProbabilityOneMutatesEveryNewborn) {
 
 TEST(BodyInheritance, MultiNeatsSevereNoOpLeavesSomeNewbornsWithTheFirstParentsGenome) {
   Config config = smallConfig();
-  config.cppn.crossover = "first_parent";
+  config.cppn.crossover = lamarck::CppnCrossover::kFirstParent;
   config.evolution.mutation_probability = 1.0;
   config.cppn.severe_mutation_prob = 1.0;  // every weight mutation is the no-op
   config.cppn.add_neuron_prob = config.cppn.add_link_prob = config.cppn.remove_link_prob = 0.0;

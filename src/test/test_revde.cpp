@@ -137,7 +137,7 @@ TEST(RevDE, MatrixEqualsTheSequentialFormOfEqDe3) {
 TEST(RevDE, CandidatesAreTheReversibleMapOfCyclicPermutationTriples) {
   RevdeConfig config;
   config.crossover_rate = 1.0;
-  config.triples = "distinct";
+  config.triples = lamarck::RevdeTriples::kDistinct;
   RevDE revde(config, Vector{0.3, -1.0, 2.0, 0.5}, 99);
   revde.tell(negated(sphere)(revde.candidates()));
   const Batch& pop = revde.population();
@@ -194,7 +194,8 @@ TEST(RevDE, BinomialCrossoverTakesAtLeastOneDimensionFromTheMutant) {
     RevdeConfig config;
     config.crossover_rate = cr;
     config.force_one_dimension = true;
-    config.triples = "distinct";  // a triple that repeats a member can give a mutant equal to its parent
+    config.triples =
+        lamarck::RevdeTriples::kDistinct;  // a triple that repeats a member can give a mutant equal to its parent
     const std::size_t dim = 50;
     Rng start_rng(5);
     RevDE revde(config, randomVector(start_rng, dim, -1.0, 1.0), 1234);
@@ -231,7 +232,7 @@ TEST(RevDE, BinomialCrossoverTakesAtLeastOneDimensionFromTheMutant) {
 TEST(RevDE, PermutationTriplesHeadEveryMemberInTurn) {
   RevdeConfig config;
   config.crossover_rate = 1.0;
-  ASSERT_EQ(config.triples, "permutations");
+  ASSERT_EQ(config.triples, lamarck::RevdeTriples::kPermutations);
   const auto r = lamarck::revdeMatrix(config.scaling_factor);
   int repeats = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {

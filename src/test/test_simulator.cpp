@@ -133,7 +133,7 @@ TEST(Simulator, RejectsBadBatches) {
 
 TEST(Simulator, ReportsUnstableSimulation) {
   Config config = paperConfig();
-  config.physics.integrator = "Euler";
+  config.physics.integrator = lamarck::Integrator::kEuler;
   config.physics.timestep = 0.02;
   config.physics.kp = 1e5;
   config.robot.hinge_effort = 1e5;
@@ -221,13 +221,13 @@ TEST(Simulator, RootBodyMassFollowsTheKey) {
       modules += r.hinge_frame_mass;
     }
   }
-  ASSERT_EQ(config.robot.root_body_mass, "density");
+  ASSERT_EQ(config.robot.root_body_mass, lamarck::RootBodyMass::kDensity);
   {
     const Simulator sim(body, config);
     const int core = mj_name2id(sim.model(), mjOBJ_BODY, "core");
     EXPECT_NEAR(sim.model()->body_mass[core], r.root_body_density * volume, 1e-9);
   }
-  config.robot.root_body_mass = "modules";
+  config.robot.root_body_mass = lamarck::RootBodyMass::kModules;
   const Simulator sim(body, config);
   const int core = mj_name2id(sim.model(), mjOBJ_BODY, "core");
   EXPECT_NEAR(sim.model()->body_mass[core], modules, 1e-12);

@@ -14,6 +14,9 @@
 #include "lamarck_core/random.hpp"
 #include "lamarck_core/tree_edit_distance.hpp"
 
+/// The random stream of this test's own draws (a value no lamarck::RandomPurpose takes).
+constexpr std::uint64_t kTestStream = 8;
+
 using lamarck::Body;
 using lamarck::BodyTreeLabels;
 using lamarck::LabelledTree;
@@ -132,7 +135,7 @@ LabelledTree randomTree(lamarck::Rng& rng, int size, const std::string& alphabet
 }
 
 lamarck::Rng testRng(std::uint64_t stream) {
-  const auto purpose = static_cast<std::uint64_t>(lamarck::RandomPurpose::kTest);
+  const auto purpose = kTestStream;
   return lamarck::Rng(lamarck::deriveSeed(20240607, {purpose, stream}));
 }
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +31,15 @@ enum class BodyInertia : std::uint8_t {
 };
 const std::vector<std::pair<BodyInertia, std::string>>& enumNames(BodyInertia*);
 
+/// Masses of the core's rigid body: the core, the bricks and hinge frames joined to it without
+/// a hinge in between (robot.root_body_mass).
+enum class RootBodyMass : std::uint8_t {
+  kModules,  ///< the modules' masses below
+  kDensity,  ///< every geom of that body at root_body_density, as the original code's robots had:
+             ///< its URDF import dropped the root link's mass, so MuJoCo computed it from volume
+};
+const std::vector<std::pair<RootBodyMass, std::string>>& enumNames(RootBodyMass*);
+
 /// RoboGen "v1" modules (docs/reference.md, "robot").
 struct RobotConfig {
   int max_modules = 10;
@@ -51,21 +61,21 @@ struct RobotConfig {
   double hinge_range = 1.047197551;
   double hinge_effort = 0.948013269;
   double hinge_velocity = 6.338968228;
-  /// Masses of the core's rigid body (the core, the bricks and hinge frames joined to it without
-  /// a hinge in between): "modules" (the masses above) or "density" (every geom of that body at
-  /// root_body_density, as the original code's robots had: its URDF import dropped the root
-  /// link's mass, so MuJoCo computed it from the geoms' volume).
-  std::string root_body_mass = "density";
+  RootBodyMass root_body_mass = RootBodyMass::kDensity;
   double root_body_density = 1000.0;  ///< kg/m^3, MuJoCo's default geom density
   BodyInertia inertia = BodyInertia::kExact;
 };
 
+/// MuJoCo 2.2.2's integrators (physics.integrator); the names are MuJoCo's.
+enum class Integrator : std::uint8_t { kEuler, kRk4, kImplicit };
+const std::vector<std::pair<Integrator, std::string>>& enumNames(Integrator*);
+
 struct PhysicsConfig {
   double timestep = 0.0005;
-  std::string integrator = "RK4";  ///< Euler, RK4 or implicit (MuJoCo 2.2.2)
-  double armature = 0.0;           ///< hinge joint armature (kg m^2)
-  double kp = 1.0;                 ///< position actuator gain
-  double kv = 0.05;                ///< velocity actuator gain (target velocity 0)
+  Integrator integrator = Integrator::kRk4;
+  double armature = 0.0;  ///< hinge joint armature (kg m^2)
+  double kp = 1.0;        ///< position actuator gain
+  double kv = 0.05;       ///< velocity actuator gain (target velocity 0)
   /// Sliding, torsional and rolling friction of the robot's geoms.
   std::array<double, 3> friction{0.7, 0.1, 0.1};
   /// Friction of the ground plane (MuJoCo's default). A contact takes the larger value of its
@@ -85,15 +95,30 @@ enum class StackedHinges : std::uint8_t {
 };
 const std::vector<std::pair<StackedHinges, std::string>>& enumNames(StackedHinges*);
 
+/// The joint target from an oscillator's x (cpg.output).
+enum class CpgOutput : std::uint8_t {
+  kTanh,  ///< limit * tanh(x / limit); eq. 2 of the paper for limit 1
+  kClip,  ///< clip(x, -limit, limit), the original code
+};
+const std::vector<std::pair<CpgOutput, std::string>>& enumNames(CpgOutput*);
+
 struct CpgConfig {
   double initial_state = 0.70710678118654752;  ///< x and y of every oscillator at t = 0
   int neighbour_distance = 2;                  ///< couple hinges within this tree distance
-  /// Joint target from the oscillator's x: "tanh" (limit * tanh(x / limit); eq. 2 of the paper
-  /// for limit 1) or "clip" (clip(x, -limit, limit), the original code).
-  std::string output = "tanh";
+  CpgOutput output = CpgOutput::kTanh;
   double output_limit = 1.0;  ///< the targets' bound (rad)
   StackedHinges stacked_hinges = StackedHinges::kSeparate;
 };
+
+/// When control starts and which core position steers (task.control_timing).
+enum class ControlTiming : std::uint8_t {
+  /// The original code: the first control step comes at t = 1 / control_rate (the joints hold 0
+  /// until then), and each control step steers by the core position sampled one control period
+  /// earlier (the last sample taken before that instant).
+  kDelayed,
+  kImmediate,  ///< control from t = 0 with the current position
+};
+const std::vector<std::pair<ControlTiming, std::string>>& enumNames(ControlTiming*);
 
 /// The point-navigation task (docs/reference.md, "task").
 struct TaskConfig {
@@ -105,11 +130,7 @@ struct TaskConfig {
   double path_penalty = 0.1;      ///< omega of the fitness
   double steering_exponent = 7.0;
   bool steering = true;
-  /// "delayed" (the original code): the first control step comes at t = 1 / control_rate (the
-  /// joints hold 0 until then), and each control step steers by the core position sampled one
-  /// control period earlier (the last sample taken before that instant). "immediate": control
-  /// from t = 0 with the current position.
-  std::string control_timing = "delayed";
+  ControlTiming control_timing = ControlTiming::kDelayed;
 };
 
 /// Brain genotype: a G x G grid of cells (all but the centre), 14 weights each.
@@ -139,12 +160,27 @@ enum class CppnBiasInput : std::uint8_t {
   kConstant,     ///< the constant 1 (input 0)
 };
 
+/// Body recombination of two parents (cppn.crossover).
+enum class CppnCrossover : std::uint8_t {
+  kNeat,  ///< NEAT crossover, genes aligned by innovation number
+  /// A copy of the first tournament winner's genome: what the original code did, since MultiNEAT
+  /// mates two genomes of equal ID into the mother.
+  kFirstParent,
+};
+
+/// Which CPPN output wins a choice of module type or rotation (cppn.output_choice).
+enum class OutputChoice : std::uint8_t {
+  kHighest,  ///< the paper
+  kLowest,   ///< the original code's argmin
+};
+
 /// The names a configuration file uses for an enum's values.
 const std::vector<std::pair<CppnMutationOperator, std::string>>& enumNames(CppnMutationOperator*);
 const std::vector<std::pair<CppnBiasInput, std::string>>& enumNames(CppnBiasInput*);
+const std::vector<std::pair<CppnCrossover, std::string>>& enumNames(CppnCrossover*);
+const std::vector<std::pair<OutputChoice, std::string>>& enumNames(OutputChoice*);
 
 struct CppnConfig {
-  double overall_mutation_rate = 0.15;
   double add_link_prob = 0.08;
   double remove_link_prob = 0.02;
   double add_neuron_prob = 0.01;
@@ -169,16 +205,20 @@ struct CppnConfig {
   CppnMutationOperator mutation_operator = CppnMutationOperator::kMultiNeat;
   CppnBiasInput bias_input = CppnBiasInput::kChainLength;
   int initial_mutations = 10;
-  /// Body recombination of two parents: "neat" (NEAT crossover, genes aligned by innovation
-  /// number) or "first_parent" (a copy of the first tournament winner's genome: what the
-  /// original code did, since MultiNEAT mates two genomes of equal ID into the mother).
-  std::string crossover = "neat";
-  /// Which CPPN output wins a choice (module type, rotation): "highest" (the paper) or "lowest"
-  /// (the original code's argmin).
-  std::string output_choice = "highest";
+  CppnCrossover crossover = CppnCrossover::kNeat;
+  OutputChoice output_choice = OutputChoice::kHighest;
   /// The order in which development visits the core's four slots (the original code's order).
   std::vector<std::string> core_slot_order{"front", "left", "back", "right"};
 };
+
+/// How each RevDE iteration forms its triples (w_i, w_j, w_k) (revde.triples).
+enum class RevdeTriples : std::uint8_t {
+  /// The original code: w_i is every member in turn, w_j and w_k the members at the same place of
+  /// two independent random permutations, so a triple may repeat a member.
+  kPermutations,
+  kDistinct,  ///< consecutive members of one random permutation, never repeating
+};
+const std::vector<std::pair<RevdeTriples, std::string>>& enumNames(RevdeTriples*);
 
 struct RevdeConfig {
   int population = 10;
@@ -186,15 +226,18 @@ struct RevdeConfig {
   double scaling_factor = 0.5;  ///< F
   double crossover_rate = 0.9;  ///< CR
   int iterations = 10;
-  /// How each iteration forms its triples (w_i, w_j, w_k): "permutations" (the original code:
-  /// w_i is every member in turn, w_j and w_k the members at the same place of two independent
-  /// random permutations, so a triple may repeat a member) or "distinct" (consecutive members
-  /// of one random permutation, never repeating).
-  std::string triples = "permutations";
+  RevdeTriples triples = RevdeTriples::kPermutations;
   /// Binomial crossover always takes at least one dimension from the mutant (classic DE's
   /// j_rand). The paper's eq. de2 and the original code have no such forced dimension.
   bool force_one_dimension = false;
 };
+
+/// Which of an individual's two fitnesses compares parents (evolution.brain_parent).
+enum class ParentFitness : std::uint8_t {
+  kBeforeLearning,  ///< the fitness of the inherited brain, as the original code
+  kAfterLearning,   ///< the fitness after learning, the one selection uses
+};
+const std::vector<std::pair<ParentFitness, std::string>>& enumNames(ParentFitness*);
 
 struct EvolutionConfig {
   int population = 50;
@@ -206,13 +249,11 @@ struct EvolutionConfig {
   bool distinct_parents = true;
   double crossover_probability = 0.8;  ///< of the body genomes, with cppn.crossover "neat"
   double mutation_probability = 0.8;   ///< of the newborn's body genome
-  /// The fitness that decides which parent gives the brain: "before_learning" (the fitness of
-  /// the parent's inherited brain, as the original code) or "after_learning".
-  std::string brain_parent = "before_learning";
+  /// The fitness that decides which parent gives the brain.
+  ParentFitness brain_parent = ParentFitness::kBeforeLearning;
   /// Darwinian runs: write the learned weights of the initial population back into its brain
   /// genotypes, as the original code did by accident (later generations are not written back).
   bool darwinian_initial_write_back = false;
-  int max_in_flight = 25;  ///< Learn requests in flight at once
 };
 
 /// What a run records besides what the experiment computes. Changes no result.
@@ -233,8 +274,52 @@ struct Config {
   RevdeConfig revde;
   EvolutionConfig evolution;
   RecordingConfig recording;
-  int threads = 0;  ///< simulation threads; 0 = the machine's cores
 };
+
+/// The word a configuration file uses for an option's value.
+template <typename T>
+const std::string& enumName(T value) {
+  for (const auto& [v, name] : enumNames(static_cast<T*>(nullptr))) {
+    if (v == value) {
+      return name;
+    }
+  }
+  throw std::logic_error("enumName: a value without a name");
+}
+
+/// The words of an option, as "a, b or c".
+template <typename T>
+std::string enumChoices() {
+  const auto& names = enumNames(static_cast<T*>(nullptr));
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    text += (i == 0 ? "" : (i + 1 == names.size() ? " or " : ", ")) + names[i].second;
+  }
+  return text;
+}
+
+/// Sets `value` to the option's value named `word`; false (and `value` unchanged) for a word
+/// the option does not have.
+template <typename T>
+bool enumFromName(const std::string& word, T& value) {
+  for (const auto& [v, name] : enumNames(static_cast<T*>(nullptr))) {
+    if (name == word) {
+      value = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+/// The value named `word` of option `key`; throws std::runtime_error naming both and the words.
+template <typename T>
+T parseEnum(const std::string& key, const std::string& word) {
+  T value{};
+  if (!enumFromName(word, value)) {
+    throw std::runtime_error("'" + key + "' is '" + word + "'; it must be " + enumChoices<T>());
+  }
+  return value;
+}
 
 /// Reads a configuration file; throws std::runtime_error naming the file and the key at fault.
 Config loadConfig(const std::string& path);
@@ -242,9 +327,11 @@ Config loadConfig(const std::string& path);
 Config parseConfig(const std::string& yaml_text);
 /// The configuration as YAML text (every key), e.g. for recording a run.
 std::string configToYaml(const Config& config);
-/// The experiment without its deployment settings (threads, evolution.max_in_flight): what must
-/// match for a run to be resumed.
-std::string experimentYaml(const Config& config);
+/// A configuration a run recorded (RunInfo.config_yaml). Keys that earlier versions recorded and
+/// that are no longer part of the experiment are dropped first: threads and
+/// evolution.max_in_flight (deployment settings, now node parameters) and
+/// cppn.overall_mutation_rate (never used).
+Config parseRecordedConfig(const std::string& yaml_text);
 /// The settings that decide what a simulation or a learning computes besides the task (sections
 /// robot, physics, cpg, revde), as sent in every Evaluate and Learn request (the task travels
 /// as a TaskSettings message of its own).

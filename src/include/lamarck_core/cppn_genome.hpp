@@ -40,9 +40,6 @@
 //     among the valid candidates (add-link: every new pair that keeps the graph acyclic; remove-
 //     link: every link whose removal strands no hidden node; add-neuron disables the link it
 //     splits, as classic NEAT does).
-// overall_mutation_rate is, as in MultiNEAT's Species::Reproduce, the probability that a child
-// made by crossover is also mutated (mutateAfterCrossover); the original code never went
-// through that path (it mutated every offspring), so whether to use it is the evolver's choice.
 #pragma once
 
 #include <array>
@@ -228,8 +225,6 @@ class CppnGenome {
   /// succeeded (with multineat a success may leave the genome unchanged), or nothing if none
   /// could succeed within cppn::kMaxMutationAttempts draws.
   std::optional<CppnMutation> mutate(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
-  /// With probability config.overall_mutation_rate, mutate() (MultiNEAT's rule for a mated child).
-  std::optional<CppnMutation> mutateAfterCrossover(InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
   /// One operator of config.mutation_operator's set; false when it fails (uniform: the genome
   /// is then unchanged).
   bool applyMutation(CppnMutation mutation, InnovationDatabase& innovations, Rng& rng, const CppnConfig& config);
@@ -262,7 +257,6 @@ class CppnGenome {
   const CppnLinkGene* findLink(std::uint32_t innovation) const;
   bool hasNode(std::uint32_t id) const { return findNode(id) != nullptr; }
   int hiddenCount() const;
-  int enabledLinkCount() const;
 
   CppnGenomeRecord toRecord() const;
   /// Validates and builds a genome; throws std::invalid_argument naming the first problem

@@ -109,11 +109,10 @@ std::vector<std::size_t> survivorIndices(const std::vector<double>& old_fitness,
 std::pair<std::size_t, std::size_t> selectParents(const std::vector<double>& fitness, int size, bool distinct,
                                                   Rng& rng);
 
-/// The fitter of two parents by the fitness that `rule` names ("before_learning" or
-/// "after_learning"), ties to the first. The brain comes from the fitter by
-/// evolution.brain_parent; NEAT crossover's fitter parent and tree_distance_to_parent use
-/// "after_learning", the fitness selection uses.
-const Individual& fitterParent(const Individual& first, const Individual& second, const std::string& rule);
+/// The fitter of two parents by the fitness that `rule` names, ties to the first. The brain
+/// comes from the fitter by evolution.brain_parent; NEAT crossover's fitter parent and
+/// tree_distance_to_parent use kAfterLearning, the fitness selection uses.
+const Individual& fitterParent(const Individual& first, const Individual& second, ParentFitness rule);
 
 /// Indices of the members that survivor selection with `keep` old survivors drops, in
 /// population order (the fixed-body control hands their bodies to the newborns).

@@ -42,7 +42,6 @@ enum class RandomPurpose : std::uint64_t {
   kBodyMutation = 5,
   kBrainMutation = 6,
   kLearning = 7,
-  kTest = 8,
 };
 
 /// xoshiro256** generator with hand-written distributions.
