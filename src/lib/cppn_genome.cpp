@@ -6,17 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cppn_graph.hpp"
+
 namespace lamarck {
 
 namespace {
 
 [[noreturn]] void rejectGenome(const std::string& what) { throw std::invalid_argument("invalid CPPN genome: " + what); }
-
-[[noreturn]] void rejectInnovations(const std::string& what) {
-  throw std::invalid_argument("invalid innovation database: " + what);
-}
-
-constexpr std::uint32_t outputId(int output) { return static_cast<std::uint32_t>(cppn::kNumInputs + output); }
 
 /// The kind a node must have in a genome whose bias is node `bias`.
 CppnNodeKind expectedKind(std::uint32_t id, std::uint32_t bias) {
@@ -55,264 +51,7 @@ std::string kindName(CppnNodeKind kind) {
   return "unknown";
 }
 
-bool isSource(CppnNodeKind kind) { return kind == CppnNodeKind::kInput || kind == CppnNodeKind::kBias; }
-
-/// Finds a cycle in a directed graph given as adjacency lists over node indices; returns the
-/// nodes on it (first node repeated at the end), or an empty vector.
-std::vector<std::size_t> findCycle(const std::vector<std::vector<std::size_t>>& out) {
-  enum class Mark : std::uint8_t { kNew, kOnStack, kDone };
-  std::vector<Mark> mark(out.size(), Mark::kNew);
-  for (std::size_t root = 0; root < out.size(); ++root) {
-    if (mark[root] != Mark::kNew) {
-      continue;
-    }
-    // Iterative depth-first search: (node, next edge to follow).
-    std::vector<std::pair<std::size_t, std::size_t>> stack{{root, 0}};
-    mark[root] = Mark::kOnStack;
-    while (!stack.empty()) {
-      auto& [node, edge] = stack.back();
-      if (edge == out[node].size()) {
-        mark[node] = Mark::kDone;
-        stack.pop_back();
-        continue;
-      }
-      const std::size_t next = out[node][edge++];
-      if (mark[next] == Mark::kOnStack) {
-        std::vector<std::size_t> cycle{next};
-        for (auto it = stack.rbegin(); it != stack.rend() && it->first != next; ++it) {
-          cycle.push_back(it->first);
-        }
-        cycle.push_back(next);
-        std::reverse(cycle.begin(), cycle.end());
-        return cycle;
-      }
-      if (mark[next] == Mark::kNew) {
-        mark[next] = Mark::kOnStack;
-        stack.emplace_back(next, 0);
-      }
-    }
-  }
-  return {};
-}
-
 }  // namespace
-
-CppnInputs cppnInputs(double x, double y, double z, double chain_length) {
-  CppnInputs in{};
-  in[cppn::kInputConstant] = 1.0;
-  in[cppn::kInputX] = x;
-  in[cppn::kInputY] = y;
-  in[cppn::kInputZ] = z;
-  in[cppn::kInputChainLength] = chain_length;
-  return in;
-}
-
-double applyActivation(CppnActivation activation, double slope, double x) {
-  switch (activation) {
-    case CppnActivation::kTanh:
-      return std::tanh(slope * x);
-    case CppnActivation::kSignedStep:
-      return x > 0.0 ? 1.0 : -1.0;
-    case CppnActivation::kSignedGauss:
-      return 2.0 * std::exp(-slope * x * x) - 1.0;
-    case CppnActivation::kSignedSine:
-      return std::sin(slope * x);
-    case CppnActivation::kLinear:
-      return x;
-  }
-  return x;
-}
-
-std::string activationName(CppnActivation activation) {
-  switch (activation) {
-    case CppnActivation::kTanh:
-      return "tanh";
-    case CppnActivation::kSignedStep:
-      return "signed step";
-    case CppnActivation::kSignedGauss:
-      return "signed gauss";
-    case CppnActivation::kSignedSine:
-      return "signed sine";
-    case CppnActivation::kLinear:
-      return "linear";
-  }
-  return "unknown";
-}
-
-// ---------------------------------------------------------------------------------------------
-// InnovationDatabase
-
-std::uint32_t InnovationDatabase::linkInnovation(std::uint32_t from, std::uint32_t to) {
-  const auto [it, inserted] = links_.emplace(std::make_pair(from, to), next_innovation_);
-  if (inserted) {
-    ++next_innovation_;
-  }
-  return it->second;
-}
-
-std::uint32_t InnovationDatabase::splitNode(std::uint32_t from, std::uint32_t to,
-                                            const std::function<bool(std::uint32_t)>& has_node) {
-  std::vector<std::uint32_t>& made = splits_[std::make_pair(from, to)];
-  for (std::uint32_t id : made) {
-    if (!has_node(id)) {
-      return id;
-    }
-  }
-  // A genome can hold the node of an earlier split of this link and the link itself again (the
-  // link re-added, or inherited enabled from a parent that never split it); then it needs a
-  // further node.
-  const std::uint32_t id = next_node_id_++;
-  made.push_back(id);
-  origins_[id] = std::make_pair(from, to);
-  return id;
-}
-
-std::optional<std::pair<std::uint32_t, std::uint32_t>> InnovationDatabase::splitOrigin(std::uint32_t node) const {
-  const auto it = origins_.find(node);
-  if (it == origins_.end()) {
-    return std::nullopt;
-  }
-  return it->second;
-}
-
-std::optional<std::uint32_t> InnovationDatabase::findLink(std::uint32_t from, std::uint32_t to) const {
-  const auto it = links_.find(std::make_pair(from, to));
-  if (it == links_.end()) {
-    return std::nullopt;
-  }
-  return it->second;
-}
-
-InnovationRecord InnovationDatabase::toRecord() const {
-  InnovationRecord r;
-  for (const auto& [key, innovation] : links_) {
-    r.link_from.push_back(key.first);
-    r.link_to.push_back(key.second);
-    r.link_innovations.push_back(innovation);
-  }
-  for (const auto& [key, nodes] : splits_) {
-    for (std::uint32_t node : nodes) {
-      r.split_from.push_back(key.first);
-      r.split_to.push_back(key.second);
-      r.split_node.push_back(node);
-    }
-  }
-  r.next_innovation = next_innovation_;
-  r.next_node_id = next_node_id_;
-  return r;
-}
-
-InnovationDatabase InnovationDatabase::fromRecord(const InnovationRecord& r) {
-  if (r.link_from.size() != r.link_innovations.size() || r.link_to.size() != r.link_innovations.size()) {
-    rejectInnovations("link_innovations, link_from and link_to differ in length");
-  }
-  if (r.split_to.size() != r.split_from.size() || r.split_node.size() != r.split_from.size()) {
-    rejectInnovations("split_from, split_to and split_node differ in length");
-  }
-  if (r.next_node_id < cppn::kFirstHiddenId) {
-    rejectInnovations("next_node_id " + std::to_string(r.next_node_id) + " is below the first hidden id " +
-                      std::to_string(cppn::kFirstHiddenId));
-  }
-  InnovationDatabase db;
-  std::set<std::uint32_t> innovations;
-  for (std::size_t i = 0; i < r.link_innovations.size(); ++i) {
-    const std::uint32_t innovation = r.link_innovations[i];
-    if (innovation >= r.next_innovation) {
-      rejectInnovations("link innovation " + std::to_string(innovation) + " is not below next_innovation " +
-                        std::to_string(r.next_innovation));
-    }
-    if (!innovations.insert(innovation).second) {
-      rejectInnovations("link innovation " + std::to_string(innovation) + " is given twice");
-    }
-    if (!db.links_.emplace(std::make_pair(r.link_from[i], r.link_to[i]), innovation).second) {
-      rejectInnovations("link " + std::to_string(r.link_from[i]) + " -> " + std::to_string(r.link_to[i]) +
-                        " has two innovation numbers");
-    }
-  }
-  std::set<std::uint32_t> nodes;
-  for (std::size_t i = 0; i < r.split_node.size(); ++i) {
-    const std::uint32_t node = r.split_node[i];
-    if (node < cppn::kFirstHiddenId || node >= r.next_node_id) {
-      rejectInnovations("split node id " + std::to_string(node) + " is outside the hidden ids " +
-                        std::to_string(cppn::kFirstHiddenId) + ".." + std::to_string(r.next_node_id) + ")");
-    }
-    if (!nodes.insert(node).second) {
-      rejectInnovations("split node id " + std::to_string(node) + " is given twice");
-    }
-    db.splits_[std::make_pair(r.split_from[i], r.split_to[i])].push_back(node);
-    db.origins_[node] = std::make_pair(r.split_from[i], r.split_to[i]);
-  }
-  db.next_innovation_ = r.next_innovation;
-  db.next_node_id_ = r.next_node_id;
-  return db;
-}
-
-// ---------------------------------------------------------------------------------------------
-// CppnNetwork
-
-CppnNetwork::CppnNetwork(const CppnGenome& genome) {
-  const auto& nodes = genome.nodes();
-  node_count_ = nodes.size();
-  std::map<std::uint32_t, std::size_t> index;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    index[nodes[i].id] = i;
-  }
-  std::vector<std::vector<std::pair<std::size_t, double>>> incoming(nodes.size());
-  std::vector<std::vector<std::size_t>> outgoing(nodes.size());
-  std::vector<int> pending(nodes.size(), 0);
-  for (const CppnLinkGene& link : genome.links()) {  // genome order: a fixed summation order
-    if (!link.enabled) {
-      continue;
-    }
-    const std::size_t from = index.at(link.from);
-    const std::size_t to = index.at(link.to);
-    incoming[to].emplace_back(from, link.weight);
-    outgoing[from].push_back(to);
-    ++pending[to];
-  }
-  // Kahn's algorithm, always taking the ready node of the lowest index (id) for a fixed order.
-  std::set<std::size_t> ready;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    if (pending[i] == 0) {
-      ready.insert(i);
-    }
-  }
-  while (!ready.empty()) {
-    const std::size_t i = *ready.begin();
-    ready.erase(ready.begin());
-    if (!isSource(nodes[i].kind)) {
-      steps_.push_back(Step{i, nodes[i].activation, nodes[i].slope, std::move(incoming[i])});
-    }
-    for (std::size_t to : outgoing[i]) {
-      if (--pending[to] == 0) {
-        ready.insert(to);
-      }
-    }
-  }
-  for (int o = 0; o < cppn::kNumOutputs; ++o) {
-    outputs_[static_cast<std::size_t>(o)] = index.at(outputId(o));
-  }
-}
-
-CppnOutputs CppnNetwork::evaluate(const CppnInputs& inputs) const {
-  std::vector<double> value(node_count_, 0.0);
-  // Nodes are sorted by id, and the inputs are ids 0..kNumInputs-1.
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    value[i] = inputs[i];
-  }
-  for (const Step& step : steps_) {
-    double sum = 0.0;
-    for (const auto& [from, weight] : step.incoming) {
-      sum += weight * value[from];
-    }
-    value[step.node] = applyActivation(step.activation, step.slope, sum);
-  }
-  CppnOutputs out{};
-  for (std::size_t o = 0; o < out.size(); ++o) {
-    out[o] = value[outputs_[o]];
-  }
-  return out;
-}
 
 // ---------------------------------------------------------------------------------------------
 // CppnGenome: construction and access
@@ -538,12 +277,7 @@ CppnGenome CppnGenome::fromRecord(const CppnGenomeRecord& r) {
   // The links keep the record's order: the genome's own (see the file comment of the header).
 
   // Recurrence over all link genes (a disabled gene may be enabled again through crossover).
-  std::vector<std::vector<std::size_t>> out(g.nodes_.size());
-  const auto indexOf = [&g](std::uint32_t id) { return static_cast<std::size_t>(g.findNode(id) - g.nodes_.data()); };
-  for (const CppnLinkGene& l : g.links_) {
-    out[indexOf(l.from)].push_back(indexOf(l.to));
-  }
-  const std::vector<std::size_t> cycle = findCycle(out);
+  const std::vector<std::size_t> cycle = findCycle(linkChildren(g.nodes_, g.links_));
   if (!cycle.empty()) {
     std::ostringstream msg;
     msg << "links form a cycle (no recurrence allowed):";

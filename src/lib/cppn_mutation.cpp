@@ -5,48 +5,15 @@
 #include <map>
 #include <set>
 
+#include "cppn_graph.hpp"
 #include "lamarck_core/cppn_genome.hpp"
 
 namespace lamarck {
 
 namespace {
 
-bool isSource(CppnNodeKind kind) { return kind == CppnNodeKind::kInput || kind == CppnNodeKind::kBias; }
-
 CppnActivation randomActivation(Rng& rng) {
   return static_cast<CppnActivation>(rng.below(static_cast<std::uint64_t>(cppn::kNumActivations)));
-}
-
-/// Whether the directed graph of `links` over `nodes` (sorted by id) has a cycle.
-bool hasCycle(const std::vector<CppnNodeGene>& nodes, const std::vector<CppnLinkGene>& links) {
-  std::map<std::uint32_t, std::size_t> index;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    index[nodes[i].id] = i;
-  }
-  std::vector<std::vector<std::size_t>> children(nodes.size());
-  std::vector<int> in_degree(nodes.size(), 0);
-  for (const CppnLinkGene& l : links) {
-    children[index.at(l.from)].push_back(index.at(l.to));
-    ++in_degree[index.at(l.to)];
-  }
-  std::vector<std::size_t> ready;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    if (in_degree[i] == 0) {
-      ready.push_back(i);
-    }
-  }
-  std::size_t visited = 0;
-  while (!ready.empty()) {
-    const std::size_t i = ready.back();
-    ready.pop_back();
-    ++visited;
-    for (std::size_t c : children[i]) {
-      if (--in_degree[c] == 0) {
-        ready.push_back(c);
-      }
-    }
-  }
-  return visited != nodes.size();
 }
 
 }  // namespace
@@ -163,7 +130,7 @@ bool CppnGenome::failsConstraints() const {
       return true;
     }
   }
-  return hasCycle(nodes_, links_);
+  return topologicalOrder(linkChildren(nodes_, links_)).size() != nodes_.size();
 }
 
 double CppnGenome::splitDepth(std::uint32_t id, const InnovationDatabase& innovations) {
@@ -247,27 +214,13 @@ bool CppnGenome::addLinkUniform(InnovationDatabase& innovations, Rng& rng, const
   const auto indexOf = [this](std::uint32_t id) { return static_cast<std::size_t>(findNode(id) - nodes_.data()); };
   std::vector<std::vector<std::size_t>> children(n);
   std::vector<std::vector<bool>> linked(n, std::vector<bool>(n, false));
-  std::vector<int> in_degree(n, 0);
   for (const CppnLinkGene& l : links_) {
     const std::size_t from = indexOf(l.from);
     const std::size_t to = indexOf(l.to);
     children[from].push_back(to);
     linked[from][to] = true;
-    ++in_degree[to];
   }
-  std::vector<std::size_t> order;  // topological
-  for (std::size_t i = 0; i < n; ++i) {
-    if (in_degree[i] == 0) {
-      order.push_back(i);
-    }
-  }
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    for (std::size_t c : children[order[k]]) {
-      if (--in_degree[c] == 0) {
-        order.push_back(c);
-      }
-    }
-  }
+  const std::vector<std::size_t> order = topologicalOrder(children);
   std::vector<std::vector<bool>> reach(n, std::vector<bool>(n, false));
   for (auto it = order.rbegin(); it != order.rend(); ++it) {
     for (std::size_t c : children[*it]) {
