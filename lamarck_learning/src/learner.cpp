@@ -143,15 +143,13 @@ std::vector<lamarck::EvaluationResult> Learner::evaluate(const std::shared_ptr<c
   for (const auto& weights : batch) {
     jobs.push_back(EvaluationJob{context, weights});
   }
-  std::vector<long> by_server;
   EvaluationDispatcher::Hooks hooks;
   hooks.keep_going = []() { return ros::ok(); };
-  hooks.jobs_by_server = &by_server;
-  std::vector<lamarck::EvaluationResult> results = dispatcher(context->task.duration).run(jobs, hooks);
-  for (std::size_t s = 0; s < by_server.size() && s < counts.size(); ++s) {
-    counts[s] += by_server[s];
+  auto done = dispatcher(context->task.duration).run(jobs, hooks);
+  for (std::size_t s = 0; s < done.jobs_by_server.size() && s < counts.size(); ++s) {
+    counts[s] += done.jobs_by_server[s];
   }
-  return results;
+  return std::move(done.results);
 }
 
 lamarck_msgs::Motion Learner::recordMotion(EvaluationContext context, const lamarck::LearningOutcome& outcome,

@@ -133,7 +133,7 @@ TEST(WorkDispatcher, EveryJobGetsItsResultInPiecesOfEachServersSize) {
   FakeServer a{"a"};
   FakeServer b{"b"};
   Dispatcher d({a.server(3), b.server(2)}, quickSettings());
-  EXPECT_EQ(d.run(jobs(50)), expected(50));
+  EXPECT_EQ(d.run(jobs(50)).results, expected(50));
   EXPECT_EQ(jobsDoneBy(d, "a") + jobsDoneBy(d, "b"), 50);
   EXPECT_GT(jobsDoneBy(d, "a"), 0);
   EXPECT_GT(jobsDoneBy(d, "b"), 0);
@@ -151,7 +151,7 @@ TEST(WorkDispatcher, ASlowServerHoldsBackOnlyItsOwnPieces) {
   FakeServer slow{"slow"};
   slow.delay = std::chrono::milliseconds(150);
   Dispatcher d({fast.server(2), slow.server(2)}, quickSettings());
-  EXPECT_EQ(d.run(jobs(60)), expected(60));
+  EXPECT_EQ(d.run(jobs(60)).results, expected(60));
   // Free servers pull work: the slow one gets a piece or two while the fast one does the rest.
   EXPECT_GT(jobsDoneBy(d, "fast"), 5 * jobsDoneBy(d, "slow"));
 }
@@ -166,7 +166,7 @@ TEST(WorkDispatcher, AKilledServersPieceGoesElsewhereAtOnceAndTheServerIsSetAsid
     const std::lock_guard<std::mutex> lock(log_mutex);
     log.push_back(line);
   });
-  EXPECT_EQ(d.run(jobs(80)), expected(80));
+  EXPECT_EQ(d.run(jobs(80)).results, expected(80));
   const auto report = reportOf(d, "killed");
   EXPECT_GE(report.failures, 1);
   EXPECT_TRUE(report.aside);
@@ -185,13 +185,13 @@ TEST(WorkDispatcher, AFrozenServerMissesItsDeadlineAndItsPieceIsDoneElsewhere) {
   DispatchSettings settings = quickSettings();
   settings.first_deadline = 0.3;
   Dispatcher d({frozen.server(3), alive.server(3)}, settings);
-  EXPECT_EQ(d.run(jobs(30)), expected(30));
+  EXPECT_EQ(d.run(jobs(30)).results, expected(30));
   EXPECT_EQ(jobsDoneBy(d, "frozen"), 0);
   EXPECT_EQ(jobsDoneBy(d, "alive"), 30);
   EXPECT_TRUE(reportOf(d, "frozen").aside);
   EXPECT_EQ(frozen.calls, 1);  // set aside after its one piece: no more work sent to it
   // A second batch runs on the live server only, without waiting for the frozen one.
-  EXPECT_EQ(d.run(jobs(12)), expected(12));
+  EXPECT_EQ(d.run(jobs(12)).results, expected(12));
   EXPECT_EQ(frozen.calls, 1);
 }
 
@@ -200,12 +200,12 @@ TEST(WorkDispatcher, AServerSetAsideIsProbedAndComesBack) {
   FakeServer flaky{"flaky"};
   flaky.down = true;
   Dispatcher d({flaky.server(2), steady.server(2)}, quickSettings());
-  EXPECT_EQ(d.run(jobs(20)), expected(20));
+  EXPECT_EQ(d.run(jobs(20)).results, expected(20));
   EXPECT_TRUE(reportOf(d, "flaky").aside);
   flaky.down = false;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   steady.delay = std::chrono::milliseconds(20);
-  EXPECT_EQ(d.run(jobs(40)), expected(40));
+  EXPECT_EQ(d.run(jobs(40)).results, expected(40));
   EXPECT_FALSE(reportOf(d, "flaky").aside);
   EXPECT_GT(jobsDoneBy(d, "flaky"), 0);
 }
@@ -223,7 +223,7 @@ TEST(WorkDispatcher, WithNoServerLeftTheBatchWaitsAndSaysSo) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     only.down = false;
   });
-  EXPECT_EQ(d.run(jobs(15)), expected(15));
+  EXPECT_EQ(d.run(jobs(15)).results, expected(15));
   revive.join();
   EXPECT_GE(waiting_lines, 2);
 }
@@ -253,9 +253,9 @@ TEST(WorkDispatcher, AnIncompatibleServerIsSetAsideForGood) {
   };
   other.probe = []() { return true; };
   Dispatcher d({other, good.server(2)}, quickSettings());
-  EXPECT_EQ(d.run(jobs(10)), expected(10));
+  EXPECT_EQ(d.run(jobs(10)).results, expected(10));
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(d.run(jobs(10)), expected(10));
+  EXPECT_EQ(d.run(jobs(10)).results, expected(10));
   EXPECT_TRUE(reportOf(d, "other_physics").incompatible);
   EXPECT_EQ(jobsDoneBy(d, "other_physics"), 0);
 
@@ -296,8 +296,8 @@ TEST(WorkDispatcher, ConcurrentBatchesShareTheServersAndTheCapOnCallsHolds) {
   Dispatcher d(servers, settings);
   std::vector<long> first;
   std::vector<long> second;
-  std::thread other([&]() { second = d.run(jobs(70)); });
-  first = d.run(jobs(90));
+  std::thread other([&]() { second = d.run(jobs(70)).results; });
+  first = d.run(jobs(90)).results;
   other.join();
   EXPECT_EQ(first, expected(90));
   EXPECT_EQ(second, expected(70));
@@ -314,15 +314,13 @@ TEST(WorkDispatcher, EachResultIsHandedOverOnceInTheCallersThread) {
   const std::thread::id caller = std::this_thread::get_id();
   bool other_thread = false;
   int ticks = 0;
-  std::vector<long> by_server;
   Dispatcher::Hooks hooks;
   hooks.on_done = [&](std::size_t job, const long& result) {
     other_thread = other_thread || std::this_thread::get_id() != caller;
     EXPECT_TRUE(seen.emplace(job, result).second) << "job " << job << " handed over twice";
   };
   hooks.on_tick = [&]() { ++ticks; };
-  hooks.jobs_by_server = &by_server;
-  d.run(jobs(25), hooks);
+  const std::vector<long> by_server = d.run(jobs(25), hooks).jobs_by_server;
   EXPECT_FALSE(other_thread);
   EXPECT_GT(ticks, 0);
   ASSERT_EQ(by_server.size(), 2U);
@@ -345,7 +343,7 @@ TEST(WorkDispatcher, StopsWhenToldAndRefusesBadServers) {
   EXPECT_THROW(Dispatcher({}, quickSettings()), std::invalid_argument);
   Dispatcher::Server bad = only.server(0);
   EXPECT_THROW(Dispatcher({bad}, quickSettings()), std::invalid_argument);
-  EXPECT_EQ(Dispatcher({only.server(1)}, quickSettings()).run({}), std::vector<long>{});
+  EXPECT_EQ(Dispatcher({only.server(1)}, quickSettings()).run({}).results, std::vector<long>{});
 }
 
 TEST(WorkDispatcher, QuickJobsDoNotShortenTheDeadlinesOfSlowOnes) {
@@ -364,7 +362,40 @@ TEST(WorkDispatcher, QuickJobsDoNotShortenTheDeadlinesOfSlowOnes) {
   settings.deadline_floor = 0.01;
   settings.deadline_factor = 2.0;
   Dispatcher d({mixed}, settings);
-  EXPECT_EQ(d.run(jobs(12)), expected(12));
+  EXPECT_EQ(d.run(jobs(12)).results, expected(12));
   EXPECT_EQ(reportOf(d, "mixed").failures, 0);
   EXPECT_GE(d.secondsPerJob(), 0.1);  // the slow jobs' time, not the quick one's
+}
+
+TEST(CallTimes, TheFirstDeadlineHoldsUntilThreeCallsAreTimed) {
+  lamarck::DispatchSettings settings;
+  settings.first_deadline = 500.0;
+  settings.deadline_floor = 2.0;
+  settings.deadline_factor = 4.0;
+  lamarck::CallTimes times(settings);
+  EXPECT_EQ(times.secondsPerJob(), 0.0);
+  EXPECT_EQ(times.deadlineFor(8, 4), 500.0);
+  times.record(3.0, 4, 4);  // one round of 4 jobs: 3 s a job on a slot
+  times.record(1.0, 4, 4);
+  EXPECT_EQ(times.deadlineFor(8, 4), 500.0);
+  times.record(2.0, 4, 4);
+  // The slowest recent job sets the pace: 3 s; 8 jobs on 4 slots are 2 rounds.
+  EXPECT_EQ(times.secondsPerJob(), 3.0);
+  EXPECT_EQ(times.deadlineFor(8, 4), 4.0 * 3.0 * 2.0);
+  EXPECT_EQ(times.deadlineFor(1, 4), 4.0 * 3.0);
+}
+
+TEST(CallTimes, ADeadlineIsNeverBelowTheFloorAndOnlyRecentCallsCount) {
+  lamarck::DispatchSettings settings;
+  settings.deadline_floor = 10.0;
+  settings.deadline_factor = 4.0;
+  lamarck::CallTimes times(settings);
+  times.record(90.0, 3, 1);  // 3 rounds of one job: 30 s a job
+  for (int k = 0; k < 16; ++k) {
+    times.record(0.3, 3, 1);  // 0.1 s a job, sixteen times: the slow call is forgotten
+  }
+  EXPECT_DOUBLE_EQ(times.secondsPerJob(), 0.1);
+  EXPECT_EQ(times.deadlineFor(5, 1), 10.0);
+  times.record(90.0, 3, 1);
+  EXPECT_DOUBLE_EQ(times.deadlineFor(5, 1), 4.0 * 30.0 * 5.0);
 }

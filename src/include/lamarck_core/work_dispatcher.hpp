@@ -17,6 +17,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -53,6 +54,43 @@ struct DispatchSettings {
   int max_in_flight = 0;          ///< calls open at once over all servers; 0: only the servers' own limits
 };
 
+/// How a server call ended.
+enum class CallOutcome : std::uint8_t {
+  kDone,          ///< one result per job
+  kFailed,        ///< a fault of the server (or a wrong number of results): set aside and probed
+  kRejected,      ///< the work is bad in itself (RejectedWork): the batch fails
+  kIncompatible,  ///< the server computes something other than asked: set aside for good
+};
+
+/// The measured time one job takes on one of a server's call slots, over the recent calls, and
+/// the deadlines that follow from it. Not thread-safe: the dispatcher calls it under its lock.
+class CallTimes {
+ public:
+  explicit CallTimes(const DispatchSettings& settings) : settings_(settings) {}
+  /// A call of `jobs` jobs to a server taking `jobs_per_call` at once took `seconds`.
+  void record(double seconds, std::size_t jobs, int jobs_per_call);
+  /// The slowest time per job of the recent calls (0 before any): jobs differ (a learning of a
+  /// body without hinges ends at once), and a deadline must hold for the slow ones.
+  double secondsPerJob() const;
+  /// Seconds a call of `jobs` jobs may take: first_deadline until enough calls were timed.
+  double deadlineFor(std::size_t jobs, int jobs_per_call) const;
+
+ private:
+  static constexpr std::size_t kRecentCalls = 16;
+  // Calls timed before the measured time replaces first_deadline: one quick job (a learning of
+  // a body without hinges) alone says little about the others.
+  static constexpr std::size_t kMinimumTimedCalls = 3;
+  DispatchSettings settings_;
+  std::deque<double> recent_seconds_;  // per job, of the last kRecentCalls calls
+};
+
+/// A batch's results, one per job in order, and how many of them each server computed.
+template <typename Result>
+struct BatchResults {
+  std::vector<Result> results;
+  std::vector<long> jobs_by_server;  ///< in the order of the servers
+};
+
 /// What a server did so far (over all batches) and how it stands.
 struct ServerReport {
   std::string name;
@@ -85,12 +123,10 @@ class WorkDispatcher {
     std::function<void()> on_tick;
     /// The batch stops (run() throws) when this turns false.
     std::function<bool()> keep_going;
-    /// When given: the jobs each server did for this batch, in the order of the servers.
-    std::vector<long>* jobs_by_server = nullptr;
   };
 
   WorkDispatcher(std::vector<Server> servers, DispatchSettings settings, Log log = nullptr)
-      : state_(std::make_shared<State>()) {
+      : state_(std::make_shared<State>(settings)) {
     if (servers.empty()) {
       throw std::invalid_argument("the dispatcher needs at least one server");
     }
@@ -102,7 +138,6 @@ class WorkDispatcher {
       server.server = std::move(s);
       state_->servers.push_back(std::move(server));
     }
-    state_->settings = settings;
     state_->log = std::move(log);
   }
 
@@ -112,7 +147,7 @@ class WorkDispatcher {
   /// Computes every job's result. Several threads may run batches at once; they share the
   /// servers. Throws RejectedWork when a server refused a job as bad, IncompatibleServer when
   /// every server is incompatible, std::runtime_error when `keep_going` turns false.
-  std::vector<Result> run(const std::vector<Job>& jobs, const Hooks& hooks = Hooks()) {
+  BatchResults<Result> run(const std::vector<Job>& jobs, const Hooks& hooks = Hooks()) {
     auto batch = std::make_shared<Batch>(jobs, state_->servers.size());
     const std::shared_ptr<State> state = state_;
     std::unique_lock<std::mutex> lock(state->mutex);
@@ -169,15 +204,13 @@ class WorkDispatcher {
       }
       state->changed.wait_until(lock, wake);
     }
-    if (hooks.jobs_by_server != nullptr) {
-      *hooks.jobs_by_server = batch->by_server;
-    }
-    std::vector<Result> results;
-    results.reserve(jobs.size());
+    BatchResults<Result> done;
+    done.jobs_by_server = batch->by_server;
+    done.results.reserve(jobs.size());
     for (auto& r : batch->results) {
-      results.push_back(std::move(*r));
+      done.results.push_back(std::move(*r));
     }
-    return results;
+    return done;
   }
 
   std::vector<ServerReport> reports() const {
@@ -192,7 +225,7 @@ class WorkDispatcher {
   /// The measured seconds one job takes on one of a server's slots (0 before any call).
   double secondsPerJob() const {
     const std::lock_guard<std::mutex> lock(state_->mutex);
-    return measuredSecondsPerJob(*state_);
+    return state_->times.secondsPerJob();
   }
 
  private:
@@ -239,24 +272,21 @@ class WorkDispatcher {
   };
 
   struct State {
+    explicit State(const DispatchSettings& s) : settings(s), times(s) {}
     std::mutex mutex;
     std::condition_variable changed;
     std::vector<ServerState> servers;
     std::vector<std::shared_ptr<Call>> calls;  // open calls of every batch
     DispatchSettings settings;
     Log log;
-    std::deque<double> recent_seconds;  // per job, of the last kRecentCalls calls
+    CallTimes times;
   };
-
-  static constexpr std::size_t kRecentCalls = 16;
-  // Calls timed before the measured time replaces first_deadline: one quick job (a learning of a
-  // body without hinges) alone says little about the others.
-  static constexpr std::size_t kMinimumTimedCalls = 3;
 
   /// A call's deadline, from what is measured now: calls already open get the benefit of later
   /// measurements too.
   static Clock::time_point deadlineOf(const State& state, const Call& call) {
-    return call.started + seconds(deadlineFor(state, state.servers[call.server], call.jobs.size()));
+    return call.started +
+           seconds(state.times.deadlineFor(call.jobs.size(), state.servers[call.server].server.jobs_per_call));
   }
 
   static double secondsBetween(Clock::time_point a, Clock::time_point b) {
@@ -278,29 +308,18 @@ class WorkDispatcher {
                         [](const ServerState& s) { return !s.aside && !s.incompatible; });
   }
 
-  /// The slowest time per job of the recent calls (0 before any): jobs differ (a learning of a
-  /// body without hinges ends at once), and a deadline must hold for the slow ones.
-  static double measuredSecondsPerJob(const State& state) {
-    return state.recent_seconds.empty() ? 0.0
-                                        : *std::max_element(state.recent_seconds.begin(), state.recent_seconds.end());
-  }
-
-  static double deadlineFor(const State& state, const ServerState& s, std::size_t jobs) {
-    if (state.recent_seconds.size() < kMinimumTimedCalls) {
-      return state.settings.first_deadline;
-    }
-    const auto rounds = static_cast<double>((jobs + static_cast<std::size_t>(s.server.jobs_per_call) - 1) /
-                                            static_cast<std::size_t>(s.server.jobs_per_call));
-    return std::max(state.settings.deadline_floor,
-                    state.settings.deadline_factor * measuredSecondsPerJob(state) * rounds);
-  }
-
   /// Puts a job back at the front of the queue unless it is done, queued or still held by a
   /// call within its deadline.
   static void requeue(Batch& batch, std::size_t job) {
     if (!batch.results[job] && !batch.queued[job] && batch.live[job] == 0) {
       batch.pending.push_front(job);
       batch.queued[job] = true;
+    }
+  }
+
+  static void requeueAll(Batch& batch, const std::vector<std::size_t>& jobs) {
+    for (std::size_t job : jobs) {
+      requeue(batch, job);
     }
   }
 
@@ -389,32 +408,33 @@ class WorkDispatcher {
         }
         std::thread([state, call, work = std::move(work), fn = s.server.call]() {
           std::vector<Result> results;
+          CallOutcome outcome = CallOutcome::kDone;
           std::string failure;
-          bool rejected = false;
-          bool incompatible = false;
           try {
             results = fn(work);
             if (results.size() != work.size()) {
+              outcome = CallOutcome::kFailed;
               failure = "answered " + std::to_string(results.size()) + " results for " + std::to_string(work.size()) +
                         " jobs";
             }
           } catch (const RejectedWork& e) {
-            rejected = true;
+            outcome = CallOutcome::kRejected;
             failure = e.what();
           } catch (const IncompatibleServer& e) {
-            incompatible = true;
+            outcome = CallOutcome::kIncompatible;
             failure = e.what();
           } catch (const std::exception& e) {
+            outcome = CallOutcome::kFailed;
             failure = e.what();
           }
-          finishCall(*state, call, std::move(results), failure, rejected, incompatible);
+          finishCall(*state, call, std::move(results), outcome, failure);
         }).detach();
       }
     }
   }
 
   static void finishCall(State& state, const std::shared_ptr<Call>& call, std::vector<Result> results,
-                         const std::string& failure, bool rejected, bool incompatible) {
+                         CallOutcome outcome, const std::string& failure) {
     const std::lock_guard<std::mutex> lock(state.mutex);
     const Clock::time_point now = Clock::now();
     ServerState& s = state.servers[call->server];
@@ -426,41 +446,39 @@ class WorkDispatcher {
         --batch.live[job];
       }
     }
-    if (failure.empty()) {
-      if (!call->expired) {
-        // The time one job takes on one slot.
-        const auto per_call = static_cast<std::size_t>(s.server.jobs_per_call);
-        const double rounds = static_cast<double>((call->jobs.size() + per_call - 1) / per_call);
-        state.recent_seconds.push_back(secondsBetween(call->started, now) / rounds);
-        if (state.recent_seconds.size() > kRecentCalls) {
-          state.recent_seconds.pop_front();
+    switch (outcome) {
+      case CallOutcome::kDone:
+        if (!call->expired) {
+          state.times.record(secondsBetween(call->started, now), call->jobs.size(), s.server.jobs_per_call);
         }
-      }
-      for (std::size_t k = 0; k < call->jobs.size(); ++k) {
-        const std::size_t job = call->jobs[k];
-        if (!batch.results[job]) {
-          batch.results[job] = std::move(results[k]);
-          ++batch.done;
-          ++s.jobs_done;
-          ++batch.by_server[call->server];
-          batch.finished.push_back(job);
+        for (std::size_t k = 0; k < call->jobs.size(); ++k) {
+          const std::size_t job = call->jobs[k];
+          if (!batch.results[job]) {
+            batch.results[job] = std::move(results[k]);
+            ++batch.done;
+            ++s.jobs_done;
+            ++batch.by_server[call->server];
+            batch.finished.push_back(job);
+          }
         }
-      }
-    } else if (rejected) {
-      batch.rejection = s.server.name + " refused the work: " + failure;
-    } else {
-      if (incompatible) {
+        break;
+      case CallOutcome::kRejected:
+        batch.rejection = s.server.name + " refused the work: " + failure;
+        break;
+      case CallOutcome::kIncompatible:
         if (!s.incompatible) {
           say(state, s.server.name + " set aside for good: " + failure);
         }
         s.incompatible = true;
         s.reason = failure;
-      } else if (!call->expired) {
-        setAside(state, call->server, failure);
-      }
-      for (std::size_t job : call->jobs) {
-        requeue(batch, job);
-      }
+        requeueAll(batch, call->jobs);
+        break;
+      case CallOutcome::kFailed:
+        if (!call->expired) {
+          setAside(state, call->server, failure);
+        }
+        requeueAll(batch, call->jobs);
+        break;
     }
     state.changed.notify_all();
   }
