@@ -14,6 +14,7 @@ add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=${PROJECT_NA
 find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_conversions lamarck_msgs roscpp)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(mujoco REQUIRED)
 find_package(glfw3 REQUIRED)
@@ -43,12 +44,16 @@ target_link_libraries(watch lamarck_sim_ros ${catkin_LIBRARIES})
 add_executable(evaluate src/evaluate_main.cpp)
 target_link_libraries(evaluate lamarck_sim_ros ${catkin_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
 
+# A configuration as the suite reads it (base files merged, every key), for scripts.
+add_executable(config src/config_main.cpp)
+target_link_libraries(config lamarck_sim_ros ${catkin_LIBRARIES} yaml-cpp CLI11::CLI11)
+
 # Offscreen pictures of a robot with MuJoCo's renderer: needs an X display (or xvfb-run -a).
 add_executable(render src/render_main.cpp src/offscreen_renderer.cpp src/render_scene.cpp)
 target_link_libraries(render lamarck_sim_ros ${catkin_LIBRARIES} mujoco::mujoco glfw PNG::PNG nlohmann_json::nlohmann_json
   CLI11::CLI11)
 
-install(TARGETS lamarck_sim_ros sim_server watch evaluate render
+install(TARGETS lamarck_sim_ros sim_server watch evaluate config render
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -63,6 +68,7 @@ install(DIRECTORY rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_render.py)
+  catkin_add_nosetests(test/test_config_command.py)
   # The fuzz targets over their corpus and past findings, without libFuzzer (docs/fuzzing.md).
   set(LAMARCK_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../test/fuzz)
   catkin_add_gtest(test_fuzz_corpus test/test_fuzz_corpus.cpp ${LAMARCK_FUZZ_DIR}/targets/body_checks.cpp

@@ -14,6 +14,7 @@
   <depend>libmujoco-dev</depend>
   <depend>libglfw3-dev</depend>
   <depend>libpng-dev</depend>
+  <depend>yaml-cpp</depend>
   <build_depend>nlohmann-json-dev</build_depend>
   <build_depend>cli11</build_depend>
   <exec_depend>rviz</exec_depend>

@@ -25,12 +25,13 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 python=/usr/bin/python3
 evaluate="${LAMARCK_EVALUATE:-$root/devel/lib/lamarck_sim/evaluate}"
+config_command="$(dirname "$evaluate")/config"
 testspeed="${MUJOCO_TESTSPEED:-$(command -v mujoco-testspeed || true)}"
 config="${BENCH_CONFIG:-$root/config/paper.yaml}"
 repeat="${BENCH_REPEAT:-3}"
 
-if [[ ! -x "$evaluate" ]]; then
-  echo "bench.sh: no evaluate binary at $evaluate (build the workspace or set LAMARCK_EVALUATE)" >&2
+if [[ ! -x "$evaluate" || ! -x "$config_command" ]]; then
+  echo "bench.sh: no evaluate and config binaries in $(dirname "$evaluate") (build the workspace or set LAMARCK_EVALUATE)" >&2
   exit 2
 fi
 if [[ -z "$testspeed" || ! -x "$testspeed" ]]; then
@@ -54,31 +55,8 @@ if [[ ${#robots[@]} -eq 0 ]]; then
   exit 2
 fi
 
-# The task duration of the configuration (following `base` files, default 40 s as in config.hpp).
-duration="$("$python" - "$config" <<'EOF'
-import os, sys, yaml
-
-def load(path, depth=0):
-    if depth > 8:
-        sys.exit("bench.sh: 'base' files nest too deeply at " + path)
-    with open(path) as f:
-        node = yaml.safe_load(f) or {}
-    base = node.get("base")
-    if base is None:
-        return node
-    merged = load(base if base.startswith("/") else os.path.join(os.path.dirname(path), base), depth + 1)
-    def merge(into, over):
-        for k, v in over.items():
-            if isinstance(v, dict) and isinstance(into.get(k), dict):
-                merge(into[k], v)
-            else:
-                into[k] = v
-    merge(merged, {k: v for k, v in node.items() if k != "base"})
-    return merged
-
-print(float((load(sys.argv[1]).get("task") or {}).get("duration", 40.0)))
-EOF
-)"
+# The task duration of the configuration as the suite reads it (base files merged, defaults).
+duration="$("$config_command" "$config" --key task.duration)"
 
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
