@@ -45,7 +45,7 @@ lamarck::TaskConfig taskFromMsg(const lamarck_msgs::TaskSettings& msg) {
   // The message carries the configuration's word; one the option lacks fails as validateTask does.
   if (!lamarck::enumFromName(msg.control_timing, task.control_timing)) {
     throw std::runtime_error("TaskSettings: control_timing is '" + msg.control_timing + "'; it must be " +
-                                lamarck::enumChoices<lamarck::ControlTiming>());
+                             lamarck::enumChoices<lamarck::ControlTiming>());
   }
   return task;
 }
@@ -107,39 +107,6 @@ lamarck::Motion motionFromMsg(const lamarck_msgs::Motion& msg) {
   motion.qpos_width = static_cast<int>(msg.qpos_width);
   motion.qpos = msg.qpos;
   return motion;
-}
-
-}  // namespace lamarck_conversions
-
-namespace lamarck_conversions {
-
-std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::string& key,
-                                      const std::vector<std::string>& fallback) {
-  std::vector<std::string> names;
-  if (nh.getParam(key, names)) {
-    return names;
-  }
-  std::string text;
-  if (!nh.getParam(key, text)) {
-    return fallback;
-  }
-  return splitNameList(text);
-}
-
-std::vector<std::string> splitNameList(const std::string& text) {
-  std::vector<std::string> names;
-  std::string current;
-  for (char c : text + ",") {
-    if (c == ',') {
-      if (!current.empty()) {
-        names.push_back(current);
-      }
-      current.clear();
-    } else if (c != '[' && c != ']' && c != ' ' && c != '\'' && c != '"') {
-      current += c;
-    }
-  }
-  return names;
 }
 
 }  // namespace lamarck_conversions

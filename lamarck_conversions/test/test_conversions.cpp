@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lamarck_conversions/conversions.hpp"
+#include "lamarck_conversions/parameters.hpp"
 #include "lamarck_core/robot_file.hpp"
 
 namespace {

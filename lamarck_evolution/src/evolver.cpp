@@ -10,6 +10,7 @@
 
 #include "lamarck_conversions/conversions.hpp"
 #include "lamarck_conversions/default_config.hpp"
+#include "lamarck_conversions/parameters.hpp"
 #include "lamarck_core/progress.hpp"
 
 namespace lamarck_evolution {
@@ -43,10 +44,7 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   // frozen learner is noticed; a dead one fails at once.
   dispatch_.first_deadline = 3600.0;
   dispatch_.deadline_floor = 60.0;
-  private_nh.param("learn_deadline_factor", dispatch_.deadline_factor, dispatch_.deadline_factor);
-  private_nh.param("learn_deadline_floor", dispatch_.deadline_floor, dispatch_.deadline_floor);
-  private_nh.param("learn_first_deadline", dispatch_.first_deadline, dispatch_.first_deadline);
-  private_nh.param("probe_period", dispatch_.probe_period, dispatch_.probe_period);
+  dispatch_ = lamarck_conversions::readDeadlines(private_nh, "learn_", dispatch_);
   private_nh.param("progress_min_interval", progress_min_interval_, kDefaultProgressMinInterval);
   private_nh.param("progress_max_interval", progress_max_interval_, kDefaultProgressMaxInterval);
   lamarck::ProgressClock(progress_min_interval_, progress_max_interval_, 0.0);  // throws on bad intervals
@@ -63,10 +61,6 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
     max_in_flight_ = config_.evolution.offspring;  // a whole generation
   }
   dispatch_.max_in_flight = max_in_flight_;
-  if (!(dispatch_.deadline_factor >= 1.0) || !(dispatch_.deadline_floor > 0.0) || !(dispatch_.first_deadline > 0.0) ||
-      !(dispatch_.probe_period > 0.0)) {
-    throw std::runtime_error("~learn_deadline_factor must be at least 1, the other periods positive");
-  }
   mode_ = lamarck::parseEvolutionMode(mode);
   seed_ = static_cast<std::uint64_t>(seed);
   config_yaml_ = lamarck::configToYaml(config_);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "lamarck_conversions/conversions.hpp"
+#include "lamarck_conversions/parameters.hpp"
 
 namespace lamarck_learning {
 
@@ -89,14 +90,10 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   if (calls_per_server_ < 1) {
     throw std::runtime_error("~calls_per_server must be at least 1");
   }
-  private_nh.param("deadline_factor", dispatch_.deadline_factor, dispatch_.deadline_factor);
-  private_nh.param("deadline_floor", dispatch_.deadline_floor, dispatch_.deadline_floor);
-  private_nh.param("first_deadline", dispatch_.first_deadline, dispatch_.first_deadline);
-  private_nh.param("probe_period", dispatch_.probe_period, dispatch_.probe_period);
+  dispatch_ = lamarck_conversions::readDeadlines(private_nh, "", dispatch_);
   private_nh.param("wait_log_period", dispatch_.log_period, dispatch_.log_period);
-  if (!(dispatch_.deadline_factor >= 1.0) || !(dispatch_.deadline_floor > 0.0) || !(dispatch_.first_deadline > 0.0) ||
-      !(dispatch_.probe_period > 0.0) || !(dispatch_.log_period > 0.0)) {
-    throw std::runtime_error("~deadline_factor must be at least 1, the other periods positive");
+  if (!(dispatch_.log_period > 0.0)) {
+    throw std::runtime_error("~wait_log_period must be positive");
   }
   service_ = nh.advertiseService("learn", &Learner::learn, this);
   std::string list;

@@ -1,5 +1,4 @@
-// Conversions between lamarck_msgs and the core's types, and name lists read from ROS
-// parameters.
+// Conversions between lamarck_msgs and the core's types (ROS parameters: parameters.hpp).
 #pragma once
 
 #include <lamarck_msgs/CpgWeights.h>
@@ -30,22 +29,5 @@ lamarck_msgs::Trajectory trajectoryToMsg(const lamarck::EvaluationResult& result
 
 lamarck_msgs::Motion motionToMsg(const lamarck::Motion& motion);
 lamarck::Motion motionFromMsg(const lamarck_msgs::Motion& msg);
-
-}  // namespace lamarck_conversions
-
-#include <ros/node_handle.h>
-
-#include <string>
-
-namespace lamarck_conversions {
-
-/// Reads a list of names from a parameter given either as a list (launch files, rosparam) or
-/// as one string "a,b" / "[a, b]" (the _param:=value form of the command line).
-std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::string& key,
-                                      const std::vector<std::string>& fallback);
-
-/// The names of one string "a,b" / "[a, b]" (readNameList's string form): split at commas, with
-/// brackets, spaces and quotes dropped and empty names left out.
-std::vector<std::string> splitNameList(const std::string& text);
 
 }  // namespace lamarck_conversions
