@@ -1,5 +1,7 @@
 #include "lamarck_conversions/conversions.hpp"
 
+#include <stdexcept>
+
 namespace lamarck_conversions {
 
 lamarck::Body bodyFromMsg(const lamarck_msgs::RobotBody& msg, int max_modules) {
@@ -29,7 +31,10 @@ lamarck_msgs::RobotBody bodyToMsg(const lamarck::Body& body) {
 
 lamarck::TaskConfig taskFromMsg(const lamarck_msgs::TaskSettings& msg) {
   lamarck::TaskConfig task;
-  task.kind = lamarck::taskKindFromName(msg.kind);
+  if (!lamarck::enumFromName(msg.kind, task.kind)) {
+    throw std::runtime_error("TaskSettings: kind is '" + msg.kind + "'; it must be " +
+                             lamarck::enumChoices<lamarck::TaskKind>());
+  }
   task.duration = msg.duration;
   task.control_rate = msg.control_rate;
   task.sample_rate = msg.sample_rate;
@@ -41,7 +46,11 @@ lamarck::TaskConfig taskFromMsg(const lamarck_msgs::TaskSettings& msg) {
   task.path_penalty = msg.path_penalty;
   task.steering_exponent = msg.steering_exponent;
   task.steering = msg.steering;
-  task.control_timing = msg.control_timing;
+  // The message carries the configuration's word; one the option lacks fails as validateTask does.
+  if (!lamarck::enumFromName(msg.control_timing, task.control_timing)) {
+    throw std::runtime_error("TaskSettings: control_timing is '" + msg.control_timing + "'; it must be " +
+                             lamarck::enumChoices<lamarck::ControlTiming>());
+  }
   task.heading = msg.heading;
   task.lateral_penalty = msg.lateral_penalty;
   return task;
@@ -49,7 +58,7 @@ lamarck::TaskConfig taskFromMsg(const lamarck_msgs::TaskSettings& msg) {
 
 lamarck_msgs::TaskSettings taskToMsg(const lamarck::TaskConfig& task) {
   lamarck_msgs::TaskSettings msg;
-  msg.kind = lamarck::taskKindName(task.kind);
+  msg.kind = lamarck::enumName(task.kind);
   msg.duration = task.duration;
   msg.control_rate = task.control_rate;
   msg.sample_rate = task.sample_rate;
@@ -63,7 +72,7 @@ lamarck_msgs::TaskSettings taskToMsg(const lamarck::TaskConfig& task) {
   msg.path_penalty = task.path_penalty;
   msg.steering_exponent = task.steering_exponent;
   msg.steering = task.steering;
-  msg.control_timing = task.control_timing;
+  msg.control_timing = lamarck::enumName(task.control_timing);
   msg.heading = task.heading;
   msg.lateral_penalty = task.lateral_penalty;
   return msg;
@@ -107,39 +116,6 @@ lamarck::Motion motionFromMsg(const lamarck_msgs::Motion& msg) {
   motion.qpos_width = static_cast<int>(msg.qpos_width);
   motion.qpos = msg.qpos;
   return motion;
-}
-
-}  // namespace lamarck_conversions
-
-namespace lamarck_conversions {
-
-std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::string& key,
-                                      const std::vector<std::string>& fallback) {
-  std::vector<std::string> names;
-  if (nh.getParam(key, names)) {
-    return names;
-  }
-  std::string text;
-  if (!nh.getParam(key, text)) {
-    return fallback;
-  }
-  return splitNameList(text);
-}
-
-std::vector<std::string> splitNameList(const std::string& text) {
-  std::vector<std::string> names;
-  std::string current;
-  for (char c : text + ",") {
-    if (c == ',') {
-      if (!current.empty()) {
-        names.push_back(current);
-      }
-      current.clear();
-    } else if (c != '[' && c != ']' && c != ' ' && c != '\'' && c != '"') {
-      current += c;
-    }
-  }
-  return names;
 }
 
 }  // namespace lamarck_conversions

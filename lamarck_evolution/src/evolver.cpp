@@ -12,6 +12,7 @@
 
 #include "lamarck_conversions/conversions.hpp"
 #include "lamarck_conversions/default_config.hpp"
+#include "lamarck_conversions/parameters.hpp"
 #include "lamarck_core/progress.hpp"
 #include "lamarck_core/request_cost.hpp"
 #include "lamarck_evolution/bag_repair.hpp"
@@ -88,15 +89,12 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   private_nh.param<std::string>("bag", bag, "");
   learners_ = lamarck_conversions::readNameList(private_nh, "learners", {"learn"});
   config_ = lamarck::loadConfig(config_path);
-  private_nh.param("max_in_flight", max_in_flight_, config_.evolution.max_in_flight);
+  private_nh.param("max_in_flight", max_in_flight_, 0);
   // A Learn request's deadline: the measured time of one learning times a factor, so that a
   // frozen learner is noticed; a dead one fails at once.
   dispatch_.first_deadline = 3600.0;
   dispatch_.deadline_floor = 60.0;
-  private_nh.param("learn_deadline_factor", dispatch_.deadline_factor, dispatch_.deadline_factor);
-  private_nh.param("learn_deadline_floor", dispatch_.deadline_floor, dispatch_.deadline_floor);
-  private_nh.param("learn_first_deadline", dispatch_.first_deadline, dispatch_.first_deadline);
-  private_nh.param("probe_period", dispatch_.probe_period, dispatch_.probe_period);
+  dispatch_ = lamarck_conversions::readDeadlines(private_nh, "learn_", dispatch_);
   private_nh.param("progress_min_interval", progress_min_interval_, kDefaultProgressMinInterval);
   private_nh.param("progress_max_interval", progress_max_interval_, kDefaultProgressMaxInterval);
   lamarck::ProgressClock(progress_min_interval_, progress_max_interval_, 0.0);  // throws on bad intervals
@@ -109,12 +107,10 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   if (seed < 0) {
     throw std::runtime_error("~seed must be non-negative");
   }
-  max_in_flight_ = std::max(1, max_in_flight_);
-  dispatch_.max_in_flight = max_in_flight_;
-  if (!(dispatch_.deadline_factor >= 1.0) || !(dispatch_.deadline_floor > 0.0) || !(dispatch_.first_deadline > 0.0) ||
-      !(dispatch_.probe_period > 0.0)) {
-    throw std::runtime_error("~learn_deadline_factor must be at least 1, the other periods positive");
+  if (max_in_flight_ <= 0) {
+    max_in_flight_ = config_.evolution.offspring;  // a whole generation
   }
+  dispatch_.max_in_flight = max_in_flight_;
   mode_ = lamarck::parseEvolutionMode(mode);
   seed_ = static_cast<std::uint64_t>(seed);
   config_yaml_ = lamarck::configToYaml(config_);
@@ -141,14 +137,13 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
       throw std::runtime_error("the bag " + bag + " holds no run information; not a run of this suite");
     }
     const lamarck_msgs::RunInfo& info = *previous_.info;
-    // Deployment settings (threads, max_in_flight) may differ: they change no result.
     std::string recorded_experiment;
     try {
-      recorded_experiment = lamarck::experimentYaml(lamarck::parseConfig(info.config_yaml));
+      recorded_experiment = lamarck::configToYaml(lamarck::parseRecordedConfig(info.config_yaml));
     } catch (const std::exception& e) {
       recorded_experiment = "unreadable: " + std::string(e.what());
     }
-    if (info.mode != mode || info.seed != seed_ || recorded_experiment != lamarck::experimentYaml(config_)) {
+    if (info.mode != mode || info.seed != seed_ || recorded_experiment != config_yaml_) {
       throw std::runtime_error("the bag " + bag + " holds a different run (mode " + info.mode + ", seed " +
                                std::to_string(info.seed) + ", or another configuration); give a new bag path");
     }

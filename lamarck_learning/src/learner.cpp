@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "lamarck_conversions/conversions.hpp"
+#include "lamarck_conversions/parameters.hpp"
 #include "lamarck_core/request_cost.hpp"
 
 namespace lamarck_learning {
@@ -90,18 +91,14 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   if (calls_per_server_ < 1) {
     throw std::runtime_error("~calls_per_server must be at least 1");
   }
-  private_nh.param("deadline_factor", dispatch_.deadline_factor, dispatch_.deadline_factor);
-  private_nh.param("deadline_floor", dispatch_.deadline_floor, dispatch_.deadline_floor);
-  private_nh.param("first_deadline", dispatch_.first_deadline, dispatch_.first_deadline);
-  private_nh.param("probe_period", dispatch_.probe_period, dispatch_.probe_period);
+  dispatch_ = lamarck_conversions::readDeadlines(private_nh, "", dispatch_);
   private_nh.param("wait_log_period", dispatch_.log_period, dispatch_.log_period);
   private_nh.param("max_learning_steps", max_learning_steps_, max_learning_steps_);
   if (!(max_learning_steps_ > 0.0)) {
     throw std::runtime_error("~max_learning_steps must be positive");
   }
-  if (!(dispatch_.deadline_factor >= 1.0) || !(dispatch_.deadline_floor > 0.0) || !(dispatch_.first_deadline > 0.0) ||
-      !(dispatch_.probe_period > 0.0) || !(dispatch_.log_period > 0.0)) {
-    throw std::runtime_error("~deadline_factor must be at least 1, the other periods positive");
+  if (!(dispatch_.log_period > 0.0)) {
+    throw std::runtime_error("~wait_log_period must be positive");
   }
   service_ = nh.advertiseService("learn", &Learner::learn, this);
   std::string list;
@@ -151,16 +148,13 @@ std::vector<lamarck::EvaluationResult> Learner::evaluate(const std::shared_ptr<c
   for (const auto& weights : batch) {
     jobs.push_back(EvaluationJob{context, weights});
   }
-  std::vector<long> by_server;
   EvaluationDispatcher::Hooks hooks;
   hooks.keep_going = []() { return ros::ok(); };
-  hooks.jobs_by_server = &by_server;
-  std::vector<lamarck::EvaluationResult> results =
-      dispatcher(context->task.duration, context->steps_per_evaluation).run(jobs, hooks);
-  for (std::size_t s = 0; s < by_server.size() && s < counts.size(); ++s) {
-    counts[s] += by_server[s];
+  auto done = dispatcher(context->task.duration, context->steps_per_evaluation).run(jobs, hooks);
+  for (std::size_t s = 0; s < done.jobs_by_server.size() && s < counts.size(); ++s) {
+    counts[s] += done.jobs_by_server[s];
   }
-  return results;
+  return std::move(done.results);
 }
 
 lamarck_msgs::Motion Learner::recordMotion(EvaluationContext context, const lamarck::LearningOutcome& outcome,
@@ -205,8 +199,13 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
     }
     const lamarck::Config& config = *settings.config;
     const lamarck::Body body = lamarck_conversions::bodyFromMsg(req.body, config.robot.max_modules);
-    const lamarck::TaskConfig task = lamarck_conversions::taskFromMsg(req.task);
-    lamarck::validateTask(task);
+    lamarck::TaskConfig task;
+    try {
+      task = lamarck_conversions::taskFromMsg(req.task);
+      lamarck::validateTask(task);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(e.what());  // a task that is not one is the request's fault
+    }
     if (!std::isfinite(req.motion_rate) || req.motion_rate < 0.0) {
       throw std::invalid_argument("motion_rate must be 0 (none) or positive");
     }

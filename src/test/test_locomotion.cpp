@@ -88,10 +88,10 @@ TEST(TaskSteering, UndirectedNeverSteersAndDirectedSteersTowardTheHeading) {
 }
 
 TEST(TaskKindNames, ReadFromTheConfigurationAndTheMessages) {
-  EXPECT_EQ(lamarck::taskKindFromName("undirected_locomotion"), TaskKind::kUndirectedLocomotion);
-  EXPECT_EQ(lamarck::taskKindName(TaskKind::kDirectedLocomotion), "directed_locomotion");
-  EXPECT_THROW(lamarck::taskKindFromName(""), std::invalid_argument);
-  EXPECT_THROW(lamarck::taskKindFromName("walk"), std::invalid_argument);
+  EXPECT_EQ(lamarck::parseEnum<TaskKind>("task.kind", "undirected_locomotion"), TaskKind::kUndirectedLocomotion);
+  EXPECT_EQ(lamarck::enumName(TaskKind::kDirectedLocomotion), "directed_locomotion");
+  EXPECT_THROW(lamarck::parseEnum<TaskKind>("task.kind", ""), std::runtime_error);
+  EXPECT_THROW(lamarck::parseEnum<TaskKind>("task.kind", "walk"), std::runtime_error);
   const lamarck::Config parsed = lamarck::parseConfig("task: {kind: directed_locomotion, heading: 0.5}");
   EXPECT_EQ(parsed.task.kind, TaskKind::kDirectedLocomotion);
   EXPECT_EQ(parsed.task.heading, 0.5);

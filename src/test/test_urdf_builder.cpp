@@ -137,7 +137,7 @@ TEST(UrdfBuilder, MujocoLoadsTheSimulatedRobot) {
 
 TEST(UrdfBuilder, MassesAndInertiasFollowTheSettings) {
   lamarck::Config config;
-  config.robot.root_body_mass = "modules";
+  config.robot.root_body_mass = lamarck::RootBodyMass::kModules;
   config.robot.inertia = lamarck::BodyInertia::kOriginal;
   const Models models = compileBoth(mixedBody(), config);
   expectSameRobot(models, 2);

@@ -100,6 +100,16 @@ class LearnerTest(unittest.TestCase):
                                          task=task))
         self.assertFalse(response.success)
         self.assertIn("duration", response.message)
+        self.assertEqual(response.failure, response.BAD_REQUEST)
+        self.assert_keeps_serving()
+
+        task = copy.deepcopy(self.task)
+        task.kind = "swim"
+        response = self.two(LearnRequest(settings=self.settings, body=self.body, inherited=self.brain, seed=1,
+                                         task=task))
+        self.assertFalse(response.success)
+        self.assertIn("kind is 'swim'", response.message)
+        self.assertEqual(response.failure, response.BAD_REQUEST)
         self.assert_keeps_serving()
 
         # The settings come with the request: none, malformed, or not matching their digest.

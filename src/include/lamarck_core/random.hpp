@@ -42,7 +42,7 @@ enum class RandomPurpose : std::uint64_t {
   kBodyMutation = 5,
   kBrainMutation = 6,
   kLearning = 7,
-  kTest = 8,
+  // 8 was a test-only purpose; it stays unused so that no stream of older runs changes.
   kInheritance = 9,  ///< whether a newborn's learned brain is written back (evolution.inheritance)
 };
 

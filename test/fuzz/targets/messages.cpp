@@ -164,10 +164,8 @@ int fuzzEvaluateRequest(const std::uint8_t* data, std::size_t size) {
   try {
     const lamarck::TaskConfig task = lamarck_conversions::taskFromMsg(req.task);
     lamarck::validateTask(task);
-  } catch (const std::invalid_argument&) {
-    // taskFromMsg's documented rejection of an unknown kind.
   } catch (const std::runtime_error&) {
-    // validateTask's documented rejection.
+    // The documented rejections: a word an option lacks (taskFromMsg), a bad value (validateTask).
   }
   try {
     const lamarck::Body body = lamarck_conversions::bodyFromMsg(req.body, kMaxModules);
