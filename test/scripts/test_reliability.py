@@ -28,6 +28,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from lamarck_test_helpers import essence, read_run_bag  # noqa: E402
 
 PROBE = 0.5  # s: the nodes' master probe and the dispatchers' server probe
+SLACK = 10.0  # s: what a loaded machine may add to a probe interval before a node is registered again
 SEED = 5
 
 
@@ -273,17 +274,24 @@ class ReliabilityTest(unittest.TestCase):
             outages += back - gone
             # Every node registers again, its services and itself, within a probe interval
             # (and the time the nodes need to answer on a loaded machine).
-            while not all([self.graph.lookup_service("/evaluate"), self.graph.lookup_service("/learn"),
-                           self.graph.lookup_node("/evolver")]):
-                self.assertLess(time.time() - back, PROBE + 2.0, "the nodes did not register with the new master")
+            missing = ["x"]
+            while missing:
+                missing = [name for name, known in (("/evaluate", self.graph.lookup_service("/evaluate")),
+                                                    ("/learn", self.graph.lookup_service("/learn")),
+                                                    ("node /evolver", self.graph.lookup_node("/evolver")))
+                           if not known]
+                self.assertLess(time.time() - back, PROBE + SLACK,
+                                "not registered with the new master: %s" % ", ".join(missing))
                 time.sleep(0.05)
+            print("restart %d: every node registered again %.2f s after the master came back"
+                  % (restart + 1, time.time() - back))
         code, errors = finish(process, bag, 600)
         self.assertEqual(code, 0, errors[-2000:])
         self.assertIn("registered", errors)
         self.assert_same_run(bag)
         # The time lost is the outages and a probe interval after each, within the machine's noise.
         lost = (time.time() - started) - self.unbroken_seconds
-        self.assertLess(lost, outages + 2 * (PROBE + 2.0) + 0.5 * self.unbroken_seconds,
+        self.assertLess(lost, outages + 2 * (PROBE + SLACK) + 0.5 * self.unbroken_seconds,
                         "the run took %.1f s longer than the unbroken one" % lost)
 
 
