@@ -7,7 +7,8 @@ namespace {
 /// Rounds of calls a server taking `jobs_per_call` at once needs for `jobs` jobs.
 double roundsFor(std::size_t jobs, int jobs_per_call) {
   const auto per_call = static_cast<std::size_t>(jobs_per_call);
-  return static_cast<double>((jobs + per_call - 1) / per_call);
+  const std::size_t rounds = (jobs + per_call - 1) / per_call;  // whole rounds: rounded up
+  return static_cast<double>(rounds);
 }
 
 }  // namespace
