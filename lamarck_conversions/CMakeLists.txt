@@ -11,15 +11,15 @@ add_compile_options(-Wall -Wextra)
 # carries the path of the tree it was built in.
 add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=${PROJECT_NAME}/)
 
-find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs roscpp roslib geometry_msgs visualization_msgs
-  tf2_ros)
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_msgs roscpp roslib geometry_msgs sensor_msgs
+  visualization_msgs tf2_ros)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(mujoco REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES lamarck_conversions
-  CATKIN_DEPENDS lamarck_core lamarck_msgs roscpp roslib geometry_msgs visualization_msgs tf2_ros
+  CATKIN_DEPENDS lamarck_core lamarck_msgs roscpp roslib geometry_msgs sensor_msgs visualization_msgs tf2_ros
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})

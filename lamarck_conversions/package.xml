@@ -13,6 +13,7 @@
   <depend>roscpp</depend>
   <depend>roslib</depend>
   <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>libmujoco-dev</depend>

@@ -11,7 +11,8 @@ add_compile_options(-Wall -Wextra)
 # carries the path of the tree it was built in.
 add_compile_options(-fmacro-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=${PROJECT_NAME}/)
 
-find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_conversions lamarck_msgs roscpp rosbag tf2_msgs visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS lamarck_core lamarck_conversions lamarck_msgs roscpp rosbag sensor_msgs std_msgs
+  tf2_msgs visualization_msgs)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
@@ -20,7 +21,8 @@ find_package(mujoco REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES lamarck_evolution_ros
-  CATKIN_DEPENDS lamarck_core lamarck_conversions lamarck_msgs roscpp rosbag tf2_msgs visualization_msgs)
+  CATKIN_DEPENDS lamarck_core lamarck_conversions lamarck_msgs roscpp rosbag sensor_msgs std_msgs tf2_msgs
+  visualization_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
@@ -36,6 +38,8 @@ add_executable(replay src/replay_main.cpp)
 target_link_libraries(replay lamarck_evolution_ros ${catkin_LIBRARIES} CLI11::CLI11)
 add_executable(export_replay src/export_replay_main.cpp)
 target_link_libraries(export_replay lamarck_evolution_ros ${catkin_LIBRARIES} CLI11::CLI11)
+add_executable(export_urdf src/export_urdf_main.cpp)
+target_link_libraries(export_urdf lamarck_evolution_ros ${catkin_LIBRARIES} CLI11::CLI11)
 
 add_executable(ted src/ted_main.cpp)
 target_link_libraries(ted ${catkin_LIBRARIES} CLI11::CLI11)
@@ -51,6 +55,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
   install(PROGRAMS scripts/env_loader.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
   catkin_install_python(PROGRAMS scripts/report.py scripts/export_robot scripts/progress_display.py
                         scripts/make_test_bags.py scripts/compare_body_variation scripts/plan_study
+                        scripts/play_replay
                         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   # report.py imports its package from beside itself, so it is installed beside it.
   install(DIRECTORY scripts/lamarck_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -68,7 +73,7 @@ if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report
   catkin_add_nosetests(test/test_body_variation.py)
 endif()
 
-install(TARGETS lamarck_evolution_ros evolver replay export_replay ted body_measures body_variation
+install(TARGETS lamarck_evolution_ros evolver replay export_replay export_urdf ted body_measures body_variation
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -12,6 +12,8 @@
   <depend>lamarck_msgs</depend>
   <depend>roscpp</depend>
   <depend>rosbag</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>tf2_msgs</depend>
   <depend>visualization_msgs</depend>
   <build_depend>nlohmann-json-dev</build_depend>
@@ -33,6 +35,7 @@
   <exec_depend>ffmpeg</exec_depend>
   <exec_depend>xvfb</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>python3-nose</test_depend>
   <test_depend>chromium-browser</test_depend>
 </package>

@@ -37,18 +37,24 @@ add_executable(sim_server src/sim_server_node.cpp)
 target_link_libraries(sim_server lamarck_sim_ros ${catkin_LIBRARIES})
 
 add_executable(watch src/watch_main.cpp)
-target_link_libraries(watch lamarck_sim_ros ${catkin_LIBRARIES})
+target_link_libraries(watch lamarck_sim_ros ${catkin_LIBRARIES} CLI11::CLI11)
 
 # A command that needs no ROS master.
 add_executable(evaluate src/evaluate_main.cpp)
 target_link_libraries(evaluate lamarck_sim_ros ${catkin_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
+
+# The URDF of a robot file's body: needs no ROS master.
+# (Target names are the workspace's: lamarck_evolution has an export_urdf for a run's bag.)
+add_executable(lamarck_sim_export_urdf src/export_urdf_main.cpp)
+set_target_properties(lamarck_sim_export_urdf PROPERTIES OUTPUT_NAME export_urdf)
+target_link_libraries(lamarck_sim_export_urdf lamarck_sim_ros ${catkin_LIBRARIES} CLI11::CLI11)
 
 # Offscreen pictures of a robot with MuJoCo's renderer: needs an X display (or xvfb-run -a).
 add_executable(render src/render_main.cpp src/offscreen_renderer.cpp src/render_scene.cpp)
 target_link_libraries(render lamarck_sim_ros ${catkin_LIBRARIES} mujoco::mujoco glfw PNG::PNG nlohmann_json::nlohmann_json
   CLI11::CLI11)
 
-install(TARGETS lamarck_sim_ros sim_server watch evaluate render
+install(TARGETS lamarck_sim_ros sim_server watch evaluate lamarck_sim_export_urdf render
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

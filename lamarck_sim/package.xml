@@ -17,6 +17,8 @@
   <build_depend>nlohmann-json-dev</build_depend>
   <build_depend>cli11</build_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <test_depend>liburdfdom-tools</test_depend>
   <test_depend>rosbash</test_depend>
   <test_depend>python3-nose</test_depend>
   <test_depend>python3-numpy</test_depend>

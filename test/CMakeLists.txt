@@ -1,12 +1,20 @@
 cmake_minimum_required(VERSION 3.10)
 project(lamarck_tests)
 
-find_package(catkin REQUIRED COMPONENTS lamarck_msgs)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(catkin REQUIRED COMPONENTS lamarck_msgs lamarck_conversions lamarck_evolution roscpp sensor_msgs tf2_ros)
 catkin_package()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(mujoco REQUIRED)
+  include_directories(${catkin_INCLUDE_DIRS})
+  # A rostest with a C++ test node of its own (it needs MuJoCo to compute the simulated poses).
+  add_rostest_gtest(test_robot_state robot_state.test src/test_robot_state.cpp)
+  target_link_libraries(test_robot_state ${catkin_LIBRARIES} mujoco::mujoco)
   file(GLOB LAMARCK_ROSTESTS ${CMAKE_CURRENT_SOURCE_DIR}/*.test)
+  list(REMOVE_ITEM LAMARCK_ROSTESTS ${CMAKE_CURRENT_SOURCE_DIR}/robot_state.test)
   foreach(test_file ${LAMARCK_ROSTESTS})
     add_rostest(${test_file})
   endforeach()

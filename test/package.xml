@@ -8,10 +8,17 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>lamarck_msgs</depend>
   <depend>lamarck_sim</depend>
+  <build_depend>lamarck_conversions</build_depend>
+  <build_depend>lamarck_evolution</build_depend>
+  <build_depend>roscpp</build_depend>
+  <build_depend>sensor_msgs</build_depend>
+  <build_depend>tf2_ros</build_depend>
+  <build_depend>libmujoco-dev</build_depend>
+  <test_depend>robot_state_publisher</test_depend>
+  <test_depend>liburdfdom-tools</test_depend>
   <!-- The tests' configurations are lamarck_core's; they start the nodes of these packages. -->
   <test_depend>lamarck_core</test_depend>
   <test_depend>lamarck_learning</test_depend>
-  <test_depend>lamarck_evolution</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rosbag</test_depend>

@@ -4,20 +4,25 @@
 
 namespace lamarck_conversions {
 
-ScenePublisher::ScenePublisher(ros::NodeHandle& nh, SceneFrames frames)
-    : markers_(nh.advertise<visualization_msgs::MarkerArray>("robot_markers", 10, true)), frames_(std::move(frames)) {}
+namespace {
+// Frames of a whole second at the highest frame rate, so that no subscriber misses one.
+constexpr std::uint32_t kQueue = 100;
+}  // namespace
 
-void ScenePublisher::publish(const mjModel_* model, const mjData_* data, const std::vector<lamarck::Vec2>& path,
-                             const std::vector<lamarck::Vec2>& targets, double target_tolerance, ros::Time stamp) {
-  if (stamp.isZero()) {
-    stamp = ros::Time::now();
-  }
-  publish(sceneMessages(model, data, path, targets, target_tolerance, stamp, frames_));
-}
+ScenePublisher::ScenePublisher(ros::NodeHandle& nh, SceneFrames frames)
+    : nh_(nh),
+      joints_(nh.advertise<sensor_msgs::JointState>("joint_states", kQueue)),
+      markers_(nh.advertise<visualization_msgs::MarkerArray>("robot_markers", kQueue)),
+      frames_(std::move(frames)) {}
+
+void ScenePublisher::describe(const std::string& urdf) { nh_.setParam("robot_description", urdf); }
 
 void ScenePublisher::publish(const SceneMessages& scene) {
-  broadcaster_.sendTransform(scene.frames);
-  markers_.publish(scene.markers);
+  broadcaster_.sendTransform(scene.base);
+  joints_.publish(scene.joints);
+  if (!scene.markers.markers.empty()) {
+    markers_.publish(scene.markers);
+  }
 }
 
 }  // namespace lamarck_conversions

@@ -1,12 +1,16 @@
 // replay RUN.bag [--best | --rank K | --id N] [--rate R] [--frame-rate F] [--inherited B] [--loop B]
+//        [--working-dir DIR]
 //
-// Plays an individual of a run's bag in rviz from its recorded motion, without simulating it:
-// a tf frame per module and the robot's markers, at real time or R times faster. A bag without
-// the individual's motion (recorded before motions were) is simulated again here, with the
-// configuration the bag records, and the replay says so.
+// Plays an individual of a run's bag in rviz from its recorded motion, without simulating it,
+// at real time or R times faster: the body's URDF as the parameter robot_description, its hinge
+// angles on joint_states (robot_state_publisher turns them into the links' tf frames), its
+// floating base as the transform world -> <prefix>core, and markers for its path and the
+// targets. A bag without the individual's motion (recorded before motions were) is simulated
+// again here, with the configuration the bag records, and the replay says so.
 #include <ros/ros.h>
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "lamarck_conversions/scene_publisher.hpp"
@@ -24,11 +28,13 @@ struct Options {
   double frame_rate = 30.0;
   bool inherited = false;
   bool loop = false;
+  std::string working_dir;
 };
 
 /// Plays the scene once from t = 0 to its end; false when ROS shut down on the way.
-bool playOnce(lamarck_evolution::ReplayScene& scene, lamarck_conversions::ScenePublisher& publisher,
-              const Options& options) {
+bool playOnce(lamarck_evolution::ReplayScene& scene, lamarck_conversions::SceneStream& stream,
+              lamarck_conversions::ScenePublisher& publisher, const Options& options) {
+  stream.restart();
   const ros::Time start = ros::Time::now();
   const ros::WallTime wall_start = ros::WallTime::now();
   const double speed = options.rate > 0.0 ? options.rate : 1.0;
@@ -44,9 +50,7 @@ bool playOnce(lamarck_evolution::ReplayScene& scene, lamarck_conversions::SceneP
     }
     scene.poseAt(t);
     // Stamped on the replay's own schedule: simulated time t shows at start + t / rate.
-    const lamarck_conversions::SceneMessages messages =
-        scene.messages(start + ros::Duration(t / speed), publisher.frames());
-    publisher.publish(messages);
+    publisher.publish(stream.next(scene.data(), start + ros::Duration(t / speed)));
   }
   return ros::ok();
 }
@@ -58,7 +62,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> args;
   ros::removeROSArgs(argc, argv, args);
   Options options;
-  CLI::App app{"Replay an individual of a run's bag in rviz (tf frames and markers) from its recorded motion"};
+  CLI::App app{
+      "Replay an individual of a run's bag from its recorded motion: robot_description, joint_states, the base on "
+      "tf, path and target markers"};
   app.add_option("bag", options.bag, "the run's bag")->required();
   // Unset values (rank 0, id -1) let a launch file pass all three.
   app.add_flag("--best", options.best, "the fittest individual of the last generation (the default)");
@@ -69,6 +75,8 @@ int main(int argc, char** argv) {
   app.add_option("--frame-rate", options.frame_rate, "frames per simulated second")->check(CLI::Range(1.0, 1000.0));
   app.add_option("--inherited", options.inherited, "true: the brain as born, before learning (simulated here)");
   app.add_option("--loop", options.loop, "true: play again from the start until stopped");
+  app.add_option("--working-dir", options.working_dir,
+                 "a relative bag path is taken from here (launch files pass the caller's directory)");
   std::vector<const char*> cli_args;
   for (const std::string& a : args) {
     cli_args.push_back(a.c_str());
@@ -81,6 +89,9 @@ int main(int argc, char** argv) {
   try {
     if (static_cast<int>(options.best) + static_cast<int>(options.rank > 0) + static_cast<int>(options.id >= 0) > 1) {
       throw std::invalid_argument("give one of --best, --rank K and --id N");
+    }
+    if (!options.working_dir.empty() && std::filesystem::path(options.bag).is_relative()) {
+      options.bag = (std::filesystem::path(options.working_dir) / options.bag).string();
     }
     const lamarck_evolution::ReplaySource source(options.bag);
     const lamarck_evolution::Selection selection =
@@ -98,9 +109,11 @@ int main(int argc, char** argv) {
     private_nh.param<std::string>("fixed_frame", frames.fixed_frame, frames.fixed_frame);
     private_nh.param<std::string>("frame_prefix", frames.prefix, lamarck_conversions::framePrefixOf(nh.getNamespace()));
     lamarck_conversions::ScenePublisher publisher(nh, frames);
+    publisher.describe(scene.urdf(frames.prefix));
+    lamarck_conversions::SceneStream stream = scene.stream(frames);
     // Give rviz and tf listeners a moment to connect before the first frame.
     ros::WallDuration(0.5).sleep();
-    while (playOnce(scene, publisher, options) && options.loop) {
+    while (playOnce(scene, stream, publisher, options) && options.loop) {
     }
     return 0;
   } catch (const std::exception& e) {

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "lamarck_conversions/conversions.hpp"
+#include "lamarck_core/urdf_builder.hpp"
 
 namespace lamarck_evolution {
 
@@ -36,7 +37,8 @@ ReplayScene::ReplayScene(const lamarck_msgs::Individual& individual,
     : simulator_(lamarck_conversions::bodyFromMsg(individual.body, config.robot.max_modules), config),
       recorded_fitness_(inherited ? individual.fitness_before : individual.fitness_after),
       motion_(chooseMotion(individual, recorded, config, inherited)),
-      task_(config.task) {
+      task_(config.task),
+      robot_(config.robot) {
   const std::string problem = motion_.problem();
   if (!problem.empty()) {
     throw std::runtime_error(problem);
@@ -95,18 +97,12 @@ void ReplayScene::poseAt(double t) {
   mj_kinematics(simulator_.model(), data_.get());
 }
 
-lamarck::Vec2 ReplayScene::core() const { return lamarck::corePosition(data_.get()); }
+lamarck_conversions::SceneStream ReplayScene::stream(const lamarck_conversions::SceneFrames& frames) const {
+  return lamarck_conversions::SceneStream(simulator_.model(), task_.targets, task_.target_tolerance, frames);
+}
 
-lamarck_conversions::SceneMessages ReplayScene::messages(const ros::Time& stamp,
-                                                         const lamarck_conversions::SceneFrames& frames) const {
-  std::vector<lamarck::Vec2> path;
-  const auto width = static_cast<std::size_t>(motion_.qpos_width);
-  for (std::size_t k = 0; k < motion_.samples() && motion_.times[k] < time_; ++k) {
-    path.push_back(lamarck::Vec2{motion_.qpos[k * width], motion_.qpos[k * width + 1]});
-  }
-  path.push_back(core());
-  return lamarck_conversions::sceneMessages(simulator_.model(), data_.get(), path, task_.targets,
-                                            task_.target_tolerance, stamp, frames);
+std::string ReplayScene::urdf(const std::string& link_prefix) const {
+  return lamarck::buildUrdf(simulator_.model(), robot_, link_prefix);
 }
 
 }  // namespace lamarck_evolution

@@ -5,6 +5,7 @@
 #include "lamarck_conversions/conversions.hpp"
 #include "lamarck_core/point_navigation.hpp"
 #include "lamarck_core/simulator.hpp"
+#include "lamarck_core/urdf_builder.hpp"
 
 namespace lamarck_sim {
 
@@ -149,12 +150,13 @@ bool SimServer::watch(lamarck_msgs::Watch::Request& req, lamarck_msgs::Watch::Re
     if (!std::isfinite(req.speed) || req.speed < 0.0) {
       throw std::invalid_argument("speed must be a non-negative number");
     }
-    std::vector<lamarck::Vec2> path;
+    // The URDF first, so that a robot_state_publisher or rviz started now shows this body.
+    scene_->describe(lamarck::buildUrdf(simulator.model(), config->robot, scene_->frames().prefix));
+    lamarck_conversions::SceneStream stream(simulator.model(), task.targets, task.target_tolerance, scene_->frames());
     const ros::WallTime start = ros::WallTime::now();
-    const auto on_frame = [&](const mjModel_* m, const mjData_* d) {
+    const auto on_frame = [&](const mjModel_* /*model*/, const mjData_* d) {
       const double t = lamarck::simulationTime(d);
-      path.push_back(lamarck::corePosition(d));
-      scene_->publish(m, d, path, task.targets, task.target_tolerance);
+      scene_->publish(stream.next(d, ros::Time::now()));
       if (req.speed > 0.0) {
         const ros::WallTime due = start + ros::WallDuration(t / req.speed);
         const ros::WallDuration wait = due - ros::WallTime::now();

@@ -1,9 +1,12 @@
-// watch ROBOT_FILE [--speed S] [--config FILE]
+// watch ROBOT_FILE [--speed S] [--config FILE] [--loop B] [--working-dir DIR]
 //
-// Asks a running sim_server (service "watch") to simulate a robot file live for rviz.
+// Asks a running sim_server (service "watch") to simulate a robot file live for rviz; with
+// --loop it walks again and again until stopped.
 #include <lamarck_msgs/Watch.h>
 #include <ros/ros.h>
 
+#include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "lamarck_conversions/conversions.hpp"
@@ -17,22 +20,31 @@ int main(int argc, char** argv) {
   std::string robot_path;
   std::string config_path;  // empty: the default configuration
   double speed = 1.0;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--speed" && i + 1 < args.size()) {
-      speed = std::stod(args[++i]);
-    } else if (args[i] == "--config" && i + 1 < args.size()) {
-      config_path = args[++i];
-    } else if (robot_path.empty()) {
-      robot_path = args[i];
-    } else {
-      std::cerr << "usage: watch ROBOT_FILE [--speed S] [--config FILE]\n";
-      return 2;
-    }
+  bool loop = false;
+  std::string working_dir;
+  CLI::App app{"Watch a robot file walk in rviz, simulated live by a running sim_server (service \"watch\")"};
+  app.add_option("robot", robot_path, "robot file (YAML: body and brain)")->required();
+  app.add_option("--speed", speed, "times real time (0: as fast as possible)")->check(CLI::NonNegativeNumber);
+  app.add_option("--config", config_path, "configuration file (default: config/paper.yaml of lamarck_core)");
+  app.add_option("--loop", loop, "true: walk again from the start until stopped");
+  app.add_option("--working-dir", working_dir,
+                 "relative paths are taken from here (launch files pass the caller's directory)");
+  std::vector<const char*> cli_args;
+  for (const std::string& a : args) {
+    cli_args.push_back(a.c_str());
   }
-  if (robot_path.empty()) {
-    std::cerr << "usage: watch ROBOT_FILE [--speed S] [--config FILE]\n";
-    return 2;
+  try {
+    app.parse(static_cast<int>(cli_args.size()), cli_args.data());
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
   }
+  const auto resolved = [&](const std::string& path) {
+    return working_dir.empty() || path.empty() || std::filesystem::path(path).is_absolute()
+               ? path
+               : (std::filesystem::path(working_dir) / path).string();
+  };
+  robot_path = resolved(robot_path);
+  config_path = resolved(config_path);
   try {
     const lamarck::Config config = lamarck::loadConfig(lamarck_conversions::configPathOrDefault(config_path));
     const lamarck::RobotFile robot = lamarck::loadRobotFile(robot_path);
@@ -48,13 +60,21 @@ int main(int argc, char** argv) {
       std::cerr << "watch: no sim_server offers the watch service\n";
       return 1;
     }
-    if (!ros::service::call("watch", srv)) {
-      std::cerr << "watch: the call failed\n";
-      return 1;
-    }
-    std::cout << (srv.response.success ? "fitness " + std::to_string(srv.response.fitness) : srv.response.message)
-              << std::endl;
-    return srv.response.success ? 0 : 1;
+    do {
+      if (!ros::service::call("watch", srv)) {
+        if (!ros::ok()) {
+          break;  // stopped during a walk
+        }
+        std::cerr << "watch: the call failed\n";
+        return 1;
+      }
+      if (!srv.response.success) {
+        std::cerr << "watch: " << srv.response.message << std::endl;
+        return 1;
+      }
+      std::cout << "fitness " << srv.response.fitness << std::endl;
+    } while (loop && ros::ok());
+    return 0;
   } catch (const std::exception& e) {
     std::cerr << "watch: " << e.what() << std::endl;
     return 2;

@@ -2,13 +2,17 @@
 """rostest: replaying a run's individuals from its bag, without simulation.
 
 A tiny Lamarckian run through the real nodes gives a bag with motions. The replay node on it
-publishes a tf frame for every module of the chosen body, and its core frame follows the
+sets the body's URDF as robot_description, and its floating base (world -> NS/core) follows the
 recorded trajectory sample for sample; on a copy of the bag without motions it simulates again
-(and says so) with the same result. export_replay writes /tf and markers in simulated time, and
-`rosbag play --clock` of it gives a tf listener the frames and /clock the bag's times. rviz with
-the shipped configuration, under Xvfb, shows the module colours during a replay."""
+(and says so) with the same result. export_replay writes each walk's URDF, joint states and
+base in simulated time, and play_replay of it (robot_state_publisher per walk, rosbag play
+--clock) gives a tf listener every module's frame and /clock the bag's times. rviz with the
+shipped configuration (a RobotModel display), under Xvfb, shows the module colours during a
+replay.launch. The module poses themselves are compared with the simulator's in
+robot_state.test."""
 import os
 import shutil
+import signal
 import subprocess
 import tempfile
 import time
@@ -17,7 +21,6 @@ import unittest
 import matplotlib.image
 import numpy
 import rosbag
-import rospkg
 import rospy
 import rostest
 import tf2_ros
@@ -91,7 +94,7 @@ class ReplayTest(unittest.TestCase):
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     def replay(self, bag, ns, *args):
-        recorder = FrameRecorder(ns + "/module_0")
+        recorder = FrameRecorder(ns + "/core")
         time.sleep(0.5)
         out = subprocess.run(["rosrun", "lamarck_evolution", "replay", bag, *args, "--frame-rate", str(FRAME_RATE),
                               "__ns:=/" + ns], capture_output=True, text=True, timeout=120)
@@ -148,9 +151,9 @@ class ReplayTest(unittest.TestCase):
         out, seen = self.replay(self.bag, "replay_best", "--best", "--rate", "2")
         self.assertIn("individual %d of generation %d" % (best, individual.generation), out)
         self.assertIn("no simulation", out)
+        description = rospy.get_param("/replay_best/robot_description")
         for m in range(len(individual.body.modules)):
-            self.assertTrue(self.tf.can_transform("world", "replay_best/module_%d" % m, rospy.Time(0),
-                                                  rospy.Duration(2.0)), "no frame for module %d" % m)
+            self.assertIn('<link name="replay_best/module_%d"/>' % m, description)
         self.assert_follows_recording(individual, self.motions[best], seen, 2.0)
 
     def test_replay_by_id_and_rank_and_a_clear_error(self):
@@ -175,21 +178,31 @@ class ReplayTest(unittest.TestCase):
         self.assertIn("simulated again", out)
         self.assert_follows_recording(self.individuals[best], self.motions[best], seen, 2.0)
 
-    def test_export_replay_bag_plays_with_rosbag(self):
+    def test_export_replay_bag_plays_with_robot_state_publisher(self):
         out_bag = os.path.join(self.dir, "replay.bag")
         subprocess.run(["rosrun", "lamarck_evolution", "export_replay", self.bag, "--best", "2", "--out", out_bag,
                         "--prefix", "exported/"], check=True, timeout=120)
         ranking = fittest(self.individuals, self.generations)
-        counts, end = {}, 0.0
+        counts, end, descriptions = {}, 0.0, {}
         with rosbag.Bag(out_bag) as bag:
             for topic, msg, stamp in bag.read_messages():
                 counts[topic] = counts.get(topic, 0) + 1
                 end = stamp.to_sec()
                 if topic == "/tf":
+                    self.assertEqual(len(msg.transforms), 1)
                     for t in msg.transforms:
                         self.assertEqual(t.header.stamp, stamp)
-        frames = sum(len(self.motions[i].time) for i in ranking[:2])
-        self.assertEqual(counts, {"/tf": frames, "/robot_markers": frames})
+                        self.assertTrue(t.child_frame_id.endswith("/core"), t.child_frame_id)
+                elif topic.endswith("/robot_description"):
+                    descriptions[topic] = msg.data
+        walks = [len(self.motions[i].time) for i in ranking[:2]]
+        self.assertEqual(counts, {"/tf": sum(walks), "/robot_markers": sum(walks),
+                                  "/exported/walk_1/robot_description": 1, "/exported/walk_2/robot_description": 1,
+                                  "/exported/walk_1/joint_states": walks[0],
+                                  "/exported/walk_2/joint_states": walks[1]})
+        for m in range(len(self.individuals[ranking[1]].body.modules)):
+            self.assertIn('<link name="exported/walk_2/module_%d"/>' % m,
+                          descriptions["/exported/walk_2/robot_description"])
         # Exporting over an existing file is refused and leaves it alone.
         again = subprocess.run(["rosrun", "lamarck_evolution", "export_replay", self.bag, "--out", out_bag],
                                capture_output=True, text=True, timeout=60)
@@ -198,15 +211,16 @@ class ReplayTest(unittest.TestCase):
 
         clocks = []
         clock = rospy.Subscriber("/clock", Clock, lambda msg: clocks.append(msg.clock.to_sec()))
-        subprocess.run(["rosbag", "play", "--clock", "-q", "-r", "4", out_bag], check=True, timeout=120)
+        subprocess.run(["rosrun", "lamarck_evolution", "play_replay", "--no-rviz", "--rate", "4", out_bag],
+                       check=True, timeout=120)
         clock.unregister()
+        self.assertFalse(rospy.has_param("/use_sim_time"), "play_replay left /use_sim_time set")
         for m in range(len(self.individuals[ranking[1]].body.modules)):
-            self.assertTrue(self.tf.can_transform("world", "exported/module_%d" % m, rospy.Time(0),
+            self.assertTrue(self.tf.can_transform("world", "exported/walk_2/module_%d" % m, rospy.Time(0),
                                                   rospy.Duration(2.0)), "no exported frame for module %d" % m)
         self.assertTrue(clocks, "rosbag play --clock published no clock")
         self.assertGreaterEqual(min(clocks), 1.0 - 1e-6)
         self.assertLessEqual(max(clocks), end + 1e-6)
-
 
     def test_rviz_with_the_shipped_configuration_shows_the_module_colours(self):
         shot = os.path.join(self.dir, "rviz.png")
@@ -221,12 +235,9 @@ class ReplayTest(unittest.TestCase):
                 break
             time.sleep(0.1)
         env = dict(os.environ, DISPLAY=display)
-        config = os.path.join(rospkg.RosPack().get_path("lamarck_sim"), "rviz", "watch.rviz")
-        # rviz and the replay in one namespace: the configuration's marker topic is relative.
-        rviz = subprocess.Popen(["rosrun", "rviz", "rviz", "-d", config, "__ns:=/viewed"], env=env,
-                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        replay = subprocess.Popen(["rosrun", "lamarck_evolution", "replay", self.bag, "--best", "--loop", "true",
-                                   "__ns:=/viewed"], stdout=subprocess.DEVNULL)
+        # replay.launch as a user starts it: replay, robot_state_publisher and rviz in one namespace.
+        replay = subprocess.Popen(["roslaunch", "lamarck_evolution", "replay.launch", "bag:=" + self.bag,
+                                   "ns:=viewed"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
             colours = {}
             grab_error = ""
@@ -243,7 +254,9 @@ class ReplayTest(unittest.TestCase):
                 if all(count > 20 for count in colours.values()):
                     break
         finally:
-            for process in (replay, rviz, xvfb):
+            replay.send_signal(signal.SIGINT)  # roslaunch stops its nodes on SIGINT
+            replay.wait(timeout=60)
+            for process in (xvfb,):
                 process.terminate()
                 process.wait(timeout=30)
         best = self.individuals[fittest(self.individuals, self.generations)[0]]
@@ -259,7 +272,8 @@ class ReplayTest(unittest.TestCase):
 
 
 def colour_counts(image):
-    """Pixels of each module colour (core yellow, brick red, hinge green) and of the targets
+    """Pixels of each module colour (core yellow, brick red, hinge green: the URDF's materials, drawn by
+    rviz's RobotModel display where robot_state_publisher puts the links) and of the targets
     (violet), by the ratios of their channels, which rviz's shading keeps. Only the right part of
     the window counts: the 3D view, not the panel's icons."""
     view = image[:, image.shape[1] // 3:, :]

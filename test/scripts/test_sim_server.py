@@ -12,6 +12,7 @@ import rospy
 import rostest
 from lamarck_msgs.msg import CpgWeights, Module
 from lamarck_msgs.srv import Evaluate, EvaluateRequest, ServerInfo, Watch, WatchRequest
+from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
 
@@ -143,32 +144,46 @@ class SimServerTest(unittest.TestCase):
         response = free(EvaluateRequest(settings=settings, body=body, brains=[brain] * 2, task=self.task))
         self.assertTrue(response.success, response.message)
 
-    def test_watch_publishes_frames_and_markers(self):
-        frames, arrays = set(), []
+    def test_watch_publishes_the_robot_for_robot_state_publisher(self):
+        frames, joint_states, arrays = set(), [], []
         tf_sub = rospy.Subscriber("/tf", TFMessage, lambda m: frames.update(t.child_frame_id for t in m.transforms))
+        joints_sub = rospy.Subscriber("joint_states", JointState, joint_states.append)
         marker_sub = rospy.Subscriber("robot_markers", MarkerArray, arrays.append)
         rospy.sleep(1.0)
         name, body, brain = self.plus
         response = self.watch(WatchRequest(body=body, brain=brain, task=self.task, speed=4.0))
         rospy.sleep(1.0)
-        tf_sub.unregister()
-        marker_sub.unregister()
+        for subscriber in (tf_sub, joints_sub, marker_sub):
+            subscriber.unregister()
         self.assertTrue(response.success, response.message)
         # The watched evaluation is the evaluation: same fitness as through Evaluate.
         evaluated = self.evaluate(self.request(body, [brain]))
         self.assertEqual(response.fitness, evaluated.fitness[0])
-        self.assertEqual(frames, {"module_%d" % i for i in range(len(body.modules))})
+        # The floating base only: robot_state_publisher computes the links from the URDF.
+        self.assertEqual(frames, {"core"})
+        description = rospy.get_param("robot_description")
+        for m in range(len(body.modules)):
+            self.assertIn('<link name="module_%d"/>' % m, description)
+        hinges = ["hinge_%d" % i for i, m in enumerate(body.modules) if m.type == Module.HINGE]
         # A frame every 1/30 s of simulated time, at 4x real time.
-        self.assertGreater(len(arrays), self.task.duration * 30 * 0.5)
-        last = arrays[-1].markers
-        # Every array replaces the whole scene: it starts by deleting what was there.
-        self.assertTrue(all(a.markers[0].action == Marker.DELETEALL for a in arrays))
-        boxes = [m for m in last if m.ns == "modules" and m.type == Marker.CUBE]
-        self.assertEqual(len(boxes), 1 + 3 * 4 + 4)  # core, 3 boxes per hinge, 4 bricks
-        self.assertEqual(len([m for m in last if m.ns == "targets"]), len(self.task.targets))
-        path = [m for m in last if m.ns == "path"]
-        self.assertEqual(len(path), 1)
-        self.assertGreater(len(path[0].points), 10)
+        self.assertGreater(len(joint_states), self.task.duration * 30 * 0.5)
+        self.assertTrue(all(sorted(j.name) == sorted(hinges) and len(j.position) == len(hinges) for j in joint_states))
+        self.assertGreater(max(abs(p) for j in joint_states for p in j.position), 0.01, "the hinges never moved")
+        # The markers are sent incrementally: a clear and the targets first, then a path segment
+        # per frame, the targets again once a second; no robot boxes.
+        self.assertEqual(arrays[0].markers[0].action, Marker.DELETEALL)
+        markers = [m for a in arrays for m in a.markers]
+        self.assertEqual(sum(m.action == Marker.DELETEALL for m in markers), 1)
+        self.assertEqual({m.ns for m in markers if m.action == Marker.ADD}, {"path", "targets"})
+        segments = [m for m in markers if m.ns == "path"]
+        self.assertEqual(len(segments), len(joint_states) - 1)
+        self.assertTrue(all(len(m.points) == 2 for m in segments))
+        self.assertEqual(len({m.id for m in segments}), len(segments))
+        for before, after in zip(segments, segments[1:]):
+            self.assertEqual(before.points[1], after.points[0])
+        targets = [m for m in markers if m.ns == "targets"]
+        self.assertGreaterEqual(len(targets), len(self.task.targets))
+        self.assertLess(len(targets), len(self.task.targets) * (self.task.duration + 2))
 
     def test_watch_rejects_bad_request(self):
         _, body, brain = self.plus

@@ -1,13 +1,16 @@
-// A simulated robot's state as the messages rviz shows: a tf frame per module (from the
-// "module_<i>" sites) and a MarkerArray that clears what an earlier robot left, then draws a box
-// per collision geom (coloured by module type), the path so far and the targets. Published live
+// A simulated robot's state as ROS shows it: the floating base as the transform
+// fixed_frame -> <prefix>core, the hinge angles as a sensor_msgs/JointState (from which
+// robot_state_publisher, given the body's URDF, computes every other link), and markers for
+// what the URDF does not hold: the path the core has walked and the targets. Published live
 // (ScenePublisher) or written to a bag (export_replay).
 #pragma once
 
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/time.h>
+#include <sensor_msgs/JointState.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,21 +22,47 @@ struct mjData_;
 namespace lamarck_conversions {
 
 struct SceneMessages {
-  std::vector<geometry_msgs::TransformStamped> frames;
-  visualization_msgs::MarkerArray markers;
+  geometry_msgs::TransformStamped base;     ///< fixed_frame -> <prefix>core
+  sensor_msgs::JointState joints;           ///< every hinge's angle, in the model's joint order
+  visualization_msgs::MarkerArray markers;  ///< only what changed since the last frame (may be empty)
 };
 
-/// Where the scene goes: the fixed frame every pose is given in, and a prefix put before every
-/// module frame's name and every marker namespace (so that several sessions share one graph).
+/// Where the scene goes: the fixed frame the base is given in, and a prefix put before the
+/// core's frame name (as before every link of the body's URDF) and every marker namespace, so
+/// that several robots share one graph.
 struct SceneFrames {
   std::string fixed_frame = "world";
   std::string prefix;
 };
 
-/// The scene of the state in `data` (its kinematics must be current), stamped `stamp`.
-SceneMessages sceneMessages(const mjModel_* model, const mjData_* data, const std::vector<lamarck::Vec2>& path,
-                            const std::vector<lamarck::Vec2>& targets, double target_tolerance, const ros::Time& stamp,
-                            const SceneFrames& frames);
+/// The messages of the successive frames of one body's walks. The markers are sent
+/// incrementally: the first frame of a walk clears what an earlier walk left and draws the
+/// targets, every later one adds the path's newest segment; the targets are drawn again once a
+/// second (of stamps), for viewers that join late.
+class SceneStream {
+ public:
+  SceneStream(const mjModel_* model, std::vector<lamarck::Vec2> targets, double target_tolerance, SceneFrames frames);
+
+  /// The next frame begins a new walk.
+  void restart();
+  /// The messages of the state in `data` (its kinematics must be current), stamped `stamp`.
+  SceneMessages next(const mjData_* data, const ros::Time& stamp);
+
+  const SceneFrames& frames() const { return frames_; }
+
+ private:
+  void addTargets(const ros::Time& stamp, visualization_msgs::MarkerArray& markers) const;
+
+  const mjModel_* model_;
+  std::vector<lamarck::Vec2> targets_;
+  double target_tolerance_;
+  SceneFrames frames_;
+  std::vector<int> hinge_joints_;
+  std::vector<std::string> hinge_names_;
+  std::optional<lamarck::Vec2> last_point_;
+  int segments_ = 0;
+  ros::Time targets_drawn_;
+};
 
 /// The frame prefix of a node in `ns`: "" in the root namespace, else the namespace without
 /// its leading slash and with a trailing one ("/lamarckian_1" gives "lamarckian_1/").

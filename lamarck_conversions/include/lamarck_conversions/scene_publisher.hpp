@@ -1,33 +1,32 @@
-// Publishes a simulated robot for rviz: the scene's tf frames and its MarkerArray (topic
-// "robot_markers" in the node handle's namespace).
+// Publishes a simulated robot for ROS tools, in the node handle's namespace: the parameter
+// "robot_description" (the body's URDF), "joint_states" (sensor_msgs/JointState) for
+// robot_state_publisher, the floating base on tf and "robot_markers" (the path and targets).
 #pragma once
 
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
-#include <vector>
+#include <string>
 
 #include "lamarck_conversions/scene_messages.hpp"
-#include "lamarck_core/config.hpp"
 
 namespace lamarck_conversions {
 
 class ScenePublisher {
  public:
-  ScenePublisher(ros::NodeHandle& nh, SceneFrames frames);
+  explicit ScenePublisher(ros::NodeHandle& nh, SceneFrames frames);
 
-  /// Publishes the state in `data` (its kinematics must be current), the path so far and the
-  /// targets, stamped `stamp` (now when not given).
-  void publish(const mjModel_* model, const mjData_* data, const std::vector<lamarck::Vec2>& path,
-               const std::vector<lamarck::Vec2>& targets, double target_tolerance, ros::Time stamp = ros::Time());
-
-  /// Publishes a scene made elsewhere (e.g. from a recorded motion).
+  /// Sets the parameter robot_description (read by robot_state_publisher and rviz when they start).
+  void describe(const std::string& urdf);
+  /// Publishes a frame's messages.
   void publish(const SceneMessages& scene);
 
   const SceneFrames& frames() const { return frames_; }
 
  private:
+  ros::NodeHandle nh_;
   tf2_ros::TransformBroadcaster broadcaster_;
+  ros::Publisher joints_;
   ros::Publisher markers_;
   SceneFrames frames_;
 };

@@ -41,11 +41,12 @@ class ReplayScene {
   std::vector<double> frameTimes(double frame_rate) const;
   /// Poses the robot as it was at simulated time t (clamped to the motion's span).
   void poseAt(double t);
-  /// The scene of the current pose: frames, boxes, the path up to the current time, targets.
-  lamarck_conversions::SceneMessages messages(const ros::Time& stamp,
-                                              const lamarck_conversions::SceneFrames& frames) const;
-  /// The core's position of the current pose.
-  lamarck::Vec2 core() const;
+  /// The state of the current pose (its kinematics current).
+  const mjData_* data() const { return data_.get(); }
+  /// The messages of successive frames of this body's walks among the task's targets.
+  lamarck_conversions::SceneStream stream(const lamarck_conversions::SceneFrames& frames) const;
+  /// The body's URDF, every link named with `link_prefix` first.
+  std::string urdf(const std::string& link_prefix) const;
 
  private:
   /// The recorded motion when usable, else a simulation's; sets note_.
@@ -58,6 +59,7 @@ class ReplayScene {
   std::string note_;
   lamarck::Motion motion_;
   lamarck::TaskConfig task_;
+  lamarck::RobotConfig robot_;
   struct DataDeleter {
     void operator()(mjData_* d) const;
   };

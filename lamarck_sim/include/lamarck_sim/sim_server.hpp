@@ -1,5 +1,5 @@
 // The simulation service: Evaluate (a batch of brains on one body), Watch (one brain, published
-// live for rviz) and ServerInfo (threads and limits, for learners). The settings that decide a
+// live for rviz and robot_state_publisher: robot_description, joint_states, the base on tf) and ServerInfo (threads and limits, for learners). The settings that decide a
 // result come with each request; the server keeps only deployment parameters. A bad request is
 // answered with success = false and a message.
 #pragma once
