@@ -65,6 +65,8 @@
       <param name="mode" value="$(arg mode)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="bag" value="$(arg bag)"/>
+      <!-- Relative config:= and bag:= are the caller's, not roslaunch's (~/.ros). -->
+      <param name="working_dir" value="$(env PWD)"/>
       <rosparam param="learners" subst_value="true">[/$(arg ns)/host_a/learn, /$(arg ns)/host_b/learn]</rosparam>
     </node>
   </group>

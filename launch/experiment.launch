@@ -26,6 +26,8 @@
       <param name="mode" value="$(arg mode)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="bag" value="$(arg bag)"/>
+      <!-- Relative config:= and bag:= are the caller's, not roslaunch's (~/.ros). -->
+      <param name="working_dir" value="$(env PWD)"/>
       <param name="progress_min_interval" value="$(arg progress_min_interval)"/>
       <param name="progress_max_interval" value="$(arg progress_max_interval)"/>
       <rosparam param="learners" subst_value="true">[/$(arg ns)/learn]</rosparam>

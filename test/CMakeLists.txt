@@ -20,4 +20,8 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # A clean clone's install space, built and run on its own (minutes: it builds the whole suite).
   catkin_add_nosetests(test_install_space.py TIMEOUT 3600)
+  # Every installed command answers --help.
+  catkin_add_nosetests(test_help.py)
+  # watch.launch with relative paths, and staying up after its walk.
+  catkin_add_nosetests(test_watch_launch.py)
 endif()

@@ -9,6 +9,11 @@
 # lamarck_evolution/scripts/ of the repository, which is the workspace or sits in its src/).
 # Every host needs the suite at the same path, built the same way.
 set -e
+if [ "${1:-}" = "--help" ] || [ "${1:-}" = "-h" ] || [ $# -eq 0 ]; then
+  echo "usage: env_loader.sh COMMAND [ARG ...]: runs COMMAND in the suite's workspace (LAMARCK_SETUP or the nearest setup.bash)"
+  [ $# -eq 0 ] && exit 2
+  exit 0
+fi
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 setup="${LAMARCK_SETUP:-}"
 if [ -z "$setup" ]; then

@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "lamarck_conversions/command_help.hpp"
 #include "lamarck_core/morphology.hpp"
 #include "lamarck_core/tree_edit_distance.hpp"
 
@@ -31,7 +32,14 @@ nlohmann::json traitsToJson(const lamarck::MorphologicalTraits& t) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (lamarck_conversions::printHelpIfAsked(
+          argc, argv,
+          "usage: body_measures < REQUEST.json > ANSWER.json\n"
+          "The eight morphological traits of bodies, the tree edit distances of pairs and the diversity of\n"
+          "populations, as JSON (see the head of lamarck_evolution/src/body_measures_main.cpp).\n")) {
+    return 0;
+  }
   try {
     const nlohmann::json request = nlohmann::json::parse(std::cin);
     std::map<std::string, lamarck::Body> bodies;

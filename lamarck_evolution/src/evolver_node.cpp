@@ -1,13 +1,40 @@
-// Runs one evolution; see lamarck_evolution/evolver.hpp.
+// Runs one evolution; see lamarck_evolution/evolver.hpp. ~working_dir (launch files pass the
+// caller's directory) is where relative paths (~config, ~bag) are taken from; without it they
+// are taken from the node's own working directory (roslaunch's: ~/.ros).
 #include <ros/ros.h>
 
+#include <filesystem>
+
+#include "lamarck_conversions/command_help.hpp"
 #include "lamarck_evolution/evolver.hpp"
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: rosrun lamarck_evolution evolver _config:=FILE _mode:=MODE _seed:=N _bag:=RUN.bag _learners:=[NS/learn]\n"
+    "Runs one evolution (mode lamarckian, darwinian, fixed_body_lamarckian or fixed_body_darwinian) on the\n"
+    "given learners and records it in the bag. Other parameters: ~working_dir (relative paths are taken from\n"
+    "it), ~max_in_flight, ~learn_deadline_factor, ~learn_deadline_floor, ~learn_first_deadline, ~probe_period,\n"
+    "~progress_min_interval, ~progress_max_interval. See lamarck_evolution/evolver.hpp.\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (lamarck_conversions::printHelpIfAsked(argc, argv, kUsage)) {
+    return 0;
+  }
   ros::init(argc, argv, "evolver");
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
   try {
+    std::string working_dir;
+    if (private_nh.getParam("working_dir", working_dir) && !working_dir.empty()) {
+      std::error_code error;
+      std::filesystem::current_path(working_dir, error);
+      if (error) {
+        throw std::runtime_error("~working_dir " + working_dir + ": " + error.message());
+      }
+    }
     lamarck_evolution::Evolver evolver(nh, private_nh);
     ros::AsyncSpinner spinner(1);
     spinner.start();

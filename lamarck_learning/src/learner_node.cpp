@@ -1,9 +1,23 @@
 // Serves Learn; see lamarck_learning/learner.hpp.
 #include <ros/ros.h>
 
+#include "lamarck_conversions/command_help.hpp"
 #include "lamarck_learning/learner.hpp"
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: rosrun lamarck_learning learner _sim_servers:=[NS/evaluate, ...] [_param:=value ...]\n"
+    "Serves learn: learns a body's brain with RevDE on the given sim servers.\n"
+    "Parameters: ~sim_servers, ~parallel_requests (4), ~calls_per_server, ~startup_timeout, ~deadline_factor,\n"
+    "~deadline_floor, ~first_deadline, ~probe_period, ~wait_log_period. See lamarck_learning/learner.hpp.\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (lamarck_conversions::printHelpIfAsked(argc, argv, kUsage)) {
+    return 0;
+  }
   ros::init(argc, argv, "learner");
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");

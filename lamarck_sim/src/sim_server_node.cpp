@@ -3,9 +3,24 @@
 
 #include <algorithm>
 
+#include "lamarck_conversions/command_help.hpp"
 #include "lamarck_sim/sim_server.hpp"
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: rosrun lamarck_sim sim_server [_threads:=N] [_config:=FILE] [_param:=value ...]\n"
+    "Serves evaluate (a batch of brains on one body), watch (one brain live for rviz) and server_info.\n"
+    "Parameters: ~threads (0: every core), ~parallel_requests (4), ~max_vectors, ~max_simulated_seconds,\n"
+    "~frame_rate (Hz of watched frames), ~fixed_frame, ~frame_prefix, ~config (pins the server to a file's\n"
+    "settings). See lamarck_sim/sim_server.hpp.\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (lamarck_conversions::printHelpIfAsked(argc, argv, kUsage)) {
+    return 0;
+  }
   ros::init(argc, argv, "sim_server");
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
