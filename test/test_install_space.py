@@ -26,10 +26,20 @@ BUILD_TIMEOUT = 3600  # seconds: the whole suite, built on two cores
 RUN_TIMEOUT = 900  # seconds: the tiny evolution of config/test_evolution.yaml
 LAUNCH_FILES = sorted(p.name for p in (ROOT / "launch").glob("*.launch"))
 # Launch arguments without a default.
-REQUIRED_ARGS = {"experiment.launch": ["mode:=lamarckian"], "replay.launch": ["bag:=none.bag"]}
+# (replay.launch's bag: written by the test, as the launch file reads the body's URDF from it.)
+REQUIRED_ARGS = {"experiment.launch": ["mode:=lamarckian"], "replay.launch": ["bag:=REPLAYABLE_BAG"]}
 # Launch files whose nodes read no experiment file: replay takes the run's settings from its bag,
 # and watch's command sends its --config's settings with its request.
 WITHOUT_CONFIG = {"replay.launch", "watch.launch"}
+
+
+def write_replayable_bag(path):
+    """The least a run's bag needs for a replay: the run's configuration and one individual."""
+    from lamarck_msgs.msg import Individual, Module, RobotBody, RunInfo
+    with rosbag.Bag(str(path), "w") as bag:
+        bag.write("/lamarck/run_info", RunInfo(config_yaml=(ROOT / "config" / "paper.yaml").read_text()))
+        core = Module(type=Module.CORE, parent=-1)
+        bag.write("/lamarck/individuals", Individual(id=0, body=RobotBody(modules=[core])))
 
 
 def free_port():
@@ -135,8 +145,10 @@ class InstallSpaceTest(unittest.TestCase):
         self.assertEqual(offenders, [])
 
     def test_launch_files_resolve_in_the_install_space(self):
+        bag = self.tmp / "replayable.bag"
+        write_replayable_bag(bag)
         for name in LAUNCH_FILES:
-            args = " ".join(REQUIRED_ARGS.get(name, []))
+            args = " ".join(REQUIRED_ARGS.get(name, [])).replace("REPLAYABLE_BAG", str(bag))
             files = self.run_installed(f"roslaunch --files lamarck_evolution {name} {args}")
             self.assertEqual(files.returncode, 0, files.stdout + files.stderr)
             paths = files.stdout.split()
