@@ -24,7 +24,8 @@ def commands(package):
     for directory in find_in_workspaces(search_dirs=["libexec"], project=package):
         for name in sorted(os.listdir(directory)):
             path = os.path.join(directory, name)
-            if os.path.isfile(path) and os.access(path, os.X_OK):
+            # test_*: GoogleTest binaries that `catkin_make tests` puts beside the commands (not installed).
+            if os.path.isfile(path) and os.access(path, os.X_OK) and not name.startswith("test_"):
                 found.setdefault(name, path)
     return found
 
