@@ -14,6 +14,8 @@
   <depend>rosbag</depend>
   <depend>roslz4</depend>
   <build_depend>libbz2-dev</build_depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>tf2_msgs</depend>
   <depend>visualization_msgs</depend>
   <build_depend>nlohmann-json-dev</build_depend>
@@ -35,6 +37,7 @@
   <exec_depend>ffmpeg</exec_depend>
   <exec_depend>xvfb</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>python3-nose</test_depend>
   <test_depend>chromium-browser</test_depend>
 </package>
