@@ -61,6 +61,7 @@ if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report
   catkin_add_nosetests(test/test_report.py)
   catkin_add_nosetests(test/test_ted_command.py)
   catkin_add_nosetests(test/test_report_page.py)
+  catkin_add_nosetests(test/test_report_truth.py)
   catkin_add_nosetests(test/test_progress_display.py)
   catkin_add_nosetests(test/test_findings.py)
   # Starts real runs through scripts/run_study.sh (the repository's, beside the package).

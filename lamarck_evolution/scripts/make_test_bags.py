@@ -5,7 +5,7 @@ testing report.py without running a simulation.
     make_test_bags.py --out DIR [--runs 2] [--population 8] [--offspring 4]
                       [--generations 5] [--seed 1]
                       [--systems lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian]
-                      [--no-effect] [--trait-shift TRAIT=VALUE ...]
+                      [--no-effect] [--trait-shift TRAIT=VALUE ...] [--no-motions]
 
 Writes DIR/<mode>_<run>.bag. The numbers come from a small seeded model, not from physics:
 each body has a learning potential (the fitness that learning adds) and a number of hinges
@@ -30,12 +30,13 @@ import rosbag
 import yaml
 from genpy import Time
 from geometry_msgs.msg import Point
-from lamarck_msgs.msg import (CpgWeights, Generation, Individual, Module, MorphologicalTraits,
-                              RobotBody, RunInfo, Trajectory)
+from lamarck_msgs.msg import (CpgWeights, Generation, Individual, Module, MorphologicalTraits, Motion,
+                              RecordedMotion, RobotBody, RunInfo, Trajectory)
 
 MODES = ("lamarckian", "darwinian", "fixed_body_lamarckian", "fixed_body_darwinian")
 TARGETS = [[1.0, -1.0], [0.0, -2.0]]
 SAMPLE_RATE = 5.0
+MOTION_RATE = 25.0                 # recording.motion_rate of the evolver's default
 GRID_SIZE = 3
 CORE_SLOT_CELLS = ((1, 0), (0, -1), (-1, 0), (0, 1))   # core slots front, right, back, left
 # The order of MorphologicalTraits (and of lamarck_report.morphology.TRAITS).
@@ -51,6 +52,7 @@ class Settings:
     revde_population: int = 10
     revde_iterations: int = 3
     samples: int = 20             # trajectory samples per robot
+    motions: bool = True          # record each individual's motion (off: a bag of before motions were)
     # The planted effects: Lamarckian newborns start from their parents' learned fitness (off:
     # from their inherited fitness, as Darwinian ones), and shifts added to Lamarckian traits.
     lamarckian_advantage: bool = True
@@ -98,7 +100,7 @@ def config_yaml(settings, mode):
     config = {
         "mode": mode,
         "task": {"duration": settings.samples / SAMPLE_RATE, "sample_rate": SAMPLE_RATE,
-                 "targets": TARGETS, "target_tolerance": 0.1},
+                 "targets": TARGETS, "target_tolerance": 0.1, "path_penalty": 0.1},
         "revde": {"population": settings.revde_population,
                   "iterations": settings.revde_iterations},
         "evolution": {"population": settings.population, "offspring": settings.offspring,
@@ -193,6 +195,26 @@ def trajectory_message(rng, robot, settings):
     return Trajectory(time=time, core=core, qpos_width=7 + robot.hinges, qpos=qpos)
 
 
+def motion_message(robot, trajectory):
+    """The individual's whole state at MOTION_RATE over its trajectory's span: the trajectory's
+    states linearly interpolated (the synthetic robot turns only about z, so its quaternion stays
+    the identity)."""
+    width = trajectory.qpos_width
+    times = list(trajectory.time)
+    count = int(round((times[-1] - times[0]) * MOTION_RATE)) + 1 if times else 0
+    qpos = []
+    for k in range(count):
+        t = times[0] + k / MOTION_RATE
+        i = min(max(0, int(t * SAMPLE_RATE)), len(times) - 2) if len(times) > 1 else 0
+        share = (t - times[i]) * SAMPLE_RATE if len(times) > 1 else 0.0
+        a = trajectory.qpos[i * width:(i + 1) * width]
+        b = trajectory.qpos[(i + 1) * width:(i + 2) * width] if len(times) > 1 else a
+        qpos += [x + share * (y - x) for x, y in zip(a, b)]
+    motion = Motion(rate=MOTION_RATE, time=[times[0] + k / MOTION_RATE for k in range(count)], qpos_width=width,
+                    qpos=qpos)
+    return RecordedMotion(id=robot.id, motion=motion)
+
+
 def individual_message(rng, robot, settings):
     weights = [rng.uniform(-1, 1) for _ in range(robot.hinges)]
     learned = [w + rng.gauss(0, 0.2) for w in weights] if robot.hinges else []
@@ -261,6 +283,8 @@ def write_run(path, mode, seed, settings, duplicate=False):
                 messages.append(individual_message(rng, robot, settings))
             rng.shuffle(messages)                     # completion order, not id order
             for message in messages:
+                if settings.motions:  # the evolver writes an individual's motion just before it
+                    bag.write("/lamarck/motions", motion_message(message, message.trajectory), stamp())
                 bag.write("/lamarck/individuals", message, stamp())
             population = select(population + born, settings.population)
             evaluations += sum(r.evaluations for r in born)
@@ -299,6 +323,7 @@ def main():
     parser.add_argument("--offspring", type=int, default=Settings.offspring)
     parser.add_argument("--generations", type=int, default=Settings.generations)
     parser.add_argument("--samples", type=int, default=Settings.samples)
+    parser.add_argument("--no-motions", action="store_true", help="record no motions (a bag of an early version)")
     parser.add_argument("--duplicate", action="store_true",
                         help="record one individual twice in each system's first run")
     parser.add_argument("--no-effect", action="store_true",
@@ -319,7 +344,7 @@ def main():
             parser.error(f"--trait-shift: '{item}' is not TRAIT=NUMBER")
     settings = Settings(population=args.population, offspring=args.offspring,
                         generations=args.generations, samples=args.samples,
-                        lamarckian_advantage=not args.no_effect, trait_shift=shifts)
+                        lamarckian_advantage=not args.no_effect, trait_shift=shifts, motions=not args.no_motions)
     for truth in make_bags(args.out, args.runs, args.systems, args.seed, settings,
                            args.duplicate):
         print(truth.bag)

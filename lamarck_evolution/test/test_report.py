@@ -95,7 +95,12 @@ class ReportOnThreeSystems(unittest.TestCase):
             for r in listed:
                 self.assertEqual(r["replay"],
                                  f"roslaunch lamarck_evolution replay.launch bag:={r['bag']} id:={r['id']}")
-                self.assertIn(r["replay"], page)
+                self.assertIn(f"<td title='{r['bag']}'><code>{Path(r['bag']).name}</code></td>", page)
+        # The page names each bag's path once, in its list of bags, and gives the best robot's replay
+        # command whole.
+        for bag in {r["bag"] for r in rows}:
+            self.assertEqual(page.count(f"<code>{bag}</code>"), 1, bag)
+        self.assertIn(rows[0]["replay"], page)
 
     def test_counts(self):
         for mode, truths in self.groups.items():

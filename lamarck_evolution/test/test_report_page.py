@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """The report's page in a real browser: headless Chromium opens index.html of a report on
 synthetic bags of all four systems; every figure on the page must load, no figure may be
-empty (a single colour), and the video of each system's best robot lasts its recorded path."""
+empty (a single colour), the page is valid HTML (tidy), and the video of each system's best robot
+is drawn from its recorded motion and lasts its recorded path."""
 import importlib.util
+import json
 import re
 import shutil
 import subprocess
@@ -62,9 +64,17 @@ class ReportPageTest(unittest.TestCase):
                 source = re.search(r'src="([^"]+)"', img).group(1)
                 pixels = mpimg.imread(str(out / source))
                 self.assertGreater(float(np.std(pixels)), 0.01, f"{source} is a single colour")
-            # The videos: one per system, as long as the recorded path (8 samples at 5 Hz: 1.4 s).
+            # The page with its videos is valid HTML.
+            tidy = subprocess.run(["tidy", "-q", "-e", str(page)], capture_output=True, text=True, timeout=60)
+            self.assertEqual((tidy.stdout + tidy.stderr).strip(), "")
+            # The videos: one per system, drawn from the recorded motion (25 Hz over the 1.4 s of the
+            # 8 samples at 5 Hz: 36 frames), as long as the recorded path.
             videos = re.findall(r"<video[^>]*src=\"([^\"]+)\"", html)
             self.assertEqual(sorted(videos), sorted(f"best_{mode}.mp4" for mode in make_test_bags.MODES))
+            summary = json.loads((out / "summary.json").read_text())
+            for video in summary["videos"]:
+                self.assertEqual(video["source"], "its recorded motion (25 Hz)")
+                self.assertEqual((video["frames"], video["rate"]), (36, 25.0))
             for video in videos:
                 probe = subprocess.run(["ffprobe", "-v", "error", "-show_entries", "format=duration", "-of",
                                         "default=noprint_wrappers=1:nokey=1", str(out / video)],

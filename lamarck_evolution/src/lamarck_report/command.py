@@ -11,13 +11,15 @@ from typing import Callable, Optional, Sequence
 from . import best_robots as report_best
 from . import findings as paper_findings
 from . import morphology as report_morphology
-from . import pictures
-from .figures import (Figure, plot_fitness, plot_learning_delta, plot_newborn_before,
+from . import pictures, video
+from .figures import (Figure, task_settings, plot_fitness, plot_learning_delta, plot_newborn_before,
                       plot_parents_offspring, plot_trajectories)
-from .page import (TABLE_HEADER, TEST_HEADER, findings, json_clean, markdown_table,
+from .overview import controls_note
+from .page import (TABLE_HEADER, TEST_HEADER, finding_rows, findings, json_clean, markdown_table,
                    method_text, table_rows, test_rows, write_html, write_markdown)
 from .plotting import plt
 from .runs import Notes, ReportError, read_run
+from .scale import fitness_scale
 from .stats import (CONFIDENCE, TEST_METHOD, efficiency, group_systems,
                     learning_delta_summary, run_tests, system_summary)
 
@@ -39,9 +41,17 @@ def draw_figure(name: str, notes: Notes, plot: Callable[..., Optional[Figure]], 
     return figure
 
 
-def make_report(bags: Sequence[str | Path], out: Path, video: bool = False, robot_pictures: bool = True) -> dict:
+def run_scale(runs: list, notes: Notes) -> Optional[dict]:
+    """The fitness scale of the runs' task; noted when the runs' tasks give different scales."""
+    scales = [fitness_scale(task_settings(run.config)) for run in runs]
+    if any(scale != scales[0] for scale in scales[1:]):
+        notes.add("the runs were recorded with different task settings: the fitness scale is that of the first bag")
+    return scales[0] if scales else None
+
+
+def make_report(bags: Sequence[str | Path], out: Path, make_video: bool = False, robot_pictures: bool = True) -> dict:
     """Read the bags, write figures and pages into `out`, return the summary dict. With
-    `video`, also an MP4 of the best robot of each system; `robot_pictures` renders the best
+    `make_video`, also an MP4 of the best robot of each system; `robot_pictures` renders the best
     robots (MuJoCo, offscreen)."""
     notes = Notes()
     runs = [read_run(Path(bag), notes) for bag in bags]
@@ -72,9 +82,10 @@ def make_report(bags: Sequence[str | Path], out: Path, video: bool = False, robo
                 draw_figure("PCA of the traits", notes, report_morphology.plot_pca, systems, out)]
     if robot_pictures:
         figures.append(draw_figure("best robots", notes, pictures.plot_best_robots, systems, out, notes))
-    videos = pictures.write_video(systems, out, notes) if video else []
+    videos = video.write_video(systems, out, notes) if make_video else []
     summary = {
         "bags": [str(b) for b in bags],
+        "fitness_scale": run_scale(runs, notes),
         "systems": {s.name: system_summary(s) for s in systems},
         "tests": tests,
         "test_method": TEST_METHOD,
@@ -108,7 +119,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                         help="do not render the best robots (MuJoCo, offscreen, under xvfb-run without a display)")
     args = parser.parse_args(argv)
     try:
-        summary = make_report(args.bags, args.out, video=args.video, robot_pictures=not args.no_pictures)
+        summary = make_report(args.bags, args.out, make_video=args.video, robot_pictures=not args.no_pictures)
     except ReportError as error:
         print(f"report.py: error: {error}", file=sys.stderr)
         return 2
@@ -120,6 +131,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     for line in findings(summary):
         print(line)
     print()
-    print(markdown_table(paper_findings.FINDINGS_HEADER, paper_findings.finding_rows(summary)))
+    print(markdown_table(paper_findings.FINDINGS_HEADER, finding_rows(summary)))
+    if controls_note(summary):
+        print(controls_note(summary))
     print(f"\nwrote {args.out / 'index.html'}")
     return 0

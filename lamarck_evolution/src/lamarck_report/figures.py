@@ -3,7 +3,7 @@ their plumbing (Figure, draw_band, save)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Optional, Sequence
 
@@ -13,6 +13,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure as MplFigure
 from matplotlib.ticker import MaxNLocator
 
+from .captions import band_text, bands_drawn, coincidence_text, join, run_counts, runs_text
 from .plotting import plt
 from .stats import CONTROL_OF, TEST_METHOD
 
@@ -29,6 +30,8 @@ class Figure:
     file: str
     title: str
     caption: str
+    bands: int = 0                             # confidence bands drawn (areas), counted on the figure
+    runs: dict = field(default_factory=dict)   # system -> runs behind the figure
 
 
 def whole_generations(ax: Axes) -> None:
@@ -43,10 +46,18 @@ def draw_band(ax: Axes, x: np.ndarray, mean: np.ndarray, half: np.ndarray, color
                         color=color, alpha=alpha, linewidth=0)
 
 
-def save(fig: MplFigure, out: Path, name: str) -> None:
+def save(fig: MplFigure, out: Path, name: str) -> int:
+    """Write the figure and close it; returns the confidence bands drawn on it."""
+    bands = bands_drawn(fig)
     fig.tight_layout()
     fig.savefig(out / name, dpi=110)
     plt.close(fig)
+    return bands
+
+
+def series_curves(systems: list[System], key: str) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """(name, generations, mean over runs) of `key` per system, for coincidence_text."""
+    return [(s.name, *s.series(key)[:2]) for s in systems]
 
 
 # --------------------------------------------------------------------------------------------
@@ -74,17 +85,20 @@ def plot_fitness(systems: list[System], out: Path, eff: Optional[dict]) -> Optio
     ax.set_xlabel("generation")
     whole_generations(ax)
     ax.set_ylabel("fitness (after learning)")
-    ax.set_title("Population fitness: mean (lines) and max (dots), 95% CI over runs")
+    banded = any(np.isfinite(s.series("pop_mean")[2]).any() for s in drawn)
+    ax.set_title("Population fitness: mean (lines) and max (dots)" + (", 95% CI over runs" if banded else ""))
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    save(fig, out, "fitness_mean_max.png")
+    bands = save(fig, out, "fitness_mean_max.png")
     caption = ("Mean (lines) and maximum (dots) fitness of the population after selection, per "
-               "generation, averaged over runs. Bands: 95% confidence intervals (sample mean ± "
-               "t-value × standard error).")
+               "generation, averaged over runs (the fitness scale is explained at the top of the page).")
     if eff and eff["lamarckian_generation_reaching_it"] is not None:
         caption += (" Dotted red lines: the Darwinian final mean max fitness and the generation "
                     "at which the Lamarckian mean max first reaches it.")
-    return Figure("fitness_mean_max.png", "Fitness over generations", caption)
+    caption = join(caption, band_text(bands, drawn), runs_text(drawn),
+                   coincidence_text(series_curves(drawn, "pop_mean"), "mean curves"),
+                   coincidence_text(series_curves(drawn, "pop_max"), "max dots"))
+    return Figure("fitness_mean_max.png", "Fitness over generations", caption, bands, run_counts(drawn))
 
 
 def p_text(tests: list[dict], name: str) -> str:
@@ -111,7 +125,8 @@ def plot_newborn_before(systems: list[System], out: Path, tests: list[dict]) -> 
         positions = [g + (k - (len(drawn) - 1) / 2) * width for g in gens]
         values = [data[system.name][g] for g in gens]
         boxes = ax.boxplot(values, positions=positions, widths=width * 0.9, patch_artist=True,
-                           manage_ticks=False, flierprops={"markersize": 2})
+                           manage_ticks=False, flierprops={"markersize": 2},
+                           medianprops={"color": "black", "linewidth": 1.5})
         for box in boxes["boxes"]:
             box.set_facecolor(system.color)
             box.set_alpha(0.6)
@@ -126,12 +141,15 @@ def plot_newborn_before(systems: list[System], out: Path, tests: list[dict]) -> 
     ax.set_title(title + (f"\n{text}, Mann-Whitney U" if text else ""), fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    save(fig, out, "newborn_fitness_before.png")
+    bands = save(fig, out, "newborn_fitness_before.png")
+    caption = ("Distribution of the fitness of the newborns before learning, per generation, all runs "
+               "merged: boxes from the first to the third quartile, black lines the medians, red dots "
+               "the means.")
+    if text:
+        caption += (" The p-value compares all newborns ever born (all generations, the initial one "
+                    "included, and all runs merged) with a " + TEST_METHOD + ".")
     return Figure("newborn_fitness_before.png", "Newborn fitness before learning",
-                  "Distribution of the fitness of the newborns before learning, per generation, "
-                  "all runs merged; red dots are the means. The p-value compares all newborns "
-                  "ever born (all generations, the initial one included, and all runs merged) "
-                  "with a " + TEST_METHOD + ".")
+                  join(caption, runs_text(drawn)), bands, run_counts(drawn))
 
 
 def plot_parents_offspring(systems: list[System], out: Path) -> Optional[Figure]:
@@ -152,11 +170,12 @@ def plot_parents_offspring(systems: list[System], out: Path) -> Optional[Figure]
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("mean fitness after learning")
-    save(fig, out, "parents_vs_offspring.png")
+    bands = save(fig, out, "parents_vs_offspring.png")
+    caption = ("Mean fitness after learning of the newborns of each generation (solid) and of their "
+               "parents (dashed; per newborn the mean of its parents, then averaged), averaged over runs, "
+               "one panel per system.")
     return Figure("parents_vs_offspring.png", "Parents vs offspring",
-                  "Mean fitness after learning of the newborns of each generation and of their "
-                  "parents (per newborn the mean of its parents, then averaged), averaged over "
-                  "runs; bands: 95% confidence intervals.")
+                  join(caption, band_text(bands, drawn), runs_text(drawn)), bands, run_counts(drawn))
 
 
 def plot_learning_delta(systems: list[System], out: Path, tests: list[dict]) -> Optional[Figure]:
@@ -182,16 +201,19 @@ def plot_learning_delta(systems: list[System], out: Path, tests: list[dict]) -> 
     ax.grid(alpha=0.3)
     if panels == 2:
         plot_delta_of_delta(axes[0][1], pairs)
-    save(fig, out, "learning_delta.png")
+    bands = save(fig, out, "learning_delta.png")
     caption = ("Learning delta (fitness after minus before learning) of the newborns, mean per "
-               "run then averaged over runs; bands: 95% confidence intervals.")
+               "run then averaged over runs.")
     if text:
         caption += " The p-value compares all newborns' deltas with a " + TEST_METHOD + "."
     if panels == 2:
         caption += (" Right: the delta of the learning delta, each evolved-body system's mean "
                     "minus the mean of its own fixed-body control (same inheritance) per "
                     "generation (morphological intelligence).")
-    return Figure("learning_delta.png", "Learning delta (morphological intelligence)", caption)
+    caption = join(caption, band_text(bands, drawn), runs_text(drawn),
+                   coincidence_text(series_curves(drawn, "delta")))
+    title = "Learning delta and morphological intelligence" if panels == 2 else "Learning delta"
+    return Figure("learning_delta.png", title, caption, bands, run_counts(drawn))
 
 
 def plot_delta_of_delta(ax: Axes, pairs: list[tuple[System, System]]) -> None:
@@ -209,19 +231,27 @@ def plot_delta_of_delta(ax: Axes, pairs: list[tuple[System, System]]) -> None:
     ax.grid(alpha=0.3)
 
 
-def task_targets(config: dict, notes: Notes, bag: str) -> list[tuple[float, float]]:
-    """task.targets of a run's configuration as (x, y) pairs; follows `base` into the
-    package's config directory when the recorded configuration names one."""
+def task_settings(config: dict) -> dict:
+    """The task section of a run's configuration; follows `base` into the package's config
+    directory for what the recorded configuration leaves out (bags of early versions)."""
+    task: dict = {}
     seen = 0
     while isinstance(config, dict) and seen < 5:
-        targets = (config.get("task") or {}).get("targets")
-        if targets is not None:
-            return [target_xy(t) for t in targets]
+        for key, value in (config.get("task") or {}).items():
+            task.setdefault(key, value)
         base = config.get("base")
         if not base or not (CONFIG_DIR / base).is_file():
             break
         config = yaml.safe_load((CONFIG_DIR / base).read_text())
         seen += 1
+    return task
+
+
+def task_targets(config: dict, notes: Notes, bag: str) -> list[tuple[float, float]]:
+    """task.targets of a run's configuration as (x, y) pairs."""
+    targets = task_settings(config).get("targets")
+    if targets is not None:
+        return [target_xy(t) for t in targets]
     notes.add(f"{bag}: no task.targets in the recorded configuration; targets not drawn")
     return []
 
@@ -269,9 +299,12 @@ def plot_trajectories(systems: list[System], out: Path, notes: Notes) -> Optiona
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("y (m)")
-    save(fig, out, "trajectories.png")
-    return Figure("trajectories.png", "Trajectories of the best robots",
-                  f"Core paths of the best {TOP_TRAJECTORIES} robots of the last generation "
-                  "(all runs of a system pooled). Purple square: start; yellow circles: the "
-                  "targets (task.targets of the run's configuration); blue lines: paths; "
-                  "green squares: where they end.")
+    bands = save(fig, out, "trajectories.png")
+    counts = ", ".join(f"{len(robots)} of {system.name}" for system, robots in chosen)
+    caption = (f"Core paths of the best robots of the last generation ({counts}; at most "
+               f"{TOP_TRAJECTORIES} per system, all runs of a system pooled), one panel per system. Purple "
+               "square: the start; gold circles: the targets (task.targets of the run's configuration); "
+               "blue lines: the paths; green squares: where they end.")
+    systems_drawn = [system for system, _ in chosen]
+    return Figure("trajectories.png", "Trajectories of the best robots", join(caption, runs_text(systems_drawn)),
+                  bands, run_counts(systems_drawn))

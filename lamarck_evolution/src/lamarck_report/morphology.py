@@ -17,8 +17,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Optional
 
 import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.text import Text
+from matplotlib.ticker import MaxNLocator
 from scipy import stats
 
+from .captions import band_text, coincidence_text, join, run_counts, runs_text
 from .figures import Figure, draw_band, save, whole_generations
 from .plotting import plt
 from .stats import mean_ci
@@ -169,12 +173,18 @@ def plot_traits(systems: list[System], out: Path, tests: list[dict]) -> Optional
         return None
     by_trait = {t["trait"]: t for t in tests}
     fig, axes = plt.subplots(2, 4, figsize=(16, 7.5), squeeze=False)
+    coinciding = []
     for k, trait in enumerate(TRAITS):
         ax = axes[k // 4][k % 4]
+        curves = []
         for system in drawn:
             x, mean, half = per_generation_series(system, trait_mean(k))
             ax.plot(x, mean, color=system.color, label=system.name)
             draw_band(ax, x, mean, half, system.color, 0.2)
+            curves.append((system.name, x, mean))
+        said = coincidence_text(curves, f"{TRAIT_TITLES[trait]} curves")
+        if said:
+            coinciding.append(said)
         title = TRAIT_TITLES[trait]
         if trait in by_trait:
             title += f"\nWelch p = {by_trait[trait]['welch_p_bonferroni']:.3g} (Bonferroni)"
@@ -183,12 +193,13 @@ def plot_traits(systems: list[System], out: Path, tests: list[dict]) -> Optional
         whole_generations(ax)
         ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=8)
-    save(fig, out, "traits.png")
+    bands = save(fig, out, "traits.png")
+    caption = "Mean of each trait over the population after selection, per generation, averaged over runs."
+    if tests:
+        caption += (" p: Lamarckian vs Darwinian on the final populations' traits, Welch's t-test, "
+                    "Bonferroni-corrected over the 8 traits (the Mann-Whitney test is in the table).")
     return Figure("traits.png", "Morphological traits over generations",
-                  "Mean of each trait over the population after selection, per generation, "
-                  "averaged over runs; bands: 95% confidence intervals. p: Lamarckian vs "
-                  "Darwinian on the final populations' traits, Welch's t-test, Bonferroni-"
-                  "corrected over the 8 traits (the Mann-Whitney test is in the table).")
+                  join(caption, band_text(bands, drawn), runs_text(drawn), *coinciding), bands, run_counts(drawn))
 
 
 def offspring_distances(system: System) -> np.ndarray:
@@ -220,7 +231,8 @@ def plot_distance_vs_fitness(systems: list[System], out: Path, summary: dict) ->
         pairs = offspring_distances(system)
         top = int(pairs[:, 0].max())
         bins = (np.arange(-0.5, top + 1.5, 1.0), 20)
-        ax.hist2d(pairs[:, 0], pairs[:, 1], bins=bins, cmap="viridis", density=True)
+        *_, cells = ax.hist2d(pairs[:, 0], pairs[:, 1], bins=bins, cmap="viridis", cmin=1)
+        fig.colorbar(cells, ax=ax, label="newborns in the cell", ticks=MaxNLocator(integer=True))
         title = system.name
         fit = summary.get(system.name)
         if fit:
@@ -231,11 +243,13 @@ def plot_distance_vs_fitness(systems: list[System], out: Path, summary: dict) ->
         ax.set_xlabel("tree edit distance to the fitter parent")
         ax.set_ylabel("fitness after learning")
         whole_generations(ax)
-    save(fig, out, "tree_distance_vs_fitness.png")
+    bands = save(fig, out, "tree_distance_vs_fitness.png")
+    caption = ("The newborns (all generations after the first, all runs pooled) by the tree edit distance "
+               "of their body to the body of their fitter parent and by their fitness after learning: the "
+               "colour of a cell is the number of newborns in it (colour bar; white: none); red: "
+               "least-squares line, r: Pearson correlation over the pooled newborns.")
     return Figure("tree_distance_vs_fitness.png", "Tree edit distance to the parent vs fitness",
-                  "Density of the newborns (all generations after the first, all runs) by the "
-                  "tree edit distance of their body to the body of their fitter parent and by "
-                  "their fitness after learning; red: least-squares line, r: Pearson correlation.")
+                  join(caption, runs_text(drawn)), bands, run_counts(drawn))
 
 
 def plot_generation_series(systems: list[System], out: Path,
@@ -255,7 +269,11 @@ def plot_generation_series(systems: list[System], out: Path,
     whole_generations(ax)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    save(fig, out, figure.file)
+    figure.bands = save(fig, out, figure.file)
+    drawn = [system for system, _ in series]
+    figure.runs = run_counts(drawn)
+    figure.caption = join(figure.caption, band_text(figure.bands, drawn), runs_text(drawn),
+                          coincidence_text([(system.name, x, mean) for system, (x, mean, _) in series]))
     return figure
 
 
@@ -268,7 +286,7 @@ def plot_distance_over_generations(systems: list[System], out: Path) -> Optional
         systems, out, mean_distance, "mean tree edit distance to the fitter parent",
         Figure("tree_distance_generations.png", "Tree edit distance to the parent over generations",
                "Mean tree edit distance between each newborn's body and its fitter parent's, "
-               "per generation, averaged over runs; bands: 95% confidence intervals."))
+               "per generation, averaged over runs."))
 
 
 def plot_diversity(systems: list[System], out: Path) -> Optional[Figure]:
@@ -276,7 +294,7 @@ def plot_diversity(systems: list[System], out: Path) -> Optional[Figure]:
         systems, out, lambda run, generation: generation.diversity, "mean pairwise tree edit distance",
         Figure("diversity.png", "Morphological diversity",
                "Mean tree edit distance over all pairs of bodies in the population after "
-               "selection, per generation, averaged over runs; bands: 95% confidence intervals."))
+               "selection, per generation, averaged over runs."))
 
 
 def plot_pca(systems: list[System], out: Path) -> Optional[Figure]:
@@ -308,22 +326,56 @@ def plot_pca(systems: list[System], out: Path) -> Optional[Figure]:
                    label=system.name)
     scale = 0.9 * np.abs(scores[:, :2]).max()
     names = [t for t, k in zip(TRAITS, keep) if k]
+    labels_drawn = []
     for name, (dx, dy) in zip(names, axes[:2].T):
         ax.arrow(0, 0, dx * scale, dy * scale, color="black", width=0.002 * scale, alpha=0.7)
-        ax.text(dx * scale * 1.08, dy * scale * 1.08, TRAIT_TITLES[name], fontsize=8, ha="center")
+        labels_drawn.append(ax.text(dx * scale * 1.08, dy * scale * 1.08, TRAIT_TITLES[name], fontsize=8,
+                                    ha="center", va="center",
+                                    bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8}))
     ax.set_xlabel(f"PC1 ({explained[0] * 100:.1f}% of the variance)")
     ax.set_ylabel(f"PC2 ({explained[1] * 100:.1f}% of the variance)")
     ax.axhline(0, color="gray", lw=0.5)
     ax.axvline(0, color="gray", lw=0.5)
     ax.legend(fontsize=8)
-    save(fig, out, "pca_traits.png")
+    fig.tight_layout()
+    spread_labels(ax, labels_drawn)
+    bands = save(fig, out, "pca_traits.png")
     left_out = [t for t, k in zip(TRAITS, keep) if not k]
     caption = ("Principal components of the eight traits (each standardised) of every individual "
                "of every run; points: individuals, arrows: the traits' loadings on the first two "
-               "components.")
+               "components, each labelled near its tip (labels moved apart where they would overlap).")
     if left_out:
         caption += " Constant traits left out: " + ", ".join(left_out) + "."
-    return Figure("pca_traits.png", "PCA of the traits", caption)
+    return Figure("pca_traits.png", "PCA of the traits", join(caption, runs_text(drawn)), bands, run_counts(drawn))
+
+
+def spread_labels(ax: Axes, texts: list[Text], rounds: int = 200) -> bool:
+    """Move text labels apart until no two overlap on the drawn figure (each pair pushed apart along
+    the line between their centres, in pixels). Returns True when none overlaps."""
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    to_data = ax.transData.inverted()
+    for _ in range(rounds):
+        boxes = [t.get_window_extent(renderer).expanded(1.05, 1.15) for t in texts]
+        moved = False
+        for i in range(len(texts)):
+            for j in range(i + 1, len(texts)):
+                a, b = boxes[i], boxes[j]
+                if not a.overlaps(b):
+                    continue
+                ca, cb = np.array([a.x0 + a.x1, a.y0 + a.y1]) / 2, np.array([b.x0 + b.x1, b.y0 + b.y1]) / 2
+                away = cb - ca
+                if not np.any(away):
+                    away = np.array([0.0, 1.0])
+                away = away / np.linalg.norm(away) * 3.0  # pixels per round
+                for text, sign in ((texts[i], -1.0), (texts[j], 1.0)):
+                    pixel = ax.transData.transform(text.get_position()) + sign * away
+                    text.set_position(to_data.transform(pixel))
+                boxes[i], boxes[j] = texts[i].get_window_extent(renderer), texts[j].get_window_extent(renderer)
+                moved = True
+        if not moved:
+            return True
+    return False
 
 
 def morphology_summary(systems: list[System]) -> dict:

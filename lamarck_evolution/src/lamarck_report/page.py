@@ -11,6 +11,7 @@ from typing import Any, Optional, Sequence
 from . import best_robots as report_best
 from . import findings as paper_findings
 from . import morphology as report_morphology
+from . import overview
 from .stats import COMPARED, TEST_METHOD
 
 MISSING = "–"
@@ -117,25 +118,51 @@ def method_text(summary: dict) -> str:
             "over runs.")
 
 
-BEST_ROBOTS_NOTE = ("The fittest members of each system's last generations (all runs pooled). "
-                    "The replay command plays one in rviz from its recorded motion; "
-                    "`rosrun lamarck_evolution export_robot BAG ID --out ROBOT.yaml` makes it a robot file.")
+BEST_ROBOTS_NOTE = ("The fittest members of each system's last generations (all runs pooled), with the bag "
+                    "of their run (its full path is in the list of bags at the top).")
+REPLAY_COMMAND = "roslaunch lamarck_evolution replay.launch bag:=BAG id:=ID"
+EXPORT_COMMAND = "rosrun lamarck_evolution export_robot BAG ID --out ROBOT.yaml"
+
+
+def best_robots_how(summary: dict) -> tuple[str, str, str]:
+    """The sentence on replaying and exporting a best robot, as text with the commands apart:
+    (before, the commands, the best robot's own replay command)."""
+    best = summary["best_robots"][0]["replay"] if summary.get("best_robots") else ""
+    return ("To replay one in rviz from its recorded motion, or to make it a robot file:", REPLAY_COMMAND + "; " +
+            EXPORT_COMMAND, best)
+
+
+def figure_id(figure: dict) -> str:
+    """The page id of a figure (apart from the ids of the sections)."""
+    return "figure-" + anchor(figure["file"])
+
+
+def video_caption(v: dict) -> str:
+    return (f"The best {v['system']} robot (id {v['robot']}, seed {v['seed']}, fitness {v['fitness']:.4g}) walking "
+            f"{v['source']}, {v['seconds']:.1f} s of simulated time in {v['frames']} frames at {v['rate']:g} per "
+            "second: left, MuJoCo's picture of each recorded state, the targets as blue posts with their "
+            "tolerance zones; right, the core's path so far (the whole path in grey), the start (purple square) "
+            "and the targets' tolerance boxes (blue, numbered in order); above, the simulated clock and the "
+            "robot's recorded fitness.")
 
 
 def write_markdown(summary: dict, out: Path) -> None:
-    parts = ["# Evolution report", "", "Bags: " + ", ".join(f"`{b}`" for b in summary["bags"]),
-             "", "## Systems", "", markdown_table(TABLE_HEADER, table_rows(summary)), "",
-             "Final best / mean: of the last generation's population (fitness after learning), "
-             "mean ± 95% CI over runs. Evaluations and wall seconds: of the last generation "
-             "record, mean over runs; evaluations/s: their ratio, mean over runs.", ""]
+    parts = ["# Evolution report", "", "## What this shows", ""]
+    parts += [f"- {line}" for line in overview.what_this_shows(summary)]
+    parts += ["", "Bags: " + ", ".join(f"`{b}`" for b in summary["bags"]),
+              "", "## Systems", "", markdown_table(TABLE_HEADER, table_rows(summary)), "",
+              "Final best / mean: of the last generation's population (fitness after learning), "
+              "mean over runs (± the 95% CI where a system has two or more runs). Evaluations and wall "
+              "seconds: of the last generation record, mean over runs; evaluations/s: their ratio, mean "
+              "over runs.", ""]
     if summary["tests"]:
         parts += ["## Lamarckian vs Darwinian", "", markdown_table(TEST_HEADER, test_rows(summary)),
                   "", method_text(summary), ""]
     parts += [f"- {line}" for line in findings(summary)]
     if summary.get("findings"):
         parts += ["", "## The paper's findings, one by one", "",
-                  markdown_table(paper_findings.FINDINGS_HEADER, paper_findings.finding_rows(summary)), "",
-                  paper_findings.method_text(summary), "",
+                  markdown_table(paper_findings.FINDINGS_HEADER, finding_rows(summary)), "",
+                  overview.controls_note(summary), "", paper_findings.method_text(summary), "",
                   "### Bodies at birth: the newborn and its brain parent", "",
                   markdown_table(paper_findings.INHERITANCE_HEADER, paper_findings.inheritance_rows(summary)), "",
                   paper_findings.INHERITANCE_NOTE]
@@ -144,24 +171,28 @@ def write_markdown(summary: dict, out: Path) -> None:
                   markdown_table(report_morphology.TRAIT_TEST_HEADER,
                                  report_morphology.trait_test_rows(summary))]
     if summary.get("best_robots"):
+        before, commands, best = best_robots_how(summary)
         parts += ["", "## Best robots", "", report_best.markdown(summary["best_robots"]), "",
-                  BEST_ROBOTS_NOTE]
+                  BEST_ROBOTS_NOTE, "", f"{before} `{commands}`; the best: `{best}`."]
     parts += ["", "## Figures", ""]
     parts += [f"- `{f['file']}`: {f['caption']}" for f in summary["figures"]]
     if summary.get("videos"):
         parts += ["", "## Videos", ""]
-        parts += [f"- `{v['file']}`: the best {v['system']} robot (id {v['robot']}, fitness "
-                  f"{v['fitness']:.4g}) walking its recorded path" for v in summary["videos"]]
+        parts += [f"- `{v['file']}`: {video_caption(v)}" for v in summary["videos"]]
     if summary["warnings"]:
         parts += ["", "## Warnings", ""] + [f"- {w}" for w in summary["warnings"]]
     (out / "summary.md").write_text("\n".join(parts) + "\n")
+
+
+def finding_rows(summary: dict) -> list[tuple[str, ...]]:
+    return [paper_findings.finding_cells(r) for r in overview.shown_findings(summary)]
 
 
 def html_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
     head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>"
                    for row in rows)
-    return f"<table><tr>{head}</tr>{body}</table>"
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
 
 
 def anchor(file_name: str) -> str:
@@ -171,7 +202,7 @@ def anchor(file_name: str) -> str:
 def contents(summary: dict) -> str:
     """The page's contents list: its sections and every figure."""
     esc = html.escape
-    items = ["<li><a href='#systems'>Systems</a></li>"]
+    items = ["<li><a href='#what-this-shows'>What this shows</a></li>", "<li><a href='#systems'>Systems</a></li>"]
     if summary["tests"]:
         items.append("<li><a href='#tests'>Lamarckian vs Darwinian</a></li>")
     if summary.get("findings"):
@@ -180,7 +211,7 @@ def contents(summary: dict) -> str:
         items.append("<li><a href='#traits'>Traits of the final populations</a></li>")
     if summary.get("best_robots"):
         items.append("<li><a href='#best'>Best robots</a></li>")
-    items += [f"<li><a href='#{esc(anchor(f['file']))}'>{esc(f['title'])}</a></li>" for f in summary["figures"]]
+    items += [f"<li><a href='#{esc(figure_id(f))}'>{esc(f['title'])}</a></li>" for f in summary["figures"]]
     if summary.get("videos"):
         items.append("<li><a href='#videos'>Videos</a></li>")
     if summary["warnings"]:
@@ -188,20 +219,44 @@ def contents(summary: dict) -> str:
     return "<nav><h2>Contents</h2><ol>" + "".join(items) + "</ol></nav>"
 
 
+def bags_list(summary: dict) -> str:
+    """Every bag once, with its system and seed."""
+    esc = html.escape
+    items = []
+    for name, s in summary["systems"].items():
+        for bag, seed in zip(s["bags"], s["seeds"]):
+            items.append(f"<li>{esc(name)}, seed {seed}: <code>{esc(bag)}</code></li>")
+    return "<h2 id='bags'>Bags</h2><ul>" + "".join(items) + "</ul>"
+
+
+def figure_html(figure: dict) -> str:
+    esc = html.escape
+    runs = ",".join(f"{name}:{n}" for name, n in figure.get("runs", {}).items())
+    return (f"<figure id='{esc(figure_id(figure))}' data-bands='{figure.get('bands', 0)}' data-runs='{esc(runs)}'>"
+            f"<h3>{esc(figure['title'])}</h3><img src='{esc(figure['file'])}' alt='{esc(figure['title'])}'>"
+            f"<figcaption>{esc(figure['caption'])}</figcaption></figure>")
+
+
+STYLE = ("body{font-family:sans-serif;max-width:1300px;margin:auto}"
+         "table{border-collapse:collapse}td,th{border:1px solid #999;padding:3px 8px}"
+         "img{max-width:100%}video{max-width:100%}figure{margin:2em 0}"
+         "nav{columns:2;font-size:90%}"
+         "#what-this-shows{border:2px solid #444;background:#f4f4ee;padding:0.5em 1.5em;margin:1em 0}")
+
+
 def write_html(summary: dict, out: Path) -> None:
     esc = html.escape
-    parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Evolution report</title>",
-             "<style>body{font-family:sans-serif;max-width:1300px;margin:auto}"
-             "table{border-collapse:collapse}td,th{border:1px solid #999;padding:3px 8px}"
-             "img{max-width:100%}video{max-width:48%}figure{margin:2em 0}"
-             "nav{columns:2;font-size:90%}</style></head><body>",
+    parts = ["<!DOCTYPE html>", "<html lang='en'><head><meta charset='utf-8'><title>Evolution report</title>",
+             f"<style>{STYLE}</style></head><body>",
              "<h1>Evolution report</h1>",
+             "<section id='what-this-shows'><h2>What this shows</h2><ul>"
+             + "".join(f"<li>{esc(line)}</li>" for line in overview.what_this_shows(summary)) + "</ul></section>",
              contents(summary),
-             "<p>Bags: " + ", ".join(f"<code>{esc(b)}</code>" for b in summary["bags"]) + "</p>",
+             bags_list(summary),
              "<h2 id='systems'>Systems</h2>", html_table(TABLE_HEADER, table_rows(summary)),
-             "<p>Final best / mean: of the last generation's population, mean ± 95% CI over "
-             "runs. Evaluations and wall seconds: of the last generation record, mean over "
-             "runs.</p>"]
+             "<p>Final best / mean: of the last generation's population, mean over runs (± the 95% confidence "
+             "interval where a system has two or more runs). Evaluations and wall seconds: of the last "
+             "generation record, mean over runs.</p>"]
     if summary["tests"]:
         parts += ["<h2 id='tests'>Lamarckian vs Darwinian</h2>", html_table(TEST_HEADER, test_rows(summary)),
                   f"<p>{esc(method_text(summary))}</p>"]
@@ -209,8 +264,10 @@ def write_html(summary: dict, out: Path) -> None:
         parts += ["<ul>"] + [f"<li>{esc(line)}</li>" for line in findings(summary)] + ["</ul>"]
     if summary.get("findings"):
         parts += ["<h2 id='findings'>The paper's findings, one by one</h2>",
-                  html_table(paper_findings.FINDINGS_HEADER, paper_findings.finding_rows(summary)),
-                  f"<p>{esc(paper_findings.method_text(summary))}</p>",
+                  html_table(paper_findings.FINDINGS_HEADER, finding_rows(summary))]
+        if overview.controls_note(summary):
+            parts.append(f"<p>{esc(overview.controls_note(summary))}</p>")
+        parts += [f"<p>{esc(paper_findings.method_text(summary))}</p>",
                   "<h3 id='inheritance'>Bodies at birth: the newborn and its brain parent</h3>",
                   html_table(paper_findings.INHERITANCE_HEADER, paper_findings.inheritance_rows(summary)),
                   f"<p>{esc(paper_findings.INHERITANCE_NOTE)}</p>"]
@@ -222,20 +279,17 @@ def write_html(summary: dict, out: Path) -> None:
                   "traits of every member of the final populations, all runs pooled; Bonferroni "
                   "over the 8 traits.</p>"]
     if summary.get("best_robots"):
+        before, commands, best = best_robots_how(summary)
         parts += ["<h2 id='best'>Best robots</h2>", report_best.html_table(summary["best_robots"]),
-                  f"<p>{esc(BEST_ROBOTS_NOTE)}</p>"]
+                  f"<p>{esc(BEST_ROBOTS_NOTE)} {esc(before)} <code>{esc(commands)}</code>; the best: "
+                  f"<code>{esc(best)}</code>.</p>"]
     parts.append("<h2 id='figures'>Figures</h2>")
-    for figure in summary["figures"]:
-        parts.append(f"<figure id='{esc(anchor(figure['file']))}'><h3>{esc(figure['title'])}</h3>"
-                     f"<img src='{esc(figure['file'])}' "
-                     f"alt='{esc(figure['title'])}'><figcaption>{esc(figure['caption'])}"
-                     "</figcaption></figure>")
+    parts += [figure_html(figure) for figure in summary["figures"]]
     if summary.get("videos"):
         parts.append("<h2 id='videos'>Videos</h2>")
         for v in summary["videos"]:
-            parts.append(f"<figure><video controls src='{esc(v['file'])}'></video><figcaption>The best "
-                         f"{esc(v['system'])} robot (id {v['robot']}, fitness {v['fitness']:.4g}) walking "
-                         "its recorded path; yellow: the targets.</figcaption></figure>")
+            parts.append(f"<figure id='video-{esc(v['system'])}'><video controls src='{esc(v['file'])}'></video>"
+                         f"<figcaption>{esc(video_caption(v))}</figcaption></figure>")
     if summary["warnings"]:
         parts += ["<h2 id='warnings'>Warnings</h2><ul>"] + [f"<li>{esc(w)}</li>" for w in summary["warnings"]]
         parts.append("</ul>")

@@ -1,13 +1,11 @@
-"""Pictures of the best robots, rendered from their own MuJoCo models, and a video of the best
-robot of each system walking its recorded path.
+"""Pictures of the best robots, rendered from their own MuJoCo models, and the renderer's plumbing
+that the videos (video.py) share.
 
 Both use `rosrun lamarck_sim render` (MuJoCo's renderer, offscreen), under `xvfb-run` when
-there is no display. The video is drawn from the states recorded in the bag at the sample rate,
-interpolated to the frame rate: nothing is simulated again."""
+there is no display."""
 
 from __future__ import annotations
 
-import math
 import os
 import shutil
 import subprocess
@@ -16,9 +14,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Optional
 
 import matplotlib.image as mpimg
-import numpy as np
 import yaml
 
+from .captions import join, run_counts, runs_text
 from .figures import Figure, best_final, save, task_targets
 from .plotting import plt
 from .robot_files import write_robot_file
@@ -28,7 +26,6 @@ if TYPE_CHECKING:
     from .stats import System
 
 BEST_PICTURES = 5
-VIDEO_FPS = 25
 RENDER_TIMEOUT = 600
 
 
@@ -117,75 +114,10 @@ def plot_best_robots(systems: list[System], out: Path, notes: Notes) -> Optional
                 ax.imshow(mpimg.imread(str(picture)))
                 ax.set_title(f"{system.name} #{c + 1}: id {robot.id}\nfitness {robot.fitness_after:.3f}",
                              fontsize=8, color=system.color)
-    save(fig, out, "best_robots.png")
+    bands = save(fig, out, "best_robots.png")
+    shown = [system for system, _ in grid]
     return Figure("best_robots.png", "The best robots of each system",
-                  f"The {BEST_PICTURES} fittest robots of each system's final populations (all runs "
-                  "pooled), rendered by MuJoCo from the model they were simulated with, in their "
-                  "starting pose; the single pictures are in robots/.")
-
-
-def interpolated_states(times: np.ndarray, qpos: Optional[np.ndarray], fps: float) -> Optional[np.ndarray]:
-    """States at `fps` from samples: positions and hinge angles linearly, the core's
-    orientation quaternion by normalised linear interpolation (on the shorter arc)."""
-    if qpos is None or len(qpos) < 2:
-        return None
-    frames = np.arange(times[0], times[-1] + 1e-9, 1.0 / fps)
-    out = np.empty((len(frames), qpos.shape[1]))
-    for k in range(qpos.shape[1]):
-        out[:, k] = np.interp(frames, times, qpos[:, k])
-    index = np.clip(np.searchsorted(times, frames, side="right") - 1, 0, len(times) - 2)
-    share = np.clip((frames - times[index]) / np.maximum(times[index + 1] - times[index], 1e-12), 0.0, 1.0)
-    a, b = qpos[index, 3:7], qpos[index + 1, 3:7]
-    b = np.where((np.sum(a * b, axis=1) < 0)[:, None], -b, b)
-    quaternion = a + share[:, None] * (b - a)
-    out[:, 3:7] = quaternion / np.linalg.norm(quaternion, axis=1, keepdims=True)
-    return out
-
-
-def write_video(systems: list[System], out: Path, notes: Notes) -> list[dict]:
-    """One MP4 per system of its best robot walking the recorded path; returns the files."""
-    command = render_command()
-    ffmpeg = shutil.which("ffmpeg")
-    if command is None or ffmpeg is None:
-        notes.add("video skipped: it needs the renderer (a display or xvfb-run) and ffmpeg")
-        return []
-    written = []
-    for system in systems:
-        best = [(run, robot) for run, robot in best_final(system, BEST_PICTURES, has_body)
-                if robot.qpos is not None]
-        if not best:
-            notes.add(f"video of {system.name} skipped: no recorded states in its bags")
-            continue
-        run, robot = best[0]
-        states = interpolated_states(robot.times, robot.qpos, VIDEO_FPS)
-        if states is None:
-            continue
-        with tempfile.TemporaryDirectory() as tmp:
-            tmp = Path(tmp)
-            robot_file(robot, tmp / "robot.yaml")
-            config_file(run, tmp / "config.yaml")
-            np.savetxt(tmp / "states.csv", states, delimiter=",", fmt="%.9g")
-            frames = tmp / "frames"
-            frames.mkdir()
-            arguments = [str(tmp / "robot.yaml"), "--config", str(tmp / "config.yaml"), "--frames",
-                         str(tmp / "states.csv"), "--out-dir", str(frames), "--width", "640", "--height", "480"]
-            targets = targets_argument(run, notes)
-            if targets:
-                arguments += ["--targets", targets]
-            result = subprocess.run(command + arguments, capture_output=True, text=True,
-                                    timeout=max(RENDER_TIMEOUT, 2 * len(states)))
-            if result.returncode != 0:
-                notes.add(f"video of {system.name} failed: {result.stderr.strip()[-300:]}")
-                continue
-            video = out / f"best_{system.name}.mp4"
-            encode = subprocess.run([ffmpeg, "-y", "-loglevel", "error", "-framerate", str(VIDEO_FPS), "-i",
-                                     str(frames / "frame_%05d.png"), "-pix_fmt", "yuv420p", "-vf",
-                                     "pad=ceil(iw/2)*2:ceil(ih/2)*2", str(video)],
-                                    capture_output=True, text=True, timeout=RENDER_TIMEOUT)
-            if encode.returncode != 0:
-                notes.add(f"video of {system.name}: ffmpeg failed: {encode.stderr.strip()[-300:]}")
-                continue
-            written.append({"system": system.name, "file": video.name, "robot": robot.id,
-                            "fitness": robot.fitness_after,
-                            "seconds": float(robot.times[-1] - robot.times[0]) if len(robot.times) else math.nan})
-    return written
+                  join(f"The {BEST_PICTURES} fittest robots of each system's final populations (all runs "
+                       "pooled), rendered by MuJoCo from the model they were simulated with, in their "
+                       "starting pose; the single pictures are in robots/.", runs_text(shown)),
+                  bands, run_counts(shown))
