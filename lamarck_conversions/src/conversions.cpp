@@ -80,8 +80,6 @@ lamarck_msgs::Trajectory trajectoryToMsg(const lamarck::EvaluationResult& result
     point.z = p[2];
     msg.core.push_back(point);
   }
-  msg.qpos_width = static_cast<std::uint32_t>(result.qpos_width);
-  msg.qpos = result.qpos;
   return msg;
 }
 

@@ -126,8 +126,6 @@ TEST(Conversions, Trajectory) {
   lamarck::EvaluationResult result;
   result.times = {0.0, 0.2, 0.4};
   result.core_positions = {{0.0, 0.0, 0.1}, {0.1, -0.2, 0.11}, {0.3, -0.5, 0.09}};
-  result.qpos_width = 2;
-  result.qpos = {1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
 
   const lamarck_msgs::Trajectory msg = lamarck_conversions::trajectoryToMsg(result);
   EXPECT_EQ(msg.time, result.times);
@@ -137,8 +135,6 @@ TEST(Conversions, Trajectory) {
     EXPECT_EQ(msg.core[k].y, result.core_positions[k][1]);
     EXPECT_EQ(msg.core[k].z, result.core_positions[k][2]);
   }
-  EXPECT_EQ(msg.qpos_width, 2U);
-  EXPECT_EQ(msg.qpos, result.qpos);
 }
 
 TEST(Conversions, MotionRoundTrip) {

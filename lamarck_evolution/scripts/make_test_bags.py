@@ -178,9 +178,10 @@ def body_message(robot):
     return RobotBody(modules=modules)
 
 
-def trajectory_message(rng, robot, settings):
-    """A wandering path from the origin whose length grows with the fitness."""
-    core, qpos, time = [], [], []
+def path_states(rng, robot, settings):
+    """A wandering path from the origin whose length grows with the fitness: (times, states), one
+    state (the free joint, then the hinge angles) per sample at SAMPLE_RATE."""
+    times, states = [], []
     x = y = 0.0
     step = 2.0 * robot.fitness_after / max(1, settings.samples - 1)
     heading = robot.heading
@@ -189,47 +190,51 @@ def trajectory_message(rng, robot, settings):
             heading += rng.gauss(0.0, 0.15)
             x += step * math.cos(heading)
             y += step * math.sin(heading)
-        time.append(k / SAMPLE_RATE)
-        core.append(Point(x=x, y=y, z=0.03))
-        qpos += [x, y, 0.03, 1.0, 0.0, 0.0, 0.0] + [0.0] * robot.hinges
-    return Trajectory(time=time, core=core, qpos_width=7 + robot.hinges, qpos=qpos)
+        times.append(k / SAMPLE_RATE)
+        states.append([x, y, 0.03, 1.0, 0.0, 0.0, 0.0] + [0.0] * robot.hinges)
+    return times, states
 
 
-def motion_message(robot, trajectory):
-    """The individual's whole state at MOTION_RATE over its trajectory's span: the trajectory's
-    states linearly interpolated (the synthetic robot turns only about z, so its quaternion stays
-    the identity)."""
-    width = trajectory.qpos_width
-    times = list(trajectory.time)
-    count = int(round((times[-1] - times[0]) * MOTION_RATE)) + 1 if times else 0
-    qpos = []
+def trajectory_message(times, states):
+    return Trajectory(time=times, core=[Point(x=s[0], y=s[1], z=s[2]) for s in states])
+
+
+def motion_message(robot_id, times, states):
+    """The individual's whole state at MOTION_RATE over its path's span: the path's states
+    linearly interpolated (the synthetic robot turns only about z, so its quaternion stays the
+    identity)."""
+    count = int(round((times[-1] - times[0]) * MOTION_RATE)) + 1
+    qpos, motion_times = [], []
     for k in range(count):
         t = times[0] + k / MOTION_RATE
-        i = min(max(0, int(t * SAMPLE_RATE)), len(times) - 2) if len(times) > 1 else 0
+        i = min(int(t * SAMPLE_RATE), len(times) - 2) if len(times) > 1 else 0
         share = (t - times[i]) * SAMPLE_RATE if len(times) > 1 else 0.0
-        a = trajectory.qpos[i * width:(i + 1) * width]
-        b = trajectory.qpos[(i + 1) * width:(i + 2) * width] if len(times) > 1 else a
-        qpos += [x + share * (y - x) for x, y in zip(a, b)]
-    motion = Motion(rate=MOTION_RATE, time=[times[0] + k / MOTION_RATE for k in range(count)], qpos_width=width,
-                    qpos=qpos)
-    return RecordedMotion(id=robot.id, motion=motion)
+        a, b = states[i], states[min(i + 1, len(states) - 1)]
+        qpos += [u + share * (w - u) for u, w in zip(a, b)]
+        motion_times.append(t)
+    return RecordedMotion(id=robot_id, motion=Motion(rate=MOTION_RATE, time=motion_times,
+                                                     qpos_width=len(states[0]), qpos=qpos))
 
 
 def individual_message(rng, robot, settings):
+    """The robot's Individual message and its motion (drawn in the order of earlier versions of
+    this script, so that a seed gives the same bags)."""
     weights = [rng.uniform(-1, 1) for _ in range(robot.hinges)]
     learned = [w + rng.gauss(0, 0.2) for w in weights] if robot.hinges else []
     curve = [robot.fitness_before + (robot.fitness_after - robot.fitness_before) * (i + 1)
              / settings.revde_iterations for i in range(settings.revde_iterations)]
-    return Individual(
+    genotype = [rng.uniform(-1, 1) for _ in range((GRID_SIZE ** 2 - 1) * 14)]
+    times, states = path_states(rng, robot, settings)
+    message = Individual(
         id=robot.id, generation=robot.generation, parent_ids=list(robot.parents),
-        brain_grid_size=GRID_SIZE,
-        brain_genotype=[rng.uniform(-1, 1) for _ in range((GRID_SIZE ** 2 - 1) * 14)],
+        brain_grid_size=GRID_SIZE, brain_genotype=genotype,
         body=body_message(robot), inherited=CpgWeights(weights=weights),
         learned=CpgWeights(weights=learned), was_learned=robot.hinges > 0,
         fitness_before=robot.fitness_before, fitness_after=robot.fitness_after,
         evaluations=robot.evaluations, learning_curve=curve if robot.hinges else [],
-        trajectory=trajectory_message(rng, robot, settings),
+        trajectory=trajectory_message(times, states),
         traits=MorphologicalTraits(*robot.traits), tree_distance_to_parent=robot.tree_distance)
+    return message, motion_message(robot.id, times, states)
 
 
 def diversity(population):
@@ -282,9 +287,9 @@ def write_run(path, mode, seed, settings, duplicate=False):
                 truth.robots[robot.id] = robot
                 messages.append(individual_message(rng, robot, settings))
             rng.shuffle(messages)                     # completion order, not id order
-            for message in messages:
+            for message, motion in messages:
                 if settings.motions:  # the evolver writes an individual's motion just before it
-                    bag.write("/lamarck/motions", motion_message(message, message.trajectory), stamp())
+                    bag.write("/lamarck/motions", motion, stamp())
                 bag.write("/lamarck/individuals", message, stamp())
             population = select(population + born, settings.population)
             evaluations += sum(r.evaluations for r in born)
@@ -295,7 +300,7 @@ def write_run(path, mode, seed, settings, duplicate=False):
             bag.write("/lamarck/generations",
                       generation_message(index, population, born, evaluations, wall), stamp())
             if duplicate and index == 1:
-                bag.write("/lamarck/individuals", messages[0], stamp())
+                bag.write("/lamarck/individuals", messages[0][0], stamp())
     return truth
 
 

@@ -8,7 +8,7 @@ itself, data-bands) and the runs given (data-runs):
   - "morphological intelligence" appears only when the fixed-body controls were run;
   - the fitness scale is computed from the task (2.546: both targets along the straight path);
   - the page is valid HTML (tidy finds nothing);
-  - the video of a bag without motions is made from the trajectory's states, and says so.
+  - a bag without motions gets no video, and the report says why.
 And the parts under them: which curves coincide, and labels moved apart until none overlaps.
 
     source devel/setup.bash && /usr/bin/python3 lamarck_evolution/test/test_report_truth.py
@@ -193,14 +193,13 @@ class CaptionsTellTheTruth(unittest.TestCase):
                 self.assertEqual(len(ids), len(set(ids)), "duplicate ids")
                 self.assertNotIn("`", page.split("<script>")[0], "Markdown backticks in the HTML")
 
-    def test_a_bag_without_motions_gives_a_video_from_its_states(self):
+    def test_a_bag_without_motions_gives_no_video_and_says_why(self):
         settings = self.make_test_bags.Settings(population=4, offspring=2, generations=2, samples=8, motions=False)
         bags = self.make_test_bags.make_bags(self.tmp / "old", runs=1, systems=("lamarckian",), settings=settings)
         summary = report([t.bag for t in bags], self.tmp / "old_report", "--no-pictures", "--video")
-        self.assertEqual(len(summary["videos"]), 1, summary["warnings"])
-        video = summary["videos"][0]
-        self.assertIn("interpolated to 25 Hz (the bag holds no motion of it)", video["source"])
-        self.assertEqual(video["frames"], 36)  # 1.4 s of states at 25 frames a second
+        self.assertEqual(summary["videos"], [])
+        self.assertTrue(any("holds no recorded motion of robot" in w for w in summary["warnings"]),
+                        summary["warnings"])
 
 
 class CaptionParts(unittest.TestCase):

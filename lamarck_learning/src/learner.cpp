@@ -23,8 +23,6 @@ std::vector<lamarck::EvaluationResult> resultsFromResponse(const lamarck_msgs::E
       for (const auto& p : t.core) {
         r.core_positions.push_back({p.x, p.y, p.z});
       }
-      r.qpos_width = static_cast<int>(t.qpos_width);
-      r.qpos = t.qpos;
       if (!r.core_positions.empty()) {
         r.final_position = r.core_positions.back();
       }

@@ -1,5 +1,4 @@
-# A robot's path at the sample rate.
+# A robot's path at the sample rate (task.sample_rate): what its fitness was computed from. The
+# whole state, for replay, is the individual's Motion (lamarck_msgs/RecordedMotion).
 float64[] time                  # simulated time of each sample (s)
 geometry_msgs/Point[] core      # core position of each sample (m)
-uint32 qpos_width               # MuJoCo qpos values per sample
-float64[] qpos                  # the full state of each sample (free joint, then hinge angles), for replay

@@ -204,16 +204,15 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   };
 
   EvaluationResult result;
-  result.qpos_width = m->nq;
+  bool state_finite = true;  // every sampled state
   const auto sample = [&]() {
     result.times.push_back(d->time);
     result.core_positions.push_back({d->qpos[0], d->qpos[1], d->qpos[2]});
-    result.qpos.insert(result.qpos.end(), d->qpos, d->qpos + m->nq);
+    state_finite = state_finite && std::all_of(d->qpos, d->qpos + m->nq, [](double v) { return std::isfinite(v); });
   };
   const auto samples_expected = static_cast<std::size_t>(total_steps / sample_steps + 1);
   result.times.reserve(samples_expected);
   result.core_positions.reserve(samples_expected);
-  result.qpos.reserve(samples_expected * static_cast<std::size_t>(m->nq));
   Motion& motion = result.motion;
   const auto recordMotion = [&]() {
     motion.times.push_back(d->time);
@@ -281,10 +280,8 @@ EvaluationResult Simulator::run(mjData* d, const std::vector<double>& weights, c
   if (result.problem.empty()) {
     result.problem = fatalWarning(d);
   }
-  for (double v : result.qpos) {
-    if (!std::isfinite(v) && result.problem.empty()) {
-      result.problem = "the state became non-finite (NaN or infinity)";
-    }
+  if (!state_finite && result.problem.empty()) {
+    result.problem = "the state became non-finite (NaN or infinity)";
   }
   result.final_position = result.core_positions.back();
   if (!result.problem.empty()) {

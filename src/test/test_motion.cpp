@@ -89,20 +89,20 @@ TEST(Motion, RecordingTheMotionChangesNothingAndMatchesTheTrajectory) {
   const lamarck::EvaluationResult recorded = sim.evaluate({robot.brain}, config.task, 1, 25.0).front();
   EXPECT_TRUE(plain.motion.empty());
   EXPECT_EQ(recorded.fitness, plain.fitness);
-  EXPECT_EQ(recorded.qpos, plain.qpos);
+  EXPECT_EQ(recorded.times, plain.times);
+  EXPECT_EQ(recorded.core_positions, plain.core_positions);
   const Motion& motion = recorded.motion;
   ASSERT_EQ(motion.problem(), "");
   EXPECT_EQ(motion.rate, 25.0);
   EXPECT_EQ(motion.qpos_width, sim.model()->nq);
   ASSERT_EQ(motion.samples(), 51U);  // 0 to 2 s at 25 Hz
   EXPECT_NEAR(motion.duration(), 2.0, 1e-9);
-  // Every trajectory sample (5 Hz) is a motion sample (25 Hz): the same state, bit for bit.
-  const auto width = static_cast<std::size_t>(motion.qpos_width);
+  // Every trajectory sample (5 Hz) is a motion sample (25 Hz): the same core position, bit for bit.
   for (std::size_t j = 0; j < recorded.times.size(); ++j) {
     const std::vector<double> state = motion.stateAt(recorded.times[j]);
-    const std::vector<double> expected(recorded.qpos.begin() + static_cast<std::ptrdiff_t>(j * width),
-                                       recorded.qpos.begin() + static_cast<std::ptrdiff_t>((j + 1) * width));
-    EXPECT_EQ(state, expected) << "sample " << j;
+    const std::vector<double> core(state.begin(), state.begin() + 3);
+    const std::vector<double> expected(recorded.core_positions[j].begin(), recorded.core_positions[j].end());
+    EXPECT_EQ(core, expected) << "sample " << j;
   }
   // A rate whose period is not a whole number of timesteps is refused before simulating.
   EXPECT_THROW(sim.evaluate({robot.brain}, config.task, 1, 30.0), std::invalid_argument);

@@ -81,7 +81,7 @@ TEST(Simulator, PlusRobotMoves) {
   ASSERT_TRUE(result.stable) << result.problem;
   EXPECT_GE(std::hypot(result.final_position[0], result.final_position[1]), 0.3);
   EXPECT_EQ(result.times.size(), 201U);  // 40 s at 5 Hz, both ends included
-  EXPECT_EQ(result.qpos.size(), result.times.size() * static_cast<std::size_t>(result.qpos_width));
+  EXPECT_EQ(result.core_positions.size(), result.times.size());
 }
 
 // Every shipped example comes with a brain that moves it at the paper's physics.
@@ -102,18 +102,20 @@ TEST(Simulator, DeterministicAcrossThreadsRunsAndBatches) {
   const lamarck::RobotFile robot = example("spider");
   const Simulator sim(Body::fromSpecs(robot.modules, 10), config);
   const auto batch = randomBatch(sim, 4, 11);
-  const auto one = sim.evaluate(batch, config.task, 1);
-  const auto two = sim.evaluate(batch, config.task, 2);
-  const auto again = sim.evaluate(batch, config.task, 2);
+  // The whole state is compared through the motion, recorded at 25 Hz.
+  const auto one = sim.evaluate(batch, config.task, 1, 25.0);
+  const auto two = sim.evaluate(batch, config.task, 2, 25.0);
+  const auto again = sim.evaluate(batch, config.task, 2, 25.0);
   for (std::size_t k = 0; k < batch.size(); ++k) {
     EXPECT_EQ(one[k].fitness, two[k].fitness) << k;
     EXPECT_EQ(one[k].fitness, again[k].fitness) << k;
-    EXPECT_EQ(one[k].qpos, two[k].qpos) << k;
+    EXPECT_EQ(one[k].motion.qpos, two[k].motion.qpos) << k;
+    EXPECT_EQ(one[k].core_positions, two[k].core_positions) << k;
   }
   // A vector's result does not depend on the rest of the batch.
-  const auto alone = sim.evaluate({batch[2]}, config.task, 1);
+  const auto alone = sim.evaluate({batch[2]}, config.task, 1, 25.0);
   EXPECT_EQ(alone[0].fitness, one[2].fitness);
-  EXPECT_EQ(alone[0].qpos, one[2].qpos);
+  EXPECT_EQ(alone[0].motion.qpos, one[2].motion.qpos);
 }
 
 TEST(Simulator, RejectsBadBatches) {
@@ -277,7 +279,7 @@ TEST(EvaluationQueue, SharedThreadsGiveEachCallerTheResultsOfItsOwnBatch) {
   ASSERT_EQ(snake_shared.size(), snake_alone.size());
   for (std::size_t k = 0; k < spider_alone.size(); ++k) {
     EXPECT_EQ(spider_shared[k].fitness, spider_alone[k].fitness) << k;
-    EXPECT_EQ(spider_shared[k].qpos, spider_alone[k].qpos) << k;
+    EXPECT_EQ(spider_shared[k].core_positions, spider_alone[k].core_positions) << k;
   }
   for (std::size_t k = 0; k < snake_alone.size(); ++k) {
     EXPECT_EQ(snake_shared[k].fitness, snake_alone[k].fitness) << k;

@@ -52,7 +52,6 @@ class SimServerTest(unittest.TestCase):
         self.assertEqual(len(set(response.fitness)), 1, name + ": copies of one brain differ")
         samples = int(round(self.task.duration * self.task.sample_rate)) + 1
         self.assertEqual(len(response.trajectories[0].core), samples)
-        self.assertEqual(len(response.trajectories[0].qpos), samples * response.trajectories[0].qpos_width)
         return response
 
     def test_examples(self):

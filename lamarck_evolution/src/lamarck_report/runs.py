@@ -52,8 +52,6 @@ class Robot:
     tree_distance: int = None    # tree edit distance to the fitter parent; None if unknown
     body: tuple = ()             # (type, rotation, parent, slot) per module, as recorded
     learned: tuple = ()          # the learned CPG weights
-    qpos: np.ndarray = None      # (n, qpos width): the recorded state per sample; final population only
-    times: np.ndarray = None     # simulated time of each sample
 
     @property
     def learning_delta(self) -> float:
@@ -106,17 +104,7 @@ def robot_from_message(msg: Any) -> Robot:
                  traits=report_morphology.traits_from_message(msg),
                  tree_distance=report_morphology.tree_distance_from_message(msg),
                  body=tuple((int(m.type), int(m.rotation), int(m.parent), int(m.slot)) for m in msg.body.modules),
-                 learned=tuple(float(w) for w in msg.learned.weights),
-                 qpos=recorded_states(msg.trajectory), times=np.array(msg.trajectory.time, dtype=float))
-
-
-def recorded_states(trajectory: Any) -> Optional[np.ndarray]:
-    """The trajectory's qpos as rows of its width, or None when it holds none."""
-    width = int(trajectory.qpos_width)
-    values = np.array(trajectory.qpos, dtype=float)
-    if width <= 0 or values.size == 0 or values.size % width:
-        return None
-    return values.reshape(-1, width)
+                 learned=tuple(float(w) for w in msg.learned.weights))
 
 
 def generation_from_message(msg: Any) -> GenerationRecord:
@@ -200,7 +188,6 @@ def keep_final_paths(run: Run) -> None:
     for robot in run.robots.values():
         if robot.id not in final:
             robot.path = np.empty((0, 2))
-            robot.qpos = None
 
 
 def check_run(run: Run, notes: Notes) -> None:

@@ -4,8 +4,8 @@ of the core's path so far and the targets, with the simulated clock and the robo
 
 The frames are the samples of the individual's recorded motion (RecordedMotion, 25 Hz by
 default), one frame each at the motion's rate: nothing is simulated again and nothing is
-interpolated. Bags recorded before motions were fall back on the 5 Hz states of the
-individual's trajectory, interpolated to 25 Hz, and say so."""
+interpolated. A robot without a recorded motion (bags of versions before motions were recorded,
+or recording.motion_rate 0) gets no video, and the report says so."""
 
 from __future__ import annotations
 
@@ -29,45 +29,12 @@ if TYPE_CHECKING:
     from .runs import Notes, Robot, Run
     from .stats import System
 
-FALLBACK_FPS = 25          # frame rate of videos made from a trajectory's states (older bags)
 RENDER_SIZE = (640, 480)   # MuJoCo's picture, pixels
 MAP_WIDTH = 400            # the map beside it, pixels
 DPI = 100
 # The colour of the targets in MuJoCo's picture (lamarck_sim's render scene), used on the map too.
 TARGET_COLOR = (0.15, 0.35, 0.95)
 START_COLOR = "purple"
-
-
-def interpolated_states(times: np.ndarray, qpos: Optional[np.ndarray], fps: float) -> Optional[np.ndarray]:
-    """States at `fps` from samples: positions and hinge angles linearly, the core's
-    orientation quaternion by normalised linear interpolation (on the shorter arc)."""
-    if qpos is None or len(qpos) < 2:
-        return None
-    frames = np.arange(times[0], times[-1] + 1e-9, 1.0 / fps)
-    out = np.empty((len(frames), qpos.shape[1]))
-    for k in range(qpos.shape[1]):
-        out[:, k] = np.interp(frames, times, qpos[:, k])
-    index = np.clip(np.searchsorted(times, frames, side="right") - 1, 0, len(times) - 2)
-    share = np.clip((frames - times[index]) / np.maximum(times[index + 1] - times[index], 1e-12), 0.0, 1.0)
-    a, b = qpos[index, 3:7], qpos[index + 1, 3:7]
-    b = np.where((np.sum(a * b, axis=1) < 0)[:, None], -b, b)
-    quaternion = a + share[:, None] * (b - a)
-    out[:, 3:7] = quaternion / np.linalg.norm(quaternion, axis=1, keepdims=True)
-    return out
-
-
-def states_of(run: Run, robot: Robot, motions: dict[int, Motion]) -> tuple[Optional[Motion], str]:
-    """The states to draw and where they come from: the recorded motion, or for older bags the
-    trajectory's states interpolated to FALLBACK_FPS."""
-    motion = motions.get(robot.id)
-    if motion is not None and len(motion.times) >= 1:
-        return motion, f"its recorded motion ({motion.rate:g} Hz)"
-    states = interpolated_states(robot.times, robot.qpos, FALLBACK_FPS)
-    if states is None:
-        return None, ""
-    times = robot.times[0] + np.arange(len(states)) / FALLBACK_FPS
-    return (Motion(rate=float(FALLBACK_FPS), times=times, qpos=states),
-            f"its trajectory's states interpolated to {FALLBACK_FPS} Hz (the bag holds no motion of it)")
 
 
 class FrameComposer:
@@ -162,10 +129,12 @@ def write_video(systems: list[System], out: Path, notes: Notes) -> list[dict]:
             notes.add(f"video of {system.name} skipped: no robot with a body in its last generations")
             continue
         run, robot = best[0]
-        motion, source = states_of(run, robot, read_motions(run.bag, [robot.id]))
+        motion = read_motions(run.bag, [robot.id]).get(robot.id)
         if motion is None:
-            notes.add(f"video of {system.name} skipped: its bags hold no motion and no states of robot {robot.id}")
+            notes.add(f"video of {system.name} skipped: {run.bag} holds no recorded motion of robot {robot.id} "
+                      "(recorded before motions were, or with recording.motion_rate 0; replay.launch simulates it)")
             continue
+        source = f"its recorded motion ({motion.rate:g} Hz)"
         video = out / f"best_{system.name}.mp4"
         with tempfile.TemporaryDirectory() as tmp:
             tmp = Path(tmp)

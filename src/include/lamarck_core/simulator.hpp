@@ -26,11 +26,9 @@ struct EvaluationResult {
   std::array<double, 3> final_position{0.0, 0.0, 0.0};
   bool stable = true;
   std::string problem;  ///< what went wrong when not stable
-  // The path at the sample rate: time, core position, and the whole qpos (for replay).
+  // The path at the sample rate: time and core position (the whole state is the motion's).
   std::vector<double> times;
   std::vector<std::array<double, 3>> core_positions;
-  int qpos_width = 0;
-  std::vector<double> qpos;  ///< qpos_width values per sample
   /// The whole state at the motion rate asked for (for replay without simulation); empty when
   /// none was asked for.
   Motion motion;
