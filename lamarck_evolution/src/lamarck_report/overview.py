@@ -51,9 +51,9 @@ def strength_sentence(summary: dict) -> str:
     if not counts:
         return ""
     if max(counts) < 2:
-        return ("One run per system shows nothing: a difference between single runs is within the spread "
-                "between seeds, no test can tell it from chance, and no figure has a confidence band. The "
-                "numbers below describe these runs only.")
+        return ("One run per system shows nothing: with one run of each, a difference between the systems "
+                "cannot be told from the spread between seeds, no test can be made, and no figure has a "
+                "confidence band. The numbers below describe these runs only.")
     single = [name for name, s in summary["systems"].items() if s["runs"] < 2]
     if single:
         return (", ".join(single) + (" has" if len(single) == 1 else " have") + " one run only, which shows "
