@@ -37,7 +37,7 @@ robot:                         # RoboGen "v1" modules
   inertia: exact
 
 physics:
-  # Chosen by measurement (README, "Physics timestep"): Euler at 0.0005 s ranks robots and moves
+  # Chosen by measurement (docs/timestep_study.md): Euler at 0.0005 s ranks robots and moves
   # fitness as little as the reference's own noise, 4 times faster than the 0.0005 s RK4 of the
   # paper's code (paper_code.yaml keeps RK4).
   timestep: 0.0005

@@ -1,4 +1,4 @@
-# The quick demo of `make run`: both systems in about 10 minutes on 2 cores.
+# The quick demo of `make run`: one run of each system (the README gives its time on 2 cores).
 #
 # A small protocol (population 10, 5 offspring, 3 generations, RevDE with 100 evaluations),
 # and demo physics: Euler at 0.002 s with hinge armature 0.002, about 16 times faster than the
