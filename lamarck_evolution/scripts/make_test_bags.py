@@ -5,7 +5,7 @@ testing report.py without running a simulation.
     make_test_bags.py --out DIR [--runs 2] [--population 8] [--offspring 4]
                       [--generations 5] [--seed 1]
                       [--systems lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian]
-                      [--no-effect] [--trait-shift TRAIT=VALUE ...]
+                      [--no-effect] [--trait-shift TRAIT=VALUE ...] [--no-motions]
 
 Writes DIR/<mode>_<run>.bag. The numbers come from a small seeded model, not from physics:
 each body has a learning potential (the fitness that learning adds) and a number of hinges
@@ -30,12 +30,13 @@ import rosbag
 import yaml
 from genpy import Time
 from geometry_msgs.msg import Point
-from lamarck_msgs.msg import (CpgWeights, Generation, Individual, Module, MorphologicalTraits,
-                              RobotBody, RunInfo, Trajectory)
+from lamarck_msgs.msg import (CpgWeights, Generation, Individual, Module, MorphologicalTraits, Motion,
+                              RecordedMotion, RobotBody, RunInfo, Trajectory)
 
 MODES = ("lamarckian", "darwinian", "fixed_body_lamarckian", "fixed_body_darwinian")
 TARGETS = [[1.0, -1.0], [0.0, -2.0]]
 SAMPLE_RATE = 5.0
+MOTION_RATE = 25.0                 # recording.motion_rate of the evolver's default
 GRID_SIZE = 3
 CORE_SLOT_CELLS = ((1, 0), (0, -1), (-1, 0), (0, 1))   # core slots front, right, back, left
 # The order of MorphologicalTraits (and of lamarck_report.morphology.TRAITS).
@@ -51,6 +52,7 @@ class Settings:
     revde_population: int = 10
     revde_iterations: int = 3
     samples: int = 20             # trajectory samples per robot
+    motions: bool = True          # record each individual's motion (off: a bag of before motions were)
     # The planted effects: Lamarckian newborns start from their parents' learned fitness (off:
     # from their inherited fitness, as Darwinian ones), and shifts added to Lamarckian traits.
     lamarckian_advantage: bool = True
@@ -98,7 +100,7 @@ def config_yaml(settings, mode):
     config = {
         "mode": mode,
         "task": {"duration": settings.samples / SAMPLE_RATE, "sample_rate": SAMPLE_RATE,
-                 "targets": TARGETS, "target_tolerance": 0.1},
+                 "targets": TARGETS, "target_tolerance": 0.1, "path_penalty": 0.1},
         "revde": {"population": settings.revde_population,
                   "iterations": settings.revde_iterations},
         "evolution": {"population": settings.population, "offspring": settings.offspring,
@@ -176,9 +178,10 @@ def body_message(robot):
     return RobotBody(modules=modules)
 
 
-def trajectory_message(rng, robot, settings):
-    """A wandering path from the origin whose length grows with the fitness."""
-    core, qpos, time = [], [], []
+def path_states(rng, robot, settings):
+    """A wandering path from the origin whose length grows with the fitness: (times, states), one
+    state (the free joint, then the hinge angles) per sample at SAMPLE_RATE."""
+    times, states = [], []
     x = y = 0.0
     step = 2.0 * robot.fitness_after / max(1, settings.samples - 1)
     heading = robot.heading
@@ -187,27 +190,51 @@ def trajectory_message(rng, robot, settings):
             heading += rng.gauss(0.0, 0.15)
             x += step * math.cos(heading)
             y += step * math.sin(heading)
-        time.append(k / SAMPLE_RATE)
-        core.append(Point(x=x, y=y, z=0.03))
-        qpos += [x, y, 0.03, 1.0, 0.0, 0.0, 0.0] + [0.0] * robot.hinges
-    return Trajectory(time=time, core=core, qpos_width=7 + robot.hinges, qpos=qpos)
+        times.append(k / SAMPLE_RATE)
+        states.append([x, y, 0.03, 1.0, 0.0, 0.0, 0.0] + [0.0] * robot.hinges)
+    return times, states
+
+
+def trajectory_message(times, states):
+    return Trajectory(time=times, core=[Point(x=s[0], y=s[1], z=s[2]) for s in states])
+
+
+def motion_message(robot_id, times, states):
+    """The individual's whole state at MOTION_RATE over its path's span: the path's states
+    linearly interpolated (the synthetic robot turns only about z, so its quaternion stays the
+    identity)."""
+    count = int(round((times[-1] - times[0]) * MOTION_RATE)) + 1
+    qpos, motion_times = [], []
+    for k in range(count):
+        t = times[0] + k / MOTION_RATE
+        i = min(int(t * SAMPLE_RATE), len(times) - 2) if len(times) > 1 else 0
+        share = (t - times[i]) * SAMPLE_RATE if len(times) > 1 else 0.0
+        a, b = states[i], states[min(i + 1, len(states) - 1)]
+        qpos += [u + share * (w - u) for u, w in zip(a, b)]
+        motion_times.append(t)
+    return RecordedMotion(id=robot_id, motion=Motion(rate=MOTION_RATE, time=motion_times,
+                                                     qpos_width=len(states[0]), qpos=qpos))
 
 
 def individual_message(rng, robot, settings):
+    """The robot's Individual message and its motion (drawn in the order of earlier versions of
+    this script, so that a seed gives the same bags)."""
     weights = [rng.uniform(-1, 1) for _ in range(robot.hinges)]
     learned = [w + rng.gauss(0, 0.2) for w in weights] if robot.hinges else []
     curve = [robot.fitness_before + (robot.fitness_after - robot.fitness_before) * (i + 1)
              / settings.revde_iterations for i in range(settings.revde_iterations)]
-    return Individual(
+    genotype = [rng.uniform(-1, 1) for _ in range((GRID_SIZE ** 2 - 1) * 14)]
+    times, states = path_states(rng, robot, settings)
+    message = Individual(
         id=robot.id, generation=robot.generation, parent_ids=list(robot.parents),
-        brain_grid_size=GRID_SIZE,
-        brain_genotype=[rng.uniform(-1, 1) for _ in range((GRID_SIZE ** 2 - 1) * 14)],
+        brain_grid_size=GRID_SIZE, brain_genotype=genotype,
         body=body_message(robot), inherited=CpgWeights(weights=weights),
         learned=CpgWeights(weights=learned), was_learned=robot.hinges > 0,
         fitness_before=robot.fitness_before, fitness_after=robot.fitness_after,
         evaluations=robot.evaluations, learning_curve=curve if robot.hinges else [],
-        trajectory=trajectory_message(rng, robot, settings),
+        trajectory=trajectory_message(times, states),
         traits=MorphologicalTraits(*robot.traits), tree_distance_to_parent=robot.tree_distance)
+    return message, motion_message(robot.id, times, states)
 
 
 def diversity(population):
@@ -260,7 +287,9 @@ def write_run(path, mode, seed, settings, duplicate=False):
                 truth.robots[robot.id] = robot
                 messages.append(individual_message(rng, robot, settings))
             rng.shuffle(messages)                     # completion order, not id order
-            for message in messages:
+            for message, motion in messages:
+                if settings.motions:  # the evolver writes an individual's motion just before it
+                    bag.write("/lamarck/motions", motion, stamp())
                 bag.write("/lamarck/individuals", message, stamp())
             population = select(population + born, settings.population)
             evaluations += sum(r.evaluations for r in born)
@@ -271,7 +300,7 @@ def write_run(path, mode, seed, settings, duplicate=False):
             bag.write("/lamarck/generations",
                       generation_message(index, population, born, evaluations, wall), stamp())
             if duplicate and index == 1:
-                bag.write("/lamarck/individuals", messages[0], stamp())
+                bag.write("/lamarck/individuals", messages[0][0], stamp())
     return truth
 
 
@@ -299,6 +328,7 @@ def main():
     parser.add_argument("--offspring", type=int, default=Settings.offspring)
     parser.add_argument("--generations", type=int, default=Settings.generations)
     parser.add_argument("--samples", type=int, default=Settings.samples)
+    parser.add_argument("--no-motions", action="store_true", help="record no motions (a bag of an early version)")
     parser.add_argument("--duplicate", action="store_true",
                         help="record one individual twice in each system's first run")
     parser.add_argument("--no-effect", action="store_true",
@@ -319,7 +349,7 @@ def main():
             parser.error(f"--trait-shift: '{item}' is not TRAIT=NUMBER")
     settings = Settings(population=args.population, offspring=args.offspring,
                         generations=args.generations, samples=args.samples,
-                        lamarckian_advantage=not args.no_effect, trait_shift=shifts)
+                        lamarckian_advantage=not args.no_effect, trait_shift=shifts, motions=not args.no_motions)
     for truth in make_bags(args.out, args.runs, args.systems, args.seed, settings,
                            args.duplicate):
         print(truth.bag)
