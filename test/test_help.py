@@ -51,8 +51,8 @@ class HelpTest(unittest.TestCase):
         problems = []
         for package in PACKAGES:
             found = commands(package)
-            self.assertTrue(EXPECTED[package] <= set(found), "%s lacks %s" % (package,
-                                                                             EXPECTED[package] - set(found)))
+            missing = EXPECTED[package] - set(found)
+            self.assertTrue(not missing, "%s lacks %s" % (package, missing))
             problems += [p for p in (help_problem(path) for path in found.values()) if p]
         self.assertEqual(problems, [])
 
