@@ -2,7 +2,6 @@
 
 #include <lamarck_msgs/Learn.h>
 #include <lamarck_msgs/Progress.h>
-#include <lamarck_msgs/ServerInfo.h>
 #include <ros/master.h>
 
 #include <cmath>
@@ -30,7 +29,9 @@ std::string isoNow() {
   return text;
 }
 
-/// The simulation threads of every sim server the master knows (their ServerInfo services).
+/// The simulation threads of every sim server the master knows: the ~simulation_threads of each
+/// node that offers a ServerInfo service. Only the master is asked (a frozen server would never
+/// answer a call); a server that died without unregistering is still counted.
 std::uint32_t simServerThreads() {
   XmlRpc::XmlRpcValue args;
   XmlRpc::XmlRpcValue result;
@@ -47,9 +48,13 @@ std::uint32_t simServerThreads() {
     if (name.size() < suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
       continue;
     }
-    lamarck_msgs::ServerInfo info;
-    if (ros::service::call(name, info)) {
-      threads += info.response.threads;
+    XmlRpc::XmlRpcValue& nodes = services[k][1];
+    for (int n = 0; n < nodes.size(); ++n) {
+      int node_threads = 0;
+      if (ros::param::get(static_cast<std::string>(nodes[n]) + "/simulation_threads", node_threads) &&
+          node_threads > 0) {
+        threads += static_cast<std::uint32_t>(node_threads);
+      }
     }
   }
   return threads;

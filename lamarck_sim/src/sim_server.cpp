@@ -81,6 +81,9 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
     throw std::runtime_error("~max_vectors, ~max_simulated_seconds and ~max_steps must be positive");
   }
   queue_ = std::make_unique<lamarck::EvaluationQueue>(threads);  // 0: every core
+  // For an evolver's estimate of a run's wall time: read from the master, it never waits on a
+  // server that is frozen.
+  private_nh.setParam("simulation_threads", queue_->threads());
   // Frame names carry a prefix (by default the namespace), so that the watch sessions of several
   // sim servers can share one ROS graph.
   lamarck_conversions::SceneFrames frames;

@@ -45,7 +45,7 @@ class SimServer {
   /// ~fixed_frame (default "world"), ~frame_prefix (before every frame name of a watch;
   /// default: the namespace, e.g. "a/"). ~config (a YAML file, optional) pins the server to
   /// that file's settings: it then refuses requests for other ones, and serves requests that
-  /// carry none (by hand, e.g. rosservice call).
+  /// carry none (by hand, e.g. rosservice call). Sets ~simulation_threads to the threads it runs.
   SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
   /// The resolved names of the services it offers.
   std::vector<std::string> serviceNames() const {
