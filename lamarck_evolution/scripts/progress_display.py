@@ -46,6 +46,8 @@ def counted_down(eta, since):
 def format_line(msg, since=0.0):
     """The display line for one Progress message received `since` seconds ago; the most important
     first, as a narrow terminal cuts the end. Generations are numbered as in the evolver's lines."""
+    if getattr(msg, "finished", False):
+        return "run complete: %d generations | best %.4f | %s" % (msg.generations, msg.best_fitness, msg.mode)
     return "gen %d/%d | %d/%d learned | left: %s (gen), %s (run) | best %.4f | %.1f evals/s | %s" % (
         msg.generation, max(0, msg.generations - 1), msg.individuals_done, msg.individuals_total,
         format_duration(counted_down(msg.eta_generation_seconds, since)),
@@ -72,11 +74,15 @@ class Display:
         self.latest = None
         self.received = 0.0
         self.last_plain = None
+        self.finished = False  # the run's last message came: the display ends
 
     def on_progress(self, msg):
         with self.lock:
             self.latest = msg
             self.received = self.clock()
+            self.finished = bool(getattr(msg, "finished", False))
+            if self.finished:
+                self.last_plain = None  # the last line is always written
         self.draw()
 
     def draw(self):
@@ -122,7 +128,7 @@ def main(argv=None):
     display = Display(rospy.resolve_name(args.topic), sys.stdout.isatty(), args.interval)
     rospy.Subscriber(args.topic, Progress, display.on_progress, queue_size=1)
     period = REDRAW_SECONDS if display.tty else max(REDRAW_SECONDS, args.interval)
-    while not rospy.is_shutdown():
+    while not rospy.is_shutdown() and not display.finished:
         display.draw()
         try:
             rospy.sleep(period)

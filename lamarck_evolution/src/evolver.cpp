@@ -232,7 +232,7 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
     }
     evaluations_total_ += result.evaluations;
     evaluations_here_ += result.evaluations;
-    ++learned_here_;
+    learned_here_ += result.learned ? 1 : 0;  // one without hinges took no time
     best_so_far_ = std::max(best_so_far_, result.fitness_after);
     const lamarck_msgs::Progress progress = publishProgress(generation, ++done, ids.size());
     // The bag records every newborn; the log only has the throttled progress lines below.
@@ -313,7 +313,8 @@ LearnDispatcher& Evolver::learners() {
 
 double Evolver::elapsedSeconds() const { return (ros::WallTime::now() - started_).toSec(); }
 
-lamarck_msgs::Progress Evolver::publishProgress(std::uint32_t generation, std::size_t done, std::size_t total) {
+lamarck_msgs::Progress Evolver::publishProgress(std::uint32_t generation, std::size_t done, std::size_t total,
+                                                bool finished) {
   lamarck_msgs::Progress msg;
   msg.mode = lamarck::evolutionModeName(mode_);
   msg.generation = generation;
@@ -329,11 +330,24 @@ lamarck_msgs::Progress Evolver::publishProgress(std::uint32_t generation, std::s
                                                        static_cast<int>(generation));
   counts.learned_here = learned_here_;
   counts.evaluations_here = evaluations_here_;
+  // Bodies without hinges are not learned: they cost nothing, now or in later generations.
+  std::size_t bred = 0;
+  std::size_t without_hinges = 0;
+  for (const auto& [id, individual] : evolution_->individuals()) {
+    const bool still = individual.body.hinges().empty();
+    ++bred;
+    without_hinges += still ? 1 : 0;
+    if (still && !individual.has_result && individual.generation == generation) {
+      ++counts.generation_left_without_hinges;
+    }
+  }
+  counts.share_without_hinges = bred == 0 ? 0.0 : static_cast<double>(without_hinges) / static_cast<double>(bred);
   counts.elapsed_seconds = std::max(0.0, elapsedSeconds());  // the wall clock may step back
   const lamarck::ProgressEstimate estimate = lamarck::estimateProgress(counts);
   msg.evaluations_per_second = estimate.evaluations_per_second;
   msg.eta_seconds = estimate.eta_run_seconds;
   msg.eta_generation_seconds = estimate.eta_generation_seconds;
+  msg.finished = finished;
   progress_.publish(msg);
   return msg;
 }
@@ -390,6 +404,11 @@ bool Evolver::run() {
         lamarck::formatDuration(progress.eta_seconds).c_str());
   }
   if (evolution_->done()) {
+    // The last generation's counts again, marked as the end: a progress display ends with it.
+    const auto last = static_cast<std::uint32_t>(config_.evolution.generations - 1);
+    const auto newborns = static_cast<std::size_t>(config_.evolution.generations == 1 ? config_.evolution.population
+                                                                                      : config_.evolution.offspring);
+    publishProgress(last, newborns, newborns, true);
     ROS_INFO("evolver: run complete: %s", recorder_->path().c_str());
   }
   return evolution_->done();

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """progress_display.py without ROS: durations as the evolver writes them, the countdown, the line
-cut to the terminal, and plain lines at most every --interval seconds when not on a terminal."""
+cut to the terminal, plain lines at most every --interval seconds when not on a terminal, and
+the end of the display with the run's last message."""
 import importlib.util
 import io
 import unittest
@@ -84,6 +85,19 @@ class ProgressDisplayTest(unittest.TestCase):
         quiet = display.Display("progress", False, 0.0, out=silent, clock=clock)
         quiet.on_progress(progress())
         self.assertEqual(silent.getvalue(), "")
+
+    def test_the_display_ends_with_the_run(self):
+        out = io.StringIO()
+        clock = FakeClock()
+        plain = display.Display("progress", False, 30.0, out=out, clock=clock)
+        plain.on_progress(progress())
+        self.assertFalse(plain.finished)
+        clock.now = 1.0  # within the interval: the last line is written all the same
+        plain.on_progress(progress(finished=True, generation=29))
+        self.assertTrue(plain.finished)
+        lines = out.getvalue().splitlines()
+        self.assertEqual(len(lines), 2)
+        self.assertEqual(lines[-1], "run complete: 30 generations | best 0.1235 | lamarckian")
 
 
 if __name__ == "__main__":

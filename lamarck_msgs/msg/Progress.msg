@@ -10,3 +10,4 @@ float64 mean_fitness            # mean fitness of the last selected population (
 float64 evaluations_per_second  # this process's evaluations over its wall time so far
 float64 eta_seconds             # estimated wall time left in the run; -1 while unknown
 float64 eta_generation_seconds  # estimated wall time left in this generation; -1 while unknown
+bool finished                   # the run is complete: the last message of the run

@@ -29,21 +29,27 @@ ProgressEstimate estimateProgress(const ProgressCounts& counts) {
   if (!std::isfinite(counts.elapsed_seconds) || counts.elapsed_seconds < 0.0) {
     throw std::invalid_argument("progress: elapsed time must be finite and non-negative");
   }
+  if (counts.generation_left_without_hinges > counts.generation_total - counts.generation_done ||
+      !(counts.share_without_hinges >= 0.0 && counts.share_without_hinges <= 1.0)) {
+    throw std::invalid_argument("progress: more newborns without hinges than newborns left, or a share outside [0, 1]");
+  }
   ProgressEstimate estimate;
   if (counts.elapsed_seconds > 0.0) {
     estimate.evaluations_per_second = static_cast<double>(counts.evaluations_here) / counts.elapsed_seconds;
   }
-  const std::size_t left_generation = counts.generation_total - counts.generation_done;
-  const std::size_t left_run = left_generation + counts.later_individuals;
+  const std::size_t left_generation =
+      counts.generation_total - counts.generation_done - counts.generation_left_without_hinges;
+  const double later = static_cast<double>(counts.later_individuals) * (1.0 - counts.share_without_hinges);
+  const double left_run = static_cast<double>(left_generation) + later;
   if (counts.learned_here == 0) {
     // No pace yet; only what is already finished has a known time left.
     estimate.eta_generation_seconds = left_generation == 0 ? 0.0 : kUnknownSeconds;
-    estimate.eta_run_seconds = left_run == 0 ? 0.0 : kUnknownSeconds;
+    estimate.eta_run_seconds = left_run == 0.0 ? 0.0 : kUnknownSeconds;
     return estimate;
   }
   const double seconds_per_newborn = counts.elapsed_seconds / static_cast<double>(counts.learned_here);
   estimate.eta_generation_seconds = static_cast<double>(left_generation) * seconds_per_newborn;
-  estimate.eta_run_seconds = static_cast<double>(left_run) * seconds_per_newborn;
+  estimate.eta_run_seconds = left_run * seconds_per_newborn;
   return estimate;
 }
 

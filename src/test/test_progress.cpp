@@ -54,6 +54,37 @@ TEST(ProgressEstimate, UnknownBeforeTheFirstNewbornAndZeroWhenNothingIsLeft) {
   EXPECT_DOUBLE_EQ(end.evaluations_per_second, 10.0);
 }
 
+TEST(ProgressEstimate, NewbornsWithoutHingesTakeNoTime) {
+  // A tiny run's first newborns without hinges are done at once: they set no pace.
+  lamarck::ProgressCounts counts;
+  counts.generation_done = 3;
+  counts.generation_total = 5;
+  counts.later_individuals = 10;
+  counts.elapsed_seconds = 0.5;
+  counts.learned_here = 0;  // the three done had no hinges
+  counts.share_without_hinges = 0.4;
+  EXPECT_DOUBLE_EQ(lamarck::estimateProgress(counts).eta_run_seconds, lamarck::kUnknownSeconds);
+  // Then one with hinges, in 60 s: one more is left in the generation (the other has none), and
+  // 10 x 0.6 = 6 in the later generations.
+  counts.generation_done = 4;
+  counts.learned_here = 1;
+  counts.evaluations_here = 40;
+  counts.elapsed_seconds = 60.0;
+  counts.generation_left_without_hinges = 0;
+  lamarck::ProgressEstimate e = lamarck::estimateProgress(counts);
+  EXPECT_DOUBLE_EQ(e.eta_generation_seconds, 60.0);
+  EXPECT_DOUBLE_EQ(e.eta_run_seconds, 60.0 + 6.0 * 60.0);
+  counts.generation_left_without_hinges = 1;
+  e = lamarck::estimateProgress(counts);
+  EXPECT_DOUBLE_EQ(e.eta_generation_seconds, 0.0);
+  EXPECT_DOUBLE_EQ(e.eta_run_seconds, 6.0 * 60.0);
+  counts.generation_left_without_hinges = 2;  // only one is left
+  EXPECT_THROW(lamarck::estimateProgress(counts), std::invalid_argument);
+  counts.generation_left_without_hinges = 0;
+  counts.share_without_hinges = 1.5;
+  EXPECT_THROW(lamarck::estimateProgress(counts), std::invalid_argument);
+}
+
 TEST(ProgressEstimate, RejectsImpossibleCounts) {
   lamarck::ProgressCounts counts;
   counts.generation_done = 3;

@@ -221,6 +221,12 @@ class EvolutionTest(unittest.TestCase):
                 self.assertEqual((msg.eta_seconds, msg.eta_generation_seconds), (0.0, 0.0))
         # Once newborns are learned, the time left is estimated.
         self.assertTrue(any(msg.eta_seconds > 0.0 for msg in self.progress))
+        # Each complete run ends with one message marked as its end, at the last generation.
+        finished = [msg for msg in self.progress if msg.finished]
+        self.assertGreater(len(finished), 0)
+        for msg in finished:
+            self.assertEqual((msg.generation, msg.individuals_done, msg.eta_seconds),
+                             (s["generations"] - 1, msg.individuals_total, 0.0))
 
     def test_resume_refuses_another_run(self):
         bag = os.path.join(self.dir, "other.bag")

@@ -34,10 +34,10 @@ class Evolver {
   /// ~learn_deadline_factor (4), ~learn_deadline_floor (s, 60), ~learn_first_deadline (s, before any learning
   /// was timed, 3600) and ~probe_period (s, 1) set how a frozen or dead learner is noticed and probed.
   /// Reads ~config, ~mode (lamarckian | darwinian | fixed_body_lamarckian | fixed_body_darwinian), ~seed, ~bag,
-  /// ~learners (Learn service names, default ["learn"]) and ~max_in_flight (Learn requests in flight at once; 0, the default: evolution.offspring, a generation). An existing bag is
-  /// resumed: it must hold a run of the same mode, seed and configuration. ~progress_min_interval and
-  /// ~progress_max_interval (seconds, defaults above) space the progress lines; like ~max_in_flight they are
-  /// deployment settings, not part of the experiment.
+  /// ~learners (Learn service names, default ["learn"]) and ~max_in_flight (Learn requests in flight at once; 0, the
+  /// default: evolution.offspring, a generation). An existing bag is resumed: it must hold a run of the same mode, seed
+  /// and configuration. ~progress_min_interval and ~progress_max_interval (seconds, defaults above) space the progress
+  /// lines; like ~max_in_flight they are deployment settings, not part of the experiment.
   Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
 
   /// Runs to the end (or until ROS shuts down); returns false when the run could not finish.
@@ -53,7 +53,8 @@ class Evolver {
   /// from a short simulation of one of `newborns` here.
   void logWallTimeEstimate(const std::vector<std::uint32_t>& newborns);
   /// Publishes the run's progress in generation `generation` and returns what it published.
-  lamarck_msgs::Progress publishProgress(std::uint32_t generation, std::size_t done, std::size_t total);
+  lamarck_msgs::Progress publishProgress(std::uint32_t generation, std::size_t done, std::size_t total,
+                                         bool finished = false);
   /// Seconds since this process started.
   double elapsedSeconds() const;
 

@@ -19,14 +19,19 @@ struct ProgressCounts {
   std::size_t generation_done = 0;     ///< newborns of the current generation learned, the bag's included
   std::size_t generation_total = 0;    ///< newborns of the current generation
   std::size_t later_individuals = 0;   ///< newborns of the generations after the current one
-  std::size_t learned_here = 0;        ///< newborns learned by this process (not taken from a bag)
+  std::size_t learned_here = 0;        ///< newborns with hinges learned by this process (not from a bag)
   std::uint64_t evaluations_here = 0;  ///< their evaluations
-  double elapsed_seconds = 0.0;        ///< since this process started
+  /// Newborns still to learn in the current generation whose body has no hinges: they are not
+  /// learned, take no time, and count neither in the pace nor in the time left.
+  std::size_t generation_left_without_hinges = 0;
+  /// The share of the bodies bred so far without hinges, taken for the later generations.
+  double share_without_hinges = 0.0;
+  double elapsed_seconds = 0.0;  ///< since this process started
 };
 
-/// Rate and time left, at this process's average pace so far: each newborn still to learn is
-/// taken to cost elapsed / learned_here seconds. That pace already includes the Learn requests
-/// in flight at once, and the time between generations.
+/// Rate and time left, at this process's average pace so far: each newborn with hinges still to
+/// learn is taken to cost elapsed / learned_here seconds, one without hinges nothing. That pace
+/// already includes the Learn requests in flight at once, and the time between generations.
 struct ProgressEstimate {
   double evaluations_per_second = 0.0;              ///< 0 before any time has passed
   double eta_generation_seconds = kUnknownSeconds;  ///< left in the current generation
