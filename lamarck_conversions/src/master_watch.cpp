@@ -121,20 +121,21 @@ void MasterWatch::registerAgain() {
   }
   int registered = 0;
   XmlRpc::XmlRpcValue payload;
-  for (const auto& [topic, type] : ownTopics("getPublications")) {
+  // The master API's four arguments of a registration: caller, name, type or address, caller API.
+  const auto registration = [&caller, &caller_api](const std::string& name, const std::string& what) {
     XmlRpc::XmlRpcValue args;
     args[0] = caller;
-    args[1] = topic;
-    args[2] = type;
+    args[1] = name;
+    args[2] = what;
     args[3] = caller_api;
+    return args;
+  };
+  for (const auto& [topic, type] : ownTopics("getPublications")) {
+    XmlRpc::XmlRpcValue args = registration(topic, type);
     registered += callMaster("registerPublisher", args, payload) ? 1 : 0;
   }
   for (const auto& [topic, type] : ownTopics("getSubscriptions")) {
-    XmlRpc::XmlRpcValue args;
-    args[0] = caller;
-    args[1] = topic;
-    args[2] = type;
-    args[3] = caller_api;
+    XmlRpc::XmlRpcValue args = registration(topic, type);
     if (callMaster("registerSubscriber", args, payload)) {
       ++registered;
       // The master answers with the topic's publishers; roscpp connects to them when told so
@@ -150,11 +151,7 @@ void MasterWatch::registerAgain() {
   const std::string service_api =
       "rosrpc://" + ros::network::getHost() + ":" + std::to_string(ros::ConnectionManager::instance()->getTCPPort());
   for (const std::string& service : services_) {
-    XmlRpc::XmlRpcValue args;
-    args[0] = caller;
-    args[1] = service;
-    args[2] = service_api;
-    args[3] = caller_api;
+    XmlRpc::XmlRpcValue args = registration(service, service_api);
     registered += callMaster("registerService", args, payload) ? 1 : 0;
   }
   ++re_registrations_;

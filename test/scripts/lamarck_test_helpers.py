@@ -117,3 +117,13 @@ def essence(individual):
         individual.fitness_after,
         individual.evaluations,
     )
+
+
+def node_binary(package, name):
+    """A node's executable in the workspace (devel or install space), not its rosrun wrapper:
+    signals sent to the process then reach the node itself."""
+    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
+        path = os.path.join(prefix, "lib", package, name)
+        if os.access(path, os.X_OK):
+            return path
+    raise RuntimeError("no %s/%s in the workspace" % (package, name))

@@ -24,21 +24,11 @@ import rospy
 import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from lamarck_test_helpers import essence, read_run_bag  # noqa: E402
+from lamarck_test_helpers import essence, node_binary, read_run_bag  # noqa: E402
 
 HOSTS = 3
 SUBNET = "10.211"
 DEADLINES = ["_deadline_floor:=1.0", "_deadline_factor:=3.0", "_probe_period:=0.5"]
-
-
-def node_binary(package, name):
-    """The node's executable in the workspace (devel or install space): signals then reach the
-    node itself, not a wrapper script."""
-    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
-        path = os.path.join(prefix, "lib", package, name)
-        if os.access(path, os.X_OK):
-            return path
-    raise RuntimeError("no %s/%s in the workspace" % (package, name))
 
 
 def run(*command):

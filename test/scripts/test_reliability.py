@@ -25,20 +25,11 @@ import rospy
 import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from lamarck_test_helpers import essence, read_run_bag  # noqa: E402
+from lamarck_test_helpers import essence, node_binary, read_run_bag  # noqa: E402
 
 PROBE = 0.5  # s: the nodes' master probe and the dispatchers' server probe
 SLACK = 10.0  # s: what a loaded machine may add to a probe interval before a node is registered again
 SEED = 5
-
-
-def node_binary(package, name):
-    """The node's executable in the workspace: signals then reach the node itself."""
-    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
-        path = os.path.join(prefix, "lib", package, name)
-        if os.access(path, os.X_OK):
-            return path
-    raise RuntimeError("no %s/%s in the workspace" % (package, name))
 
 
 def free_port():
