@@ -400,7 +400,11 @@ bool Evolver::run() {
     if (previous_.generations.count(summary.index) == 0) {
       recorder_->write(kGenerationsTopic, generationToMsg(summary, evaluations_total_, wall));
     }
-    const lamarck_msgs::Progress progress = publishProgress(summary.index, newborns.size(), newborns.size());
+    // After the last generation the message is marked as the run's end (a progress display ends
+    // with it). No message follows it: one published just before ros::shutdown() can race
+    // roscpp's teardown of the subscriber connections.
+    const lamarck_msgs::Progress progress =
+        publishProgress(summary.index, newborns.size(), newborns.size(), evolution_->done());
     ROS_INFO(
         "evolver: generation %u/%d: best %.4f mean %.4f (newborns before learning %.4f), %.1f evaluations/s, %s "
         "left in the run",
@@ -409,11 +413,6 @@ bool Evolver::run() {
         lamarck::formatDuration(progress.eta_seconds).c_str());
   }
   if (evolution_->done()) {
-    // The last generation's counts again, marked as the end: a progress display ends with it.
-    const auto last = static_cast<std::uint32_t>(config_.evolution.generations - 1);
-    const auto newborns = static_cast<std::size_t>(config_.evolution.generations == 1 ? config_.evolution.population
-                                                                                      : config_.evolution.offspring);
-    publishProgress(last, newborns, newborns, true);
     ROS_INFO("evolver: run complete: %s", recorder_->path().c_str());
   }
   return evolution_->done();

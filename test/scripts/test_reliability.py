@@ -12,7 +12,6 @@ own, which is killed and started again twice during the run. Every node register
 the new master within a probe interval, and the run ends with the unbroken run's bag."""
 import os
 import shutil
-import signal
 import socket
 import subprocess
 import sys
@@ -278,22 +277,13 @@ class ReliabilityTest(unittest.TestCase):
             print("restart %d: every node registered again %.2f s after the master came back"
                   % (restart + 1, time.time() - back))
         code, errors = finish(process, bag, 600)
-        self.assertIn("registered", errors)
-        # roscpp itself sometimes aborts a node after master outages (an assertion on a null
-        # TransportTCP inside roscpp; about one run in five here, docs/cluster.md). What must hold
-        # then is what holds after any crash: started again, the run resumes from its bag and
-        # loses nothing. The time bound holds for a run that did not abort.
-        aborted = code == -signal.SIGABRT and "Assertion" in errors
-        if aborted:
-            print("the evolver aborted inside roscpp after the outages; resumed from its bag")
-            code, errors = finish(self.graph.evolver(bag), bag, 600)
         self.assertEqual(code, 0, errors[-2000:])
+        self.assertIn("registered", errors)
         self.assert_same_run(bag)
-        if not aborted:
-            # The time lost is the outages and a probe interval after each, within the machine's noise.
-            lost = (time.time() - started) - self.unbroken_seconds
-            self.assertLess(lost, outages + 2 * (PROBE + SLACK) + 0.5 * self.unbroken_seconds,
-                            "the run took %.1f s longer than the unbroken one" % lost)
+        # The time lost is the outages and a probe interval after each, within the machine's noise.
+        lost = (time.time() - started) - self.unbroken_seconds
+        self.assertLess(lost, outages + 2 * (PROBE + SLACK) + 0.5 * self.unbroken_seconds,
+                        "the run took %.1f s longer than the unbroken one" % lost)
 
 
 if __name__ == "__main__":
