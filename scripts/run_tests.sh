@@ -20,7 +20,7 @@ if [ $build_status -eq 0 ]; then
   build_status=$?
 fi
 catkin_test_results build --verbose > build/test_summary.txt 2>&1
-cat build/test_summary.txt | tail -n 40
+tail -n 1 build/test_summary.txt
 /usr/bin/python3 scripts/summarize_tests.py build/test_results
 summary_status=$?
 if [ $build_status -ne 0 ]; then

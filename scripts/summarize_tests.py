@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """Counts the test cases of every JUnit XML file under a directory and prints
-'N passed, N failed'. Exits 1 when a test failed or when there are no tests at all."""
+'N passed, N failed', after the end of each failed test's message (so that the last lines of a
+log say why). Exits 1 when a test failed or when there are no tests at all."""
 import pathlib
 import sys
 import xml.etree.ElementTree as ET
+
+MESSAGE_TAIL = 1500  # characters of a failure's message and text shown
 
 
 def main():
@@ -25,6 +28,9 @@ def main():
             if bad:
                 failed += 1
                 failures.append(f"{path.name}: {name}")
+                problem = case.find("failure") if case.find("failure") is not None else case.find("error")
+                text = ((problem.get("message") or "") + "\n" + (problem.text or "")).strip()
+                print(f"--- {path.name}: {name} failed; its message ends:\n{text[-MESSAGE_TAIL:]}\n")
             else:
                 passed += 1
     for line in failures:

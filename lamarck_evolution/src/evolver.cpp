@@ -316,6 +316,10 @@ LearnDispatcher& Evolver::learners() {
   return *learners_dispatcher_;
 }
 
+bool Evolver::waitForOpenCalls(double timeout) const {
+  return !learners_dispatcher_ || learners_dispatcher_->waitForCalls(timeout);
+}
+
 double Evolver::elapsedSeconds() const { return (ros::WallTime::now() - started_).toSec(); }
 
 lamarck_msgs::Progress Evolver::publishProgress(std::uint32_t generation, std::size_t done, std::size_t total,

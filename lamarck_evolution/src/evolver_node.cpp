@@ -4,6 +4,7 @@
 #include <ros/ros.h>
 
 #include <filesystem>
+#include <memory>
 
 #include "lamarck_conversions/command_help.hpp"
 #include "lamarck_conversions/master_watch.hpp"
@@ -16,7 +17,8 @@ constexpr const char* kUsage =
     "Runs one evolution (mode lamarckian, darwinian, fixed_body_lamarckian or fixed_body_darwinian) on the\n"
     "given learners and records it in the bag. Other parameters: ~working_dir (relative paths are taken from\n"
     "it), ~max_in_flight, ~learn_deadline_factor, ~learn_deadline_floor, ~learn_first_deadline, ~probe_period,\n"
-    "~progress_min_interval, ~progress_max_interval, ~master_probe_period. See lamarck_evolution/evolver.hpp.\n";
+    "~progress_min_interval, ~progress_max_interval, ~master_probe_period, ~open_call_wait. See\n"
+    "lamarck_evolution/evolver.hpp.\n";
 
 }  // namespace
 
@@ -36,13 +38,24 @@ int main(int argc, char** argv) {
         throw std::runtime_error("~working_dir " + working_dir + ": " + error.message());
       }
     }
-    lamarck_evolution::Evolver evolver(nh, private_nh);
+    auto evolver = std::make_unique<lamarck_evolution::Evolver>(nh, private_nh);
     ros::AsyncSpinner spinner(1);
     spinner.start();
     double master_probe_period = 1.0;
     private_nh.param("master_probe_period", master_probe_period, master_probe_period);
-    const lamarck_conversions::MasterWatch master({}, master_probe_period);
-    const bool complete = evolver.run();
+    double open_call_wait = 10.0;
+    private_nh.param("open_call_wait", open_call_wait, open_call_wait);
+    auto master = std::make_unique<lamarck_conversions::MasterWatch>(std::vector<std::string>{}, master_probe_period);
+    const bool complete = evolver->run();
+    // Wind down before roscpp does: no master probe, spinner callback or Learn call may still be
+    // inside roscpp while ros::shutdown() tears its connections down.
+    master.reset();
+    if (!evolver->waitForOpenCalls(open_call_wait)) {
+      ROS_WARN("evolver: Learn calls still open after %g s (~open_call_wait); their results are not needed",
+               open_call_wait);
+    }
+    evolver.reset();  // its bag closed, its publisher unadvertised
+    spinner.stop();
     ros::shutdown();
     return complete ? 0 : 1;
   } catch (const std::exception& e) {

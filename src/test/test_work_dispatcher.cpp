@@ -195,6 +195,20 @@ TEST(WorkDispatcher, AFrozenServerMissesItsDeadlineAndItsPieceIsDoneElsewhere) {
   EXPECT_EQ(frozen.calls, 1);
 }
 
+TEST(WorkDispatcher, CallsLeftOpenAfterABatchAreWaitedFor) {
+  FakeServer alive{"alive"};
+  FakeServer frozen{"frozen"};
+  frozen.frozen = true;
+  DispatchSettings settings = quickSettings();
+  settings.first_deadline = 0.2;
+  Dispatcher d({frozen.server(2), alive.server(2)}, settings);
+  EXPECT_EQ(d.run(jobs(8)).results, expected(8));
+  // The frozen server's call (and its probe) are still open after the batch.
+  EXPECT_FALSE(d.waitForCalls(0.1));
+  frozen.release.set_value();
+  EXPECT_TRUE(d.waitForCalls(5.0));
+}
+
 TEST(WorkDispatcher, AServerSetAsideIsProbedAndComesBack) {
   FakeServer steady{"steady"};
   FakeServer flaky{"flaky"};

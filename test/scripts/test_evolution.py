@@ -231,7 +231,8 @@ class EvolutionTest(unittest.TestCase):
     def test_resume_refuses_another_run(self):
         bag = os.path.join(self.dir, "other.bag")
         process = self.evolver("darwinian", 3, bag)
-        self.assertEqual(process.wait(timeout=900), 0)
+        _, err = process.communicate(timeout=900)
+        self.assertEqual(process.returncode, 0, err.decode()[-2000:])
         process = self.evolver("lamarckian", 3, bag)
         _, err = process.communicate(timeout=60)
         self.assertNotEqual(process.returncode, 0)

@@ -43,6 +43,11 @@ class Evolver {
   /// Runs to the end (or until ROS shuts down); returns false when the run could not finish.
   bool run();
 
+  /// Waits, at most `timeout` seconds, for the Learn calls and probes still open after run()
+  /// (a call past its deadline whose newborn another learner learned goes on), so that none is
+  /// inside roscpp when the node shuts it down. False when some are still open.
+  bool waitForOpenCalls(double timeout) const;
+
  private:
   /// Learns the newborns that the bag does not hold yet, writing each to the bag when done.
   bool learnNewborns(const std::vector<std::uint32_t>& ids);

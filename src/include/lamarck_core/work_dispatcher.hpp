@@ -222,6 +222,16 @@ class WorkDispatcher {
     return out;
   }
 
+  /// Waits until no call or probe of the dispatcher is running any more (calls past their
+  /// deadline and probes go on in threads of their own after run() returns), at most `timeout`
+  /// seconds. True when none is left. A node calls it before it shuts its middleware down, so
+  /// that no call is inside it then.
+  bool waitForCalls(double timeout) const {
+    std::unique_lock<std::mutex> lock(state_->mutex);
+    return state_->changed.wait_for(lock, std::chrono::duration<double>(timeout),
+                                    [this]() { return state_->threads == 0; });
+  }
+
   /// The measured seconds one job takes on one of a server's slots (0 before any call).
   double secondsPerJob() const {
     const std::lock_guard<std::mutex> lock(state_->mutex);
@@ -280,6 +290,7 @@ class WorkDispatcher {
     DispatchSettings settings;
     Log log;
     CallTimes times;
+    std::size_t threads = 0;  // call and probe threads still running
   };
 
   /// A call's deadline, from what is measured now: calls already open get the benefit of later
@@ -360,6 +371,7 @@ class WorkDispatcher {
         continue;
       }
       s.probing = true;
+      ++state->threads;
       std::thread([state, i, probe = s.server.probe]() {
         bool answers = false;
         try {
@@ -376,6 +388,7 @@ class WorkDispatcher {
         } else {
           server.next_probe = Clock::now() + seconds(state->settings.probe_period);
         }
+        --state->threads;
         state->changed.notify_all();
       }).detach();
     }
@@ -406,6 +419,7 @@ class WorkDispatcher {
         for (std::size_t job : call->jobs) {
           work.push_back(batch->jobs[job]);
         }
+        ++state->threads;
         std::thread([state, call, work = std::move(work), fn = s.server.call]() {
           std::vector<Result> results;
           CallOutcome outcome = CallOutcome::kDone;
@@ -480,6 +494,7 @@ class WorkDispatcher {
         requeueAll(batch, call->jobs);
         break;
     }
+    --state.threads;  // the call's thread ends with this
     state.changed.notify_all();
   }
 
