@@ -4,7 +4,12 @@
 SHELL := /bin/bash
 # Debian's python3 (with catkin_pkg) must come before any other on PATH.
 export PATH := /usr/bin:/bin:$(PATH)
-CATKIN := catkin_make --source . -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
+# ccache (scripts/apt-packages.txt) keeps compiled objects; with paths taken relative to the
+# workspace, the test of the install space builds its clean clone from the same cache.
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_NOHASHDIR := true
+CATKIN := catkin_make --source . -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+	-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache
 
 .PHONY: deps build run test bench clean
 

@@ -4,7 +4,10 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:$PATH
 rm -rf build/test_results
-catkin=(catkin_make --source . -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release)
+# The build of the Makefile's: objects from ccache, paths relative to the workspace.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
+catkin=(catkin_make --source . -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
+  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 # Build the test binaries in parallel, then run the tests one at a time: each rostest starts a
 # master and nodes of its own, and the tests share the machine's cores.
 "${catkin[@]}" tests -j2

@@ -64,10 +64,13 @@ class InstallSpaceTest(unittest.TestCase):
         cls.base_env = {"PATH": "/usr/bin:/bin", "HOME": os.environ.get("HOME", str(cls.tmp)), "LANG": "C.UTF-8"}
         subprocess.run(["git", "clone", "-q", "--no-hardlinks", str(ROOT), str(cls.ws)], check=True,
                        env=cls.base_env, timeout=300)
+        # Built as the Makefile builds: through ccache with paths relative to the workspace, so
+        # that objects the workspace's own build compiled are taken from the cache.
+        build_env = dict(cls.base_env, CCACHE_BASEDIR=str(cls.ws), CCACHE_NOHASHDIR="true")
         build = subprocess.run(
             ["catkin_make", "--source", ".", "-DPYTHON_EXECUTABLE=/usr/bin/python3", "-DCMAKE_BUILD_TYPE=Release",
-             "-DCATKIN_ENABLE_TESTING=OFF", "install", "-j2"],
-            cwd=cls.ws, env=cls.base_env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+             "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache", "-DCMAKE_C_COMPILER_LAUNCHER=ccache", "install", "-j2"],
+            cwd=cls.ws, env=build_env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
             timeout=BUILD_TIMEOUT)
         if build.returncode != 0:
             shutil.rmtree(cls.tmp, ignore_errors=True)

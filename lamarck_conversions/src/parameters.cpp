@@ -17,6 +17,11 @@ std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::stri
   return splitNameList(text);
 }
 
+std::string siblingName(const std::string& name, const std::string& sibling) {
+  const std::size_t slash = name.find_last_of('/');
+  return slash == std::string::npos ? sibling : name.substr(0, slash + 1) + sibling;
+}
+
 std::vector<std::string> splitNameList(const std::string& text) {
   std::vector<std::string> names;
   std::string current;

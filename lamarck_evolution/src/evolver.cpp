@@ -124,6 +124,12 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   evolution_ = std::make_unique<lamarck::Evolution>(config_, mode_, seed_);
   warnAboutCost(config_);
   progress_ = nh.advertise<lamarck_msgs::Progress>("progress", 10, true);
+  for (const std::string& learner : learners_) {
+    const std::string topic = lamarck_conversions::siblingName(learner, "evaluations_done");
+    count_subscribers_.push_back(nh.subscribe<lamarck_msgs::EvaluationCount>(
+        topic, 10,
+        [this, learner](const lamarck_msgs::EvaluationCount::ConstPtr& msg) { countEvaluations(learner, *msg); }));
+  }
 
   if (std::ifstream(bag).good()) {
     try {
@@ -236,7 +242,6 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
       return;
     }
     evaluations_total_ += result.evaluations;
-    evaluations_here_ += result.evaluations;
     learned_here_ += result.learned ? 1 : 0;  // one without hinges took no time
     best_so_far_ = std::max(best_so_far_, result.fitness_after);
     const lamarck_msgs::Progress progress = publishProgress(generation, ++done, ids.size());
@@ -320,6 +325,17 @@ bool Evolver::waitForOpenCalls(double timeout) const {
   return !learners_dispatcher_ || learners_dispatcher_->waitForCalls(timeout);
 }
 
+void Evolver::countEvaluations(const std::string& learner, const lamarck_msgs::EvaluationCount& msg) {
+  const std::lock_guard<std::mutex> lock(counts_mutex_);
+  const auto [last, first] = last_counts_.try_emplace(learner, msg.evaluations);
+  if (first) {
+    return;
+  }
+  // A count below the last one is a learner started again, counting from 0.
+  evaluations_simulated_ += msg.evaluations >= last->second ? msg.evaluations - last->second : msg.evaluations;
+  last->second = msg.evaluations;
+}
+
 double Evolver::elapsedSeconds() const { return (ros::WallTime::now() - started_).toSec(); }
 
 lamarck_msgs::Progress Evolver::publishProgress(std::uint32_t generation, std::size_t done, std::size_t total,
@@ -338,7 +354,7 @@ lamarck_msgs::Progress Evolver::publishProgress(std::uint32_t generation, std::s
   counts.later_individuals = lamarck::laterIndividuals(config_.evolution.generations, config_.evolution.offspring,
                                                        static_cast<int>(generation));
   counts.learned_here = learned_here_;
-  counts.evaluations_here = evaluations_here_;
+  counts.evaluations_here = evaluations_simulated_;
   // Bodies without hinges are not learned: they cost nothing, now or in later generations.
   std::size_t bred = 0;
   std::size_t without_hinges = 0;
@@ -417,7 +433,11 @@ bool Evolver::run() {
         lamarck::formatDuration(progress.eta_seconds).c_str());
   }
   if (evolution_->done()) {
-    ROS_INFO("evolver: run complete: %s", recorder_->path().c_str());
+    // roslaunch announces the end of a required node in red; the line before it says it is none.
+    ROS_INFO(
+        "evolver: run complete: %s; the evolver ends here, and a launch ends with it (roslaunch's "
+        "\"REQUIRED process has died ... finished cleanly\" is this normal end)",
+        recorder_->path().c_str());
   }
   return evolution_->done();
 }

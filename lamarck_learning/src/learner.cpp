@@ -37,8 +37,7 @@ std::vector<lamarck::EvaluationResult> resultsFromResponse(const lamarck_msgs::E
 }
 
 std::string infoServiceOf(const std::string& evaluate_service) {
-  const std::size_t slash = evaluate_service.find_last_of('/');
-  return slash == std::string::npos ? "server_info" : evaluate_service.substr(0, slash + 1) + "server_info";
+  return lamarck_conversions::siblingName(evaluate_service, "server_info");
 }
 
 EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int jobs_per_call, int calls) {
@@ -98,6 +97,12 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   if (!(dispatch_.log_period > 0.0)) {
     throw std::runtime_error("~wait_log_period must be positive");
   }
+  private_nh.param("count_period", count_period_, count_period_);
+  if (!(count_period_ > 0.0)) {
+    throw std::runtime_error("~count_period must be positive");
+  }
+  counts_ = nh.advertise<lamarck_msgs::EvaluationCount>("evaluations_done", 1, true);
+  publishCount(true);
   service_ = nh.advertiseService("learn", &Learner::learn, this);
   std::string list;
   for (const auto& s : servers_) {
@@ -148,6 +153,11 @@ std::vector<lamarck::EvaluationResult> Learner::evaluate(const std::shared_ptr<c
   }
   EvaluationDispatcher::Hooks hooks;
   hooks.keep_going = []() { return ros::ok(); };
+  // Counted as the pieces return, so that an evolver's rate shows the sim servers at work.
+  hooks.on_done = [this](std::size_t /*job*/, const lamarck::EvaluationResult& /*result*/) {
+    ++evaluations_done_;
+    publishCount(false);
+  };
   auto done = dispatcher(context->task.duration, context->steps_per_evaluation).run(jobs, hooks);
   for (std::size_t s = 0; s < done.jobs_by_server.size() && s < counts.size(); ++s) {
     counts[s] += done.jobs_by_server[s];
@@ -184,7 +194,28 @@ void fail(lamarck_msgs::Learn::Response& res, std::uint8_t failure, const std::s
 
 }  // namespace
 
+void Learner::publishCount(bool now) {
+  const std::lock_guard<std::mutex> lock(count_mutex_);
+  const ros::WallTime time = ros::WallTime::now();
+  if (!now && (time - last_count_).toSec() < count_period_) {
+    return;
+  }
+  last_count_ = time;
+  lamarck_msgs::EvaluationCount msg;
+  msg.evaluations = evaluations_done_;
+  msg.open_requests = open_requests_;
+  counts_.publish(msg);
+}
+
 bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res) {
+  ++open_requests_;
+  learnRequest(req, res);
+  --open_requests_;
+  publishCount(true);  // the request's last pieces, and one request fewer
+  return true;
+}
+
+void Learner::learnRequest(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res) {
   try {
     if (req.settings.empty()) {
       throw std::invalid_argument("the request carries no settings");
@@ -252,7 +283,6 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
   } catch (const std::exception& e) {
     fail(res, lamarck_msgs::Learn::Response::FAULT, e.what());
   }
-  return true;
 }
 
 }  // namespace lamarck_learning

@@ -15,7 +15,7 @@ import unittest
 import rosbag
 import rospy
 import rostest
-from lamarck_msgs.msg import Progress
+from lamarck_msgs.msg import EvaluationCount, Progress
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from lamarck_test_helpers import essence, merged_config  # noqa: E402
@@ -53,6 +53,10 @@ class EvolutionTest(unittest.TestCase):
         # Every progress message of every run this test starts (the topic is not in the bags).
         cls.progress = []
         cls.progress_subscriber = rospy.Subscriber(PROGRESS, Progress, cls.progress.append, queue_size=100)
+        # What learner /a says its sim server evaluated for it (its evaluations_done topic).
+        cls.counts = []
+        cls.count_subscriber = rospy.Subscriber("/a/evaluations_done", EvaluationCount, cls.counts.append,
+                                                queue_size=100)
 
     def evolver(self, mode, seed, bag, learner="/a/learn", extra=()):
         name = "evolver_%s_%d_%d" % (mode, seed, int(time.time() * 1000) % 100000)
@@ -227,6 +231,26 @@ class EvolutionTest(unittest.TestCase):
         for msg in finished:
             self.assertEqual((msg.generation, msg.individuals_done, msg.eta_seconds),
                              (s["generations"] - 1, msg.individuals_total, 0.0))
+
+    def test_the_learner_counts_what_its_sim_server_evaluates(self):
+        _, individuals, _ = self.run_to_end("lamarckian", 1)
+        # Learner /a served this run (and maybe others): its count covers every evaluation of the
+        # run's newborns (and the runs that record the learned brains' motions).
+        needed = sum(i.evaluations for i in individuals.values())
+
+        def settled():
+            return bool(self.counts) and self.counts[-1].open_requests == 0 and self.counts[-1].evaluations >= needed
+
+        deadline = time.time() + 30
+        while time.time() < deadline and not settled():
+            time.sleep(0.1)
+        self.assertGreater(len(self.counts), 1)
+        self.assertEqual(self.counts[-1].open_requests, 0)
+        self.assertGreaterEqual(self.counts[-1].evaluations, needed)
+        values = [c.evaluations for c in self.counts]
+        self.assertEqual(values, sorted(values), "the count never goes down")
+        # The evolver's rate is the sim servers' work: positive once learning has begun.
+        self.assertTrue(any(msg.evaluations_per_second > 0.0 for msg in self.progress))
 
     def test_resume_refuses_another_run(self):
         bag = os.path.join(self.dir, "other.bag")

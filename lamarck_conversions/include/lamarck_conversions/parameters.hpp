@@ -20,6 +20,11 @@ std::vector<std::string> readNameList(const ros::NodeHandle& nh, const std::stri
 /// brackets, spaces and quotes dropped and empty names left out.
 std::vector<std::string> splitNameList(const std::string& text);
 
+/// A name in the namespace of another: siblingName("/a/evaluate", "server_info") is
+/// "/a/server_info", siblingName("evaluate", "server_info") "server_info". The services and
+/// topics a node offers beside its main service are found this way.
+std::string siblingName(const std::string& name, const std::string& sibling);
+
 /// The deadlines of a dispatcher: parameters <prefix>deadline_factor, <prefix>deadline_floor,
 /// <prefix>first_deadline and probe_period, each keeping its value in `defaults` when not set.
 /// Throws std::runtime_error naming them when the factor is below 1 or a period not positive.

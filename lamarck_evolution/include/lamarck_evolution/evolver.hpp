@@ -3,13 +3,16 @@
 // run to a rosbag, publishes progress, and resumes from its bag after a crash.
 #pragma once
 
+#include <lamarck_msgs/EvaluationCount.h>
 #include <lamarck_msgs/Learn.h>
 #include <lamarck_msgs/Progress.h>
 #include <lamarck_msgs/Trajectory.h>
 #include <ros/ros.h>
 
+#include <atomic>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -62,6 +65,9 @@ class Evolver {
                                          bool finished = false);
   /// Seconds since this process started.
   double elapsedSeconds() const;
+  /// Adds what `learner` reports its sim servers did since its last message (its first message
+  /// only sets where its count starts: work done before is not this process's).
+  void countEvaluations(const std::string& learner, const lamarck_msgs::EvaluationCount& msg);
 
   lamarck::Config config_;
   std::string config_yaml_;
@@ -82,7 +88,12 @@ class Evolver {
   ros::WallTime started_;
   double previous_wall_seconds_ = 0.0;
   std::uint64_t evaluations_total_ = 0;  // all individuals so far, including the bag's
-  std::uint64_t evaluations_here_ = 0;   // learned by this process
+  // Vectors the sim servers evaluated for the learners since this process started, from the
+  // learners' evaluations_done topics.
+  std::atomic<std::uint64_t> evaluations_simulated_{0};
+  std::mutex counts_mutex_;
+  std::map<std::string, std::uint64_t> last_counts_;  // by learner
+  std::vector<ros::Subscriber> count_subscribers_;
   std::size_t learned_here_ = 0;
   double best_so_far_ = 0.0;
   double mean_so_far_ = 0.0;

@@ -6,9 +6,11 @@
 #pragma once
 
 #include <lamarck_msgs/Evaluate.h>
+#include <lamarck_msgs/EvaluationCount.h>
 #include <lamarck_msgs/Learn.h>
 #include <ros/ros.h>
 
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -55,13 +57,19 @@ class Learner {
   /// ~deadline_factor (4), ~deadline_floor (s, 10), ~first_deadline (s, before any piece was
   /// timed, 600), ~probe_period (s, 1), ~wait_log_period (s, 30), ~max_learning_steps (the
   /// physics steps one Learn request may cost: RevDE's evaluations times the task's steps;
-  /// default 1e8, about 4 times paper.yaml's 2.25e7).
+  /// default 1e8, about 4 times paper.yaml's 2.25e7), ~count_period (s between two messages
+  /// of its evaluations_done topic while it learns, default 1).
   Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
   /// The resolved name of its Learn service.
   std::string serviceName() const { return service_.getService(); }
 
  private:
   bool learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res);
+  /// Serves one Learn request; a failure is stated in `res`.
+  void learnRequest(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res);
+  /// Publishes the evaluations done so far: at once when `now`, else when ~count_period has
+  /// passed since the last message.
+  void publishCount(bool now);
   /// The dispatcher over the sim servers, made at the first request (pieces are sized by each
   /// server's threads and limits, asked then, for evaluations of `steps_per_evaluation` steps
   /// lasting `task_duration` simulated seconds).
@@ -85,6 +93,12 @@ class Learner {
   std::mutex dispatcher_mutex_;
   std::unique_ptr<EvaluationDispatcher> dispatcher_;
   ros::ServiceServer service_;
+  double count_period_ = 1.0;
+  ros::Publisher counts_;
+  std::atomic<std::uint64_t> evaluations_done_{0};
+  std::atomic<std::uint32_t> open_requests_{0};
+  std::mutex count_mutex_;
+  ros::WallTime last_count_;
 };
 
 /// The result of one server's Evaluate response as core results (fitness, path, motion).

@@ -20,7 +20,7 @@ struct ProgressCounts {
   std::size_t generation_total = 0;    ///< newborns of the current generation
   std::size_t later_individuals = 0;   ///< newborns of the generations after the current one
   std::size_t learned_here = 0;        ///< newborns with hinges learned by this process (not from a bag)
-  std::uint64_t evaluations_here = 0;  ///< their evaluations
+  std::uint64_t evaluations_here = 0;  ///< vectors the sim servers evaluated for this process so far
   /// Newborns still to learn in the current generation whose body has no hinges: they are not
   /// learned, take no time, and count neither in the pace nor in the time left.
   std::size_t generation_left_without_hinges = 0;
