@@ -1,4 +1,6 @@
 // A CPPN genome compiled for evaluation (CppnNetwork), and the activations of its nodes.
+#include "lamarck_core/cppn_network.hpp"
+
 #include <cmath>
 #include <map>
 

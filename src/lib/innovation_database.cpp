@@ -2,7 +2,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "lamarck_core/cppn_genome.hpp"
+#include "lamarck_core/innovation_database.hpp"
 
 namespace lamarck {
 
