@@ -54,16 +54,14 @@ target_link_libraries(body_measures ${catkin_LIBRARIES} nlohmann_json::nlohmann_
 add_executable(body_variation src/body_variation_main.cpp)
 target_link_libraries(body_variation ${catkin_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report.py)
-  # Where cluster.launch finds it: $(find lamarck_evolution)/scripts/env_loader.sh
-  install(PROGRAMS scripts/env_loader.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
-  catkin_install_python(PROGRAMS scripts/report.py scripts/export_robot scripts/progress_display.py
-                        scripts/make_test_bags.py scripts/compare_body_variation scripts/plan_study
-                        scripts/play_replay
-                        DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
+# Where cluster.launch finds it: $(find lamarck_evolution)/scripts/env_loader.sh
+install(PROGRAMS scripts/env_loader.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+catkin_install_python(PROGRAMS scripts/report.py scripts/export_robot scripts/progress_display.py
+                      scripts/make_test_bags.py scripts/compare_body_variation scripts/plan_study
+                      scripts/play_replay
+                      DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-if(CATKIN_ENABLE_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report.py)
+if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_report.py)
   catkin_add_nosetests(test/test_ted_command.py)
   catkin_add_nosetests(test/test_report_page.py)

@@ -4,9 +4,9 @@
 // of its body with the run's recorded robot and physics settings. Without --out it goes to
 // standard output, e.g. for a launch file's <param name="robot_description" command="..."/>.
 #include <CLI/CLI.hpp>
-#include <fstream>
 #include <iostream>
 
+#include "lamarck_conversions/command_help.hpp"
 #include "lamarck_conversions/conversions.hpp"
 #include "lamarck_core/urdf_builder.hpp"
 #include "lamarck_evolution/replay_source.hpp"
@@ -39,14 +39,8 @@ int main(int argc, char** argv) {
     const lamarck::Config& config = source.config();
     const lamarck::Body body = lamarck_conversions::bodyFromMsg(individual.body, config.robot.max_modules);
     const std::string urdf = lamarck::buildUrdf(body, config.robot, config.physics, prefix);
-    if (out_path.empty()) {
-      std::cout << urdf;
+    if (!lamarck_conversions::writeToFileOrStdout(urdf, out_path)) {
       return 0;
-    }
-    std::ofstream out(out_path);
-    out << urdf;
-    if (!out) {
-      throw std::runtime_error("cannot write " + out_path);
     }
     std::cerr << "export_urdf: " << selection.describe() << ": individual " << individual.id << " of generation "
               << individual.generation << " (" << body.size() << " modules) to " << out_path << std::endl;

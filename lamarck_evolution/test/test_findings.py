@@ -10,7 +10,6 @@ No ROS master needed. The expected values are computed from make_test_bags' in-m
 each run (RunTruth), not by reading the bags back.
 """
 
-import importlib.util
 import json
 import math
 import shutil
@@ -25,14 +24,8 @@ from lamarck_report import findings, stats
 from lamarck_report.runs import Notes, read_run
 from scipy import stats as scipy_stats
 
-SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
-
-
-def load_script(name):
-    spec = importlib.util.spec_from_file_location(name, SCRIPTS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report_test_helpers import SCRIPTS, load_script  # noqa: E402
 
 
 make_test_bags = load_script("make_test_bags")

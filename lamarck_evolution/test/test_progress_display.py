@@ -2,20 +2,14 @@
 """progress_display.py without ROS: durations as the evolver writes them, the countdown, the line
 cut to the terminal, plain lines at most every --interval seconds when not on a terminal, and
 the end of the display with the run's last message."""
-import importlib.util
+import sys
 import io
 import unittest
 from pathlib import Path
 from types import SimpleNamespace
 
-SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
-
-
-def load_script(name):
-    spec = importlib.util.spec_from_file_location(name, SCRIPTS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report_test_helpers import load_script  # noqa: E402
 
 
 display = load_script("progress_display")

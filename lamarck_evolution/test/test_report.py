@@ -8,7 +8,6 @@ run (RunTruth) is the reference: the expected numbers below are computed from it
 not by reading the bags back.
 """
 
-import importlib.util
 import json
 import math
 import shutil
@@ -21,18 +20,13 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
-SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report_test_helpers import SCRIPTS, load_script  # noqa: E402
+
 REPORT = SCRIPTS / "report.py"
 FIGURES = ("fitness_mean_max.png", "newborn_fitness_before.png", "parents_vs_offspring.png",
            "learning_delta.png", "trajectories.png", "traits.png", "tree_distance_vs_fitness.png",
            "tree_distance_generations.png", "diversity.png", "pca_traits.png", "best_robots.png")
-
-
-def load_script(name):
-    spec = importlib.util.spec_from_file_location(name, SCRIPTS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 make_test_bags = load_script("make_test_bags")

@@ -3,10 +3,8 @@
 synthetic bags of all four systems; every figure on the page must load, no figure may be
 empty (a single colour), the page is valid HTML (tidy), and the video of each system's best robot
 is drawn from its recorded motion and lasts its recorded path."""
-import importlib.util
 import json
 import re
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -16,22 +14,8 @@ from pathlib import Path
 import matplotlib.image as mpimg
 import numpy as np
 
-SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
-
-
-def load_script(name):
-    spec = importlib.util.spec_from_file_location(name, SCRIPTS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-def chromium():
-    for name in ("chromium", "chromium-browser", "google-chrome"):
-        path = shutil.which(name)
-        if path:
-            return path
-    return None
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report_test_helpers import SCRIPTS, load_script, chromium  # noqa: E402
 
 
 class ReportPageTest(unittest.TestCase):

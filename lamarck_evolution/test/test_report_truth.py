@@ -14,7 +14,6 @@ And the parts under them: which curves coincide, and labels moved apart until no
     source devel/setup.bash && /usr/bin/python3 lamarck_evolution/test/test_report_truth.py
 """
 import html
-import importlib.util
 import json
 import re
 import shutil
@@ -31,26 +30,13 @@ from lamarck_report.morphology import spread_labels
 from lamarck_report.plotting import plt
 from lamarck_report.scale import fitness_scale
 
-SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report_test_helpers import SCRIPTS, load_script, chromium  # noqa: E402
+
 CONFIG = Path(__file__).resolve().parents[2] / "config"
 # The figures drawn per generation with a band per system where it has two or more runs.
 BANDED = ("fitness_mean_max", "parents_vs_offspring", "learning_delta", "traits", "tree_distance_generations",
           "diversity")
-
-
-def load_script(name):
-    spec = importlib.util.spec_from_file_location(name, SCRIPTS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-def chromium():
-    for name in ("chromium", "chromium-browser", "google-chrome"):
-        path = shutil.which(name)
-        if path:
-            return path
-    return None
 
 
 def report(bags, out, *options):

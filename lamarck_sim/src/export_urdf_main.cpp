@@ -6,9 +6,9 @@
 // output, e.g. for a launch file's <param name="robot_description" command="..."/>.
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
+#include "lamarck_conversions/command_help.hpp"
 #include "lamarck_conversions/default_config.hpp"
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/urdf_builder.hpp"
@@ -33,14 +33,8 @@ int main(int argc, char** argv) {
     const lamarck::RobotFile robot = lamarck::loadRobotFile(robot_path);
     const lamarck::Body body = lamarck::Body::fromSpecs(robot.modules, config.robot.max_modules);
     const std::string urdf = lamarck::buildUrdf(body, config.robot, config.physics, prefix);
-    if (out_path.empty()) {
-      std::cout << urdf;
+    if (!lamarck_conversions::writeToFileOrStdout(urdf, out_path)) {
       return 0;
-    }
-    std::ofstream out(out_path);
-    out << urdf;
-    if (!out) {
-      throw std::runtime_error("cannot write " + out_path);
     }
     std::cerr << "export_urdf: wrote " << out_path << " (" << body.size() << " modules, " << body.hinges().size()
               << " hinges)" << std::endl;

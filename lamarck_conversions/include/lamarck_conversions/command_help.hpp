@@ -1,9 +1,13 @@
-// --help for the suite's ROS nodes, whose settings are parameters rather than options: a node
-// asked for help prints its usage and exits before it looks for a ROS master.
+// What the suite's commands share: --help for its ROS nodes, whose settings are parameters
+// rather than options (a node asked for help prints its usage and exits before it looks for a
+// ROS master), and writing a command's text to a file or to standard output.
 #pragma once
 
 #include <cstring>
+#include <fstream>
 #include <iostream>
+#include <stdexcept>
+#include <string>
 
 namespace lamarck_conversions {
 
@@ -16,6 +20,22 @@ inline bool printHelpIfAsked(int argc, char** argv, const char* usage) {
     }
   }
   return false;
+}
+
+/// Writes `text` to the file `path`, or to standard output when `path` is empty (so that a
+/// launch file can take it, e.g. as robot_description). Returns whether it went to a file; throws
+/// std::runtime_error when the file cannot be written.
+inline bool writeToFileOrStdout(const std::string& text, const std::string& path) {
+  if (path.empty()) {
+    std::cout << text;
+    return false;
+  }
+  std::ofstream out(path);
+  out << text;
+  if (!out) {
+    throw std::runtime_error("cannot write " + path);
+  }
+  return true;
 }
 
 }  // namespace lamarck_conversions
