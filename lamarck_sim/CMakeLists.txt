@@ -63,10 +63,13 @@ install(TARGETS lamarck_sim_ros sim_server watch evaluate config lamarck_sim_exp
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-# The physics timestep study (README, "Physics timestep"): lamarck_sim/scripts/timestep_study.sh
+# The physics timestep study (docs/timestep_study.md): lamarck_sim/scripts/timestep_study.sh runs
+# the program, which simulates and writes the study's CSV, then the report, which computes the
+# statistics from it.
 add_executable(timestep_study src/timestep_study.cpp)
 target_link_libraries(timestep_study lamarck_sim_ros ${catkin_LIBRARIES})
 install(TARGETS timestep_study RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/timestep_study_report.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -74,6 +77,7 @@ install(DIRECTORY rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_render.py)
   catkin_add_nosetests(test/test_config_command.py)
+  catkin_add_nosetests(test/test_timestep_study_report.py)
   # The fuzz targets over their corpus and past findings, without libFuzzer (docs/fuzzing.md).
   set(LAMARCK_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../test/fuzz)
   catkin_add_gtest(test_fuzz_corpus test/test_fuzz_corpus.cpp ${LAMARCK_FUZZ_DIR}/targets/body_checks.cpp

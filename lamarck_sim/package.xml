@@ -19,9 +19,10 @@
   <build_depend>cli11</build_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
   <test_depend>liburdfdom-tools</test_depend>
   <test_depend>rosbash</test_depend>
   <test_depend>python3-nose</test_depend>
-  <test_depend>python3-numpy</test_depend>
   <test_depend>xvfb</test_depend>
 </package>

@@ -11,7 +11,8 @@ from catkin.find_in_workspaces import find_in_workspaces
 PACKAGES = ("lamarck_sim", "lamarck_learning", "lamarck_evolution")
 # At least these: a command that is dropped or renamed must be dropped here too.
 EXPECTED = {
-    "lamarck_sim": {"sim_server", "watch", "evaluate", "render", "export_urdf", "timestep_study"},
+    "lamarck_sim": {"sim_server", "watch", "evaluate", "render", "export_urdf", "timestep_study",
+                    "timestep_study_report.py"},
     "lamarck_learning": {"learner", "learn"},
     "lamarck_evolution": {"evolver", "replay", "export_replay", "export_urdf", "ted", "body_measures",
                           "body_variation", "report.py", "export_robot", "progress_display.py",

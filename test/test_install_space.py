@@ -126,7 +126,8 @@ class InstallSpaceTest(unittest.TestCase):
             self.assertTrue((include / header).is_file(), header)
         lib = self.install / "lib"
         for program in ("lamarck_sim/sim_server", "lamarck_sim/evaluate", "lamarck_sim/render", "lamarck_sim/watch",
-                        "lamarck_sim/timestep_study", "lamarck_learning/learner", "lamarck_learning/learn",
+                        "lamarck_sim/timestep_study", "lamarck_sim/timestep_study_report.py",
+                        "lamarck_learning/learner", "lamarck_learning/learn",
                         "lamarck_evolution/evolver", "lamarck_evolution/ted", "lamarck_evolution/body_measures",
                         "lamarck_evolution/replay", "lamarck_evolution/export_replay", "lamarck_evolution/report.py",
                         "lamarck_evolution/export_robot", "lamarck_evolution/progress_display.py",

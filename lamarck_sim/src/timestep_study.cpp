@@ -1,33 +1,33 @@
-// timestep_study [--seed S] [--robots N] [--threads T] [--duration D] [--config FILE]
-//                [--robot-dir DIR] [--details FILE.csv] [--screen-timestep DT]
-//                [--screen-integrator NAME]
+// timestep_study --csv FILE [--seed S] [--robots N] [--threads T] [--duration D]
+//                [--config FILE] [--robot-dir DIR] [--screen-timestep DT] [--screen-integrator NAME]
 //
-// Chooses the physics timestep and integrator by measurement (README, "Physics timestep").
+// The simulations of the physics timestep study (docs/timestep_study.md).
+// lamarck_sim/scripts/timestep_study.sh runs it and then timestep_study_report.py, which computes
+// the study's statistics, tables and choice from the CSV this program writes.
 //
 // A fixed set of robots (the example robot files plus random bodies with random N(0, 1) CPG
 // brains that are seen to move) is simulated at the paper's setting, 0.0005 s RK4, which is
-// the reference, and at 0.00025 s RK4, which measures the reference's own numerical noise.
-// Then every candidate setting (larger timesteps, other integrators, joint armature) is
-// compared with the reference over the same robots: rank correlation, absolute fitness
-// differences, unstable simulations, and the cost of one single-threaded evaluation.
-// A setting passes when
-//   (a) Spearman's rank correlation with the reference is at least 0.95,
-//   (b) the median |F - F_ref| is at most min(3 x noise floor, 0.05),
-//   (c) no robot's simulation went unstable;
-// the fastest passing setting is the choice. Settings with joint armature change the model
-// itself, so they are also compared with the reference at the same armature (a second table,
-// for information). The markdown tables go to stdout, progress to stderr.
+// the reference, at 0.00025 s RK4, which measures the reference's own numerical noise, and at
+// every candidate setting (larger timesteps, other integrators, joint armature). Each
+// evaluation runs in one thread and is timed alone. The CSV has one row per robot and setting:
+// the setting, its role (reference, noise, armature_reference: the reference of the settings
+// with its armature, which change the model itself; or candidate), the robot, its fitness, the
+// core's final distance from the start, whether the simulation stayed stable, and the seconds
+// the evaluation took; "# key: value" lines before the header give the study's parameters.
+// Progress goes to stderr.
 //
 // Random robots are kept only when they end more than 0.1 m from the start at a screening
 // setting (default 0.0005 s Euler: cheap, and close to the reference; a coarse RK4 step is a
 // bad screen, because robots that blow up numerically look like robots that move).
 //
 // Every random draw comes from lamarck::Rng streams derived from --seed, so with the same
-// configuration and robot files the robot set (and so every fitness in the table) is the
+// configuration and robot files the robot set (and so every fitness in the CSV) is the
 // same on every rerun and for any --threads; only the timings vary.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -39,7 +39,6 @@
 #include <limits>
 #include <memory>
 #include <mutex>
-#include <numeric>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -62,18 +61,15 @@ constexpr std::uint64_t kStreamBody = 101;
 constexpr std::uint64_t kStreamBrain = 102;
 constexpr std::uint64_t kStreamOrder = 103;
 
-constexpr int kBrainsPerBody = 3;        // brains tried on each random body while screening
-constexpr double kMovingDistance = 0.1;  // m: a robot "moves" when it ends farther than this
-constexpr double kMinSpearman = 0.95;    // criterion (a)
-constexpr double kNoiseFactor = 3.0;     // criterion (b): median |dF| <= min(3 noise, 0.05)
-constexpr double kMaxMedianDifference = 0.05;
+constexpr int kBrainsPerBody = 3;              // brains tried on each random body while screening
+constexpr double kMovingDistance = 0.1;        // m: a robot "moves" when it ends farther than this
 constexpr int kCandidateBodiesPerRobot = 200;  // give up after this many random bodies per robot
-constexpr double kFlownOff = 10.0;             // m: a core this far from the start has blown up
 
 struct Setting {
   double timestep = 0.0005;
   lamarck::Integrator integrator = lamarck::Integrator::kRk4;
   double armature = 0.0;
+  const char* role = "candidate";  // or reference, noise, armature_reference (the CSV's role column)
 
   std::string label() const {
     std::ostringstream out;
@@ -275,73 +271,6 @@ std::vector<Robot> movingRandomRobots(std::size_t wanted, std::uint64_t seed, co
   return robots;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-/// Ranks 1..n, tied values sharing the average of their ranks.
-std::vector<double> averageRanks(const std::vector<double>& v) {
-  std::vector<std::size_t> order(v.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&v](std::size_t a, std::size_t b) { return v[a] < v[b]; });
-  std::vector<double> ranks(v.size());
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i;
-    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) {
-      ++j;
-    }
-    const double rank = 0.5 * static_cast<double>(i + j) + 1.0;
-    for (std::size_t k = i; k <= j; ++k) {
-      ranks[order[k]] = rank;
-    }
-    i = j + 1;
-  }
-  return ranks;
-}
-
-/// Spearman's rank correlation: Pearson's correlation of the average ranks (NaN when either
-/// side is constant or fewer than two pairs exist).
-double spearman(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size() || a.size() < 2) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  const std::vector<double> ra = averageRanks(a);
-  const std::vector<double> rb = averageRanks(b);
-  const double n = static_cast<double>(a.size());
-  const double ma = std::accumulate(ra.begin(), ra.end(), 0.0) / n;
-  const double mb = std::accumulate(rb.begin(), rb.end(), 0.0) / n;
-  double sab = 0.0;
-  double saa = 0.0;
-  double sbb = 0.0;
-  for (std::size_t i = 0; i < ra.size(); ++i) {
-    sab += (ra[i] - ma) * (rb[i] - mb);
-    saa += (ra[i] - ma) * (ra[i] - ma);
-    sbb += (rb[i] - mb) * (rb[i] - mb);
-  }
-  if (saa <= 0.0 || sbb <= 0.0) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  return sab / std::sqrt(saa * sbb);
-}
-
-struct Row {
-  Setting setting;
-  double cost = 0.0;
-  int flown_off = 0;
-  double speedup = 0.0;
-  double rho = 0.0;
-  double median_diff = 0.0;
-  double max_diff = 0.0;
-  int unstable = 0;
-  int compared = 0;
-  bool pass = false;
-};
-
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) {
     return "n/a";
@@ -351,54 +280,36 @@ std::string fixed(double v, int digits) {
   return out.str();
 }
 
-/// Compares one setting's outcomes with a reference's, over the robots stable in both. The
-/// cost is the median over the stable evaluations (an unstable one stops early).
-Row compare(const Setting& setting, const std::vector<Outcome>& outcomes, const std::vector<Outcome>& ref) {
-  Row row;
-  row.setting = setting;
-  std::vector<double> seconds;
-  std::vector<double> all_seconds;
-  std::vector<double> a;
-  std::vector<double> b;
-  std::vector<double> diffs;
-  for (std::size_t r = 0; r < outcomes.size(); ++r) {
-    const Outcome& o = outcomes[r];
-    all_seconds.push_back(o.seconds);
-    if (!o.stable) {
-      ++row.unstable;
-      continue;
-    }
-    seconds.push_back(o.seconds);
-    row.flown_off += o.distance > kFlownOff ? 1 : 0;
-    if (!ref[r].stable) {
-      continue;
-    }
-    a.push_back(ref[r].fitness);
-    b.push_back(o.fitness);
-    diffs.push_back(std::fabs(o.fitness - ref[r].fitness));
+/// The shortest text that reads back as the same double ("nan" and "inf" included).
+std::string exact(double v) {
+  std::array<char, 32> text{};
+  const std::to_chars_result written =
+      std::to_chars(text.data(), text.data() + text.size(), v, std::chars_format::general);
+  return {text.data(), written.ptr};
+}
+
+/// A CSV field that cannot split its row: commas become semicolons, line breaks spaces.
+std::string csvField(std::string text) {
+  for (char& c : text) {
+    c = c == ',' ? ';' : (c == '\n' || c == '\r') ? ' ' : c;
   }
-  row.compared = static_cast<int>(diffs.size());
-  row.cost = median(seconds.empty() ? all_seconds : seconds);
-  row.rho = spearman(a, b);
-  row.median_diff = median(diffs);
-  row.max_diff =
-      diffs.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::max_element(diffs.begin(), diffs.end());
-  return row;
+  return text;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Choose the physics timestep and integrator by comparing fitness with 0.0005 s RK4"};
+  CLI::App app{"Simulate robots at 0.0005 s RK4 and at candidate physics settings, and write the timestep study's CSV"};
   std::uint64_t seed = 1;
   int robot_count = 30;
   int threads = 2;
   double duration = 40.0;
   std::string config_path;  // empty: the default configuration
   std::string robot_dir;
-  std::string details_path;
+  std::string csv_path;
   double screen_timestep = 0.0005;
   std::string screen_integrator = "Euler";
+  app.add_option("--csv", csv_path, "write every robot's outcome at every setting to this CSV file")->required();
   app.add_option("--seed", seed, "seed of the random robots");
   app.add_option("--robots", robot_count, "number of robots (example files first, then random ones)")
       ->check(CLI::PositiveNumber);
@@ -407,7 +318,6 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "simulated seconds per evaluation")->check(CLI::PositiveNumber);
   app.add_option("--config", config_path, "configuration file (the task and the robot modules)");
   app.add_option("--robot-dir", robot_dir, "directory of example robot files (default: robots/ beside the config)");
-  app.add_option("--details", details_path, "also write every robot's fitness per setting to this CSV file");
   app.add_option("--screen-timestep", screen_timestep, "timestep of the screening of random robots")
       ->check(CLI::PositiveNumber);
   app.add_option("--screen-integrator", screen_integrator, "integrator of the screening (Euler, RK4, implicit)");
@@ -423,11 +333,11 @@ int main(int argc, char** argv) {
     }
 
     using lamarck::Integrator;
-    const Setting reference{0.0005, Integrator::kRk4, 0.0};
-    const Setting fine{0.00025, Integrator::kRk4, 0.0};
     const Setting screening{screen_timestep, lamarck::parseEnum<Integrator>("--screen-integrator", screen_integrator),
                             0.0};
-    std::vector<Setting> settings{reference, fine};
+    // The reference first: the report's speed-ups are against the first setting's cost.
+    std::vector<Setting> settings{{0.0005, Integrator::kRk4, 0.0, "reference"},
+                                  {0.00025, Integrator::kRk4, 0.0, "noise"}};
     for (double dt : {0.001, 0.002, 0.0025, 0.004, 0.005}) {
       settings.push_back(Setting{dt, Integrator::kRk4, 0.0});
     }
@@ -436,9 +346,10 @@ int main(int argc, char** argv) {
         settings.push_back(Setting{dt, integrator, 0.0});
       }
     }
-    // Armature changes the model itself: its effect alone at the reference timestep, and the
-    // larger timesteps it is meant to make stable.
-    settings.push_back(Setting{0.0005, Integrator::kRk4, 0.002});
+    // Armature changes the model itself: its effect alone at the reference timestep (which is
+    // also the reference of the armature settings), and the larger timesteps it is meant to make
+    // stable.
+    settings.push_back(Setting{0.0005, Integrator::kRk4, 0.002, "armature_reference"});
     for (const Setting& s : std::vector<Setting>{{0.002, Integrator::kRk4, 0.002},
                                                  {0.0025, Integrator::kRk4, 0.002},
                                                  {0.004, Integrator::kRk4, 0.002},
@@ -455,6 +366,11 @@ int main(int argc, char** argv) {
       lamarck::validateConfig(withSetting(config, s));
       lamarck::stepsPer(1.0 / config.task.control_rate, s.timestep, "control");
       lamarck::stepsPer(1.0 / config.task.sample_rate, s.timestep, "sample");
+    }
+    // Fail before hours of simulation rather than after them.
+    std::ofstream csv(csv_path);
+    if (!csv) {
+      throw std::runtime_error("cannot write " + csv_path);
     }
 
     // The robots.
@@ -497,125 +413,33 @@ int main(int argc, char** argv) {
                 << " s elapsed)\n";
     });
 
-    // Robots whose reference is unstable cannot be compared; they are reported and left out.
-    const std::vector<Outcome>& ref = outcome[0];
-    std::vector<std::size_t> comparable;
-    for (std::size_t r = 0; r < n_robots; ++r) {
-      if (ref[r].stable) {
-        comparable.push_back(r);
-      } else {
-        std::cerr << "timestep_study: the reference is unstable for " << robots[r].name << ": " << ref[r].problem
-                  << "\n";
-      }
-    }
-    int moving = 0;
-    for (std::size_t r : comparable) {
-      moving += ref[r].distance > kMovingDistance ? 1 : 0;
-    }
-    std::vector<double> noise_diffs;
-    for (std::size_t r : comparable) {
-      if (outcome[1][r].stable) {
-        noise_diffs.push_back(std::fabs(outcome[1][r].fitness - ref[r].fitness));
-      }
-    }
-    const double noise_floor = median(noise_diffs);
-    const double threshold = std::min(kNoiseFactor * noise_floor, kMaxMedianDifference);
-
-    std::vector<Row> rows;
+    csv << "# seed: " << seed << "\n"
+        << "# threads: " << threads << "\n"
+        << "# duration: " << exact(config.task.duration) << "\n"
+        << "# config: " << config_path << "\n"
+        << "# bodies_screened: " << bodies_screened << "\n"
+        << "# brains_per_body: " << kBrainsPerBody << "\n"
+        << "# moving_distance: " << exact(kMovingDistance) << "\n"
+        << "# screen_timestep: " << exact(screening.timestep) << "\n"
+        << "# screen_integrator: " << lamarck::enumName(screening.integrator) << "\n"
+        << "setting,role,timestep,integrator,armature,robot,origin,modules,hinges,fitness,distance,stable,seconds,"
+           "problem\n";
     for (std::size_t s = 0; s < n_settings; ++s) {
-      Row row = compare(settings[s], outcome[s], ref);
-      row.pass = row.rho >= kMinSpearman && row.median_diff <= threshold && row.unstable == 0;
-      rows.push_back(row);
-    }
-    for (Row& row : rows) {
-      row.speedup = rows.front().cost / row.cost;
-    }
-
-    std::cout << "# Physics timestep study\n\n"
-              << "- robots: " << n_robots << " (" << from_files << " example robot files, " << random.size()
-              << " random bodies with N(0, 1) CPG brains, seed " << seed << "; " << bodies_screened
-              << " random bodies screened at " << screening.label() << ", up to " << kBrainsPerBody
-              << " brains each, keeping those that end > " << kMovingDistance << " m from the start)\n"
-              << "- task: " << config.task.duration << " s per evaluation, config " << config_path << "\n"
-              << "- moving > " << kMovingDistance << " m in the reference: " << moving << " of " << comparable.size()
-              << (comparable.size() < n_robots ? " (robots with an unstable reference left out)" : "") << "\n"
-              << "- reference: " << reference.label() << "; noise floor, median |F(" << fine.label()
-              << ") - F(reference)|: " << fixed(noise_floor, 5) << "\n"
-              << "- pass: Spearman >= " << kMinSpearman << ", median |dF| <= min(" << kNoiseFactor << " x noise floor, "
-              << kMaxMedianDifference << ") = " << fixed(threshold, 5) << ", no unstable robot\n"
-              << "- cost: median wall time of one single-threaded evaluation (stable ones), " << threads
-              << " evaluations in parallel; speed-up = reference cost / cost\n"
-              << "- unstable: MuJoCo warning or NaN; \"> " << kFlownOff
-              << " m\": stable by that test but the core ended farther than " << kFlownOff
-              << " m away, a numerical blow-up (not a pass criterion)\n\n";
-    const auto printTable = [](const std::vector<Row>& table, bool with_pass) {
-      std::cout
-          << "| setting | cost per evaluation (s) | speed-up | Spearman | median abs dF | max abs dF | unstable | > "
-          << kFlownOff << " m |" << (with_pass ? " pass |" : "") << "\n"
-          << "|---|---:|---:|---:|---:|---:|---:|---:|" << (with_pass ? "---|" : "") << "\n";
-      for (const Row& row : table) {
-        std::cout << "| " << row.setting.label() << " | " << fixed(row.cost, 3) << " | " << fixed(row.speedup, 2)
-                  << " | " << fixed(row.rho, 4) << " | " << fixed(row.median_diff, 4) << " | " << fixed(row.max_diff, 4)
-                  << " | " << row.unstable << " | " << row.flown_off << " |"
-                  << (with_pass ? (row.pass ? " yes |" : " no |") : "") << "\n";
-      }
-    };
-    printTable(rows, true);
-
-    // For information: armature changes the model, so compare its settings with the reference
-    // at the same armature as well (no noise floor is measured for that model).
-    for (std::size_t a = 0; a < n_settings; ++a) {
-      const Setting& base = settings[a];
-      if (base.armature <= 0.0 || base.timestep != reference.timestep || base.integrator != reference.integrator) {
-        continue;
-      }
-      std::vector<Row> armature_rows;
-      for (std::size_t s = 0; s < n_settings; ++s) {
-        if (settings[s].armature == base.armature) {
-          Row row = compare(settings[s], outcome[s], outcome[a]);
-          row.speedup = rows.front().cost / row.cost;
-          armature_rows.push_back(row);
-        }
-      }
-      std::cout << "\nFor information, the armature settings against " << base.label()
-                << " as their reference (speed-up still against " << reference.label() << "):\n\n";
-      printTable(armature_rows, false);
-    }
-
-    const Row* choice = nullptr;
-    for (const Row& row : rows) {
-      if (row.pass && (choice == nullptr || row.cost < choice->cost)) {
-        choice = &row;
+      for (std::size_t r = 0; r < n_robots; ++r) {
+        const Outcome& o = outcome[s][r];
+        csv << s << "," << settings[s].role << "," << exact(settings[s].timestep) << ","
+            << lamarck::enumName(settings[s].integrator) << "," << exact(settings[s].armature) << ","
+            << csvField(robots[r].name) << "," << robots[r].origin << "," << robots[r].body.size() << ","
+            << robots[r].body.hinges().size() << "," << exact(o.fitness) << "," << exact(o.distance) << ","
+            << (o.stable ? 1 : 0) << "," << exact(o.seconds) << "," << csvField(o.problem) << "\n";
       }
     }
-    std::cout << "\n";
-    if (choice == nullptr) {
-      std::cout << "choice: none (not even the reference passed)\n";
-    } else {
-      std::cout << "choice: timestep " << choice->setting.timestep << " integrator "
-                << lamarck::enumName(choice->setting.integrator) << " armature " << choice->setting.armature << "\n";
+    csv.close();
+    if (!csv) {
+      throw std::runtime_error("cannot write " + csv_path);
     }
-
-    if (!details_path.empty()) {
-      std::ofstream csv(details_path);
-      csv << "robot,origin,modules,hinges,timestep,integrator,armature,fitness,distance,stable,seconds,problem\n";
-      csv << std::setprecision(10);
-      for (std::size_t s = 0; s < n_settings; ++s) {
-        for (std::size_t r = 0; r < n_robots; ++r) {
-          const Outcome& o = outcome[s][r];
-          std::string problem = o.problem;
-          std::replace(problem.begin(), problem.end(), ',', ';');
-          csv << robots[r].name << "," << robots[r].origin << "," << robots[r].body.size() << ","
-              << robots[r].body.hinges().size() << "," << settings[s].timestep << ","
-              << lamarck::enumName(settings[s].integrator) << "," << settings[s].armature << "," << o.fitness << ","
-              << o.distance << "," << (o.stable ? 1 : 0) << "," << o.seconds << "," << problem << "\n";
-        }
-      }
-      if (!csv) {
-        throw std::runtime_error("cannot write " + details_path);
-      }
-    }
-    return choice == nullptr ? 1 : 0;
+    std::cerr << "timestep_study: " << n_settings * n_robots << " evaluations written to " << csv_path << "\n";
+    return 0;
   } catch (const std::exception& e) {
     std::cerr << "timestep_study: " << e.what() << std::endl;
     return 2;
