@@ -15,6 +15,7 @@ import subprocess
 import sys
 import tempfile
 import unittest
+from types import SimpleNamespace
 from pathlib import Path
 
 import numpy as np
@@ -194,6 +195,43 @@ class ReportOnThreeSystems(unittest.TestCase):
             self.assertEqual(self.summary["learning_delta"]["control_of"][system], control)
         self.assertNotIn("fixed_body_lamarckian",
                          self.summary["learning_delta"]["percent_above_own_control"])
+
+
+class SystemNames(unittest.TestCase):
+    """Systems are told apart by their experiment as well as their mode."""
+
+    @staticmethod
+    def names(*runs):
+        from lamarck_report.runs import name_systems
+        runs = [SimpleNamespace(mode=mode, config=config) for mode, config in runs]
+        name_systems(runs)
+        return [run.mode for run in runs]
+
+    @staticmethod
+    def config(**evolution):
+        settings = {"inheritance": "fraction", "inheritance_amount": 1.0, "generations": 5}
+        settings.update(evolution)
+        return {"evolution": settings, "task": {"duration": 40.0}}
+
+    def test_one_experiment_per_mode_keeps_the_modes_names(self):
+        self.assertEqual(self.names(("lamarckian", self.config()), ("darwinian", self.config(generations=9)),
+                                    ("darwinian", self.config(generations=9))),
+                         ["lamarckian", "darwinian", "darwinian"])
+
+    def test_partial_inheritance_is_a_system_of_its_own(self):
+        self.assertEqual(self.names(("lamarckian", self.config()), ("lamarckian", self.config(inheritance_amount=0.5)),
+                                    ("darwinian", self.config(inheritance_amount=0.5))),
+                         ["lamarckian", "lamarckian [evolution.inheritance=fraction, evolution.inheritance_amount=0.5]",
+                          "darwinian"])
+        self.assertEqual(self.names(("lamarckian", self.config(inheritance="probability", inheritance_amount=0.25))),
+                         ["lamarckian [evolution.inheritance=probability, evolution.inheritance_amount=0.25]"])
+
+    def test_runs_of_one_mode_under_other_experiments_are_named_by_what_differs(self):
+        self.assertEqual(self.names(("darwinian", self.config(schedule="static")),
+                                    ("darwinian", self.config(schedule="switch")),
+                                    ("darwinian", self.config(schedule="switch"))),
+                         ["darwinian [evolution.schedule=static]", "darwinian [evolution.schedule=switch]",
+                          "darwinian [evolution.schedule=switch]"])
 
 
 class ReportOnOneSystem(unittest.TestCase):

@@ -18,7 +18,7 @@ from .overview import controls_note
 from .page import (TABLE_HEADER, TEST_HEADER, finding_rows, findings, json_clean, markdown_table,
                    method_text, table_rows, test_rows, write_html, write_markdown)
 from .plotting import plt
-from .runs import Notes, ReportError, read_run
+from .runs import Notes, ReportError, name_systems, read_run
 from .scale import fitness_scale
 from .stats import (CONFIDENCE, TEST_METHOD, efficiency, group_systems,
                     learning_delta_summary, run_tests, system_summary)
@@ -55,6 +55,7 @@ def make_report(bags: Sequence[str | Path], out: Path, make_video: bool = False,
     robots (MuJoCo, offscreen)."""
     notes = Notes()
     runs = [read_run(Path(bag), notes) for bag in bags]
+    name_systems(runs)
     for run in runs:
         report_morphology.fill_missing(run, notes)
     out.mkdir(parents=True, exist_ok=True)

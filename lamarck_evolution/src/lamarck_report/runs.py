@@ -6,7 +6,7 @@ import math
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Optional
+from typing import Any, Iterable, Optional, Sequence
 
 import numpy as np
 import yaml
@@ -203,6 +203,49 @@ def check_run(run: Run, notes: Notes) -> None:
     if fitness and not math.isclose(max(fitness), final.best_fitness, rel_tol=1e-9, abs_tol=1e-12):
         notes.add(f"{run.bag}: generation {final.index} records best_fitness "
                   f"{final.best_fitness:.6g} but its population's best is {max(fitness):.6g}")
+
+
+def flat_settings(config: dict, prefix: str = "") -> dict[str, Any]:
+    """A configuration as dotted keys (evolution.inheritance_amount: 0.5)."""
+    flat = {}
+    for key, value in (config or {}).items():
+        name = f"{prefix}{key}"
+        if isinstance(value, dict):
+            flat.update(flat_settings(value, name + "."))
+        else:
+            flat[name] = value
+    return flat
+
+
+# The inheritance dial: it names a Lamarckian system only where it writes back less than all
+# (a Darwinian system writes nothing back whatever it says).
+INHERITANCE_KEYS = ("evolution.inheritance", "evolution.inheritance_amount")
+LAMARCKIAN_MODES = ("lamarckian", "fixed_body_lamarckian")
+
+
+def name_systems(runs: Sequence[Run]) -> None:
+    """Names each run's system by its configuration as well as its mode, so that a report may
+    compare any number of systems: runs of one mode recorded with different experiments become
+    systems of their own, named by the settings in which they differ
+    ("darwinian [evolution.environment_schedule=switch]"), and a Lamarckian run that writes back
+    only part of what it learned is named by its dial ("lamarckian [evolution.inheritance=fraction,
+    evolution.inheritance_amount=0.5]"). Runs of one mode and one experiment keep the mode's name,
+    so the paper's systems keep theirs and are compared as before."""
+    by_mode: dict[str, list[Run]] = {}
+    for run in runs:
+        by_mode.setdefault(run.mode, []).append(run)
+    for mode, group in by_mode.items():
+        flats = [flat_settings(run.config) for run in group]
+        keys = sorted(set().union(*flats) - set(INHERITANCE_KEYS))
+        differing = [k for k in keys if len({repr(f.get(k)) for f in flats}) > 1]
+        for run, flat in zip(group, flats):
+            shown = {k: flat.get(k) for k in differing}
+            amount = flat.get("evolution.inheritance_amount", 1.0)
+            if mode in LAMARCKIAN_MODES and amount != 1.0:
+                shown["evolution.inheritance"] = flat.get("evolution.inheritance", "fraction")
+                shown["evolution.inheritance_amount"] = amount
+            if shown:
+                run.mode = mode + " [" + ", ".join(f"{k}={v}" for k, v in sorted(shown.items())) + "]"
 
 
 def system_of(mode: str, config: dict) -> str:
