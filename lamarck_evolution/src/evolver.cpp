@@ -12,6 +12,7 @@
 #include "lamarck_conversions/conversions.hpp"
 #include "lamarck_conversions/default_config.hpp"
 #include "lamarck_conversions/parameters.hpp"
+#include "lamarck_conversions/run_messages.hpp"
 #include "lamarck_core/progress.hpp"
 #include "lamarck_core/request_cost.hpp"
 #include "lamarck_evolution/bag_repair.hpp"
@@ -193,11 +194,11 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
     // Learned before the crash: take the recorded result, after checking it is this newborn.
     const lamarck::Individual& born = evolution_->individual(id);
     if (recorded->second.inherited.weights != born.inherited ||
-        !(genomeFromMsg(recorded->second.body_genome) == born.body_genome)) {
+        !(lamarck_conversions::genomeFromMsg(recorded->second.body_genome) == born.body_genome)) {
       ROS_ERROR("evolver: individual %u in the bag differs from the one this run breeds", id);
       return false;
     }
-    evolution_->setLearned(id, learningFromMsg(recorded->second));
+    evolution_->setLearned(id, lamarck_conversions::learningFromMsg(recorded->second));
     evaluations_total_ += recorded->second.evaluations;
   }
   const auto generation = static_cast<std::uint32_t>(evolution_->completedGenerations());
@@ -224,7 +225,7 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
   // Results come in this thread, one at a time: record each at once (the bag is always whole).
   hooks.on_done = [&](std::size_t k, const lamarck_msgs::Learn::Response& response) {
     const std::uint32_t id = todo[k];
-    const lamarck::LearningResult result = learningFromResponse(response);
+    const lamarck::LearningResult result = lamarck_conversions::learningFromResponse(response);
     try {
       evolution_->setLearned(id, result);
       // The motion first: a crash between the two leaves a motion whose individual is learned
@@ -235,7 +236,8 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
         motion.motion = response.motion;
         recorder_->write(kMotionsTopic, motion);
       }
-      recorder_->write(kIndividualsTopic, individualToMsg(evolution_->individual(id), response.trajectory));
+      recorder_->write(kIndividualsTopic,
+                       lamarck_conversions::individualToMsg(evolution_->individual(id), response.trajectory));
     } catch (const std::exception& e) {
       ROS_ERROR("evolver: individual %u: %s", id, e.what());
       failed = true;
@@ -418,7 +420,7 @@ bool Evolver::run() {
     mean_so_far_ = summary.mean_fitness;
     const double wall = previous_wall_seconds_ + (ros::WallTime::now() - started_).toSec();
     if (previous_.generations.count(summary.index) == 0) {
-      recorder_->write(kGenerationsTopic, generationToMsg(summary, evaluations_total_, wall));
+      recorder_->write(kGenerationsTopic, lamarck_conversions::generationToMsg(summary, evaluations_total_, wall));
     }
     // After the last generation the message is marked as the run's end (a progress display ends
     // with it). No message follows it: one published just before ros::shutdown() can race

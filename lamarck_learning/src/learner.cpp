@@ -8,33 +8,10 @@
 
 #include "lamarck_conversions/conversions.hpp"
 #include "lamarck_conversions/parameters.hpp"
+#include "lamarck_conversions/run_messages.hpp"
 #include "lamarck_core/request_cost.hpp"
 
 namespace lamarck_learning {
-
-std::vector<lamarck::EvaluationResult> resultsFromResponse(const lamarck_msgs::Evaluate::Response& res) {
-  std::vector<lamarck::EvaluationResult> results(res.fitness.size());
-  for (std::size_t k = 0; k < results.size(); ++k) {
-    lamarck::EvaluationResult& r = results[k];
-    r.fitness = res.fitness[k];
-    r.targets_reached = k < res.targets_reached.size() ? static_cast<int>(res.targets_reached[k]) : 0;
-    r.stable = k < res.stable.size() ? static_cast<bool>(res.stable[k]) : true;
-    if (k < res.trajectories.size()) {
-      const lamarck_msgs::Trajectory& t = res.trajectories[k];
-      r.times = t.time;
-      for (const auto& p : t.core) {
-        r.core_positions.push_back({p.x, p.y, p.z});
-      }
-      if (!r.core_positions.empty()) {
-        r.final_position = r.core_positions.back();
-      }
-    }
-    if (k < res.motions.size()) {
-      r.motion = lamarck_conversions::motionFromMsg(res.motions[k]);
-    }
-  }
-  return results;
-}
 
 std::string infoServiceOf(const std::string& evaluate_service) {
   return lamarck_conversions::siblingName(evaluate_service, "server_info");
@@ -68,7 +45,7 @@ EvaluationDispatcher::Server simServer(const std::string& evaluate_service, int 
     if (!srv.response.success) {
       throw lamarck::RejectedWork(srv.response.message);
     }
-    return resultsFromResponse(srv.response);
+    return lamarck_conversions::resultsFromResponse(srv.response);
   };
   const std::string info = infoServiceOf(evaluate_service);
   server.probe = [info]() {

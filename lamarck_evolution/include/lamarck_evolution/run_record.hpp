@@ -10,8 +10,6 @@
 
 #include <lamarck_msgs/Generation.h>
 #include <lamarck_msgs/Individual.h>
-#include <lamarck_msgs/Learn.h>
-#include <lamarck_msgs/MorphologicalTraits.h>
 #include <lamarck_msgs/RecordedMotion.h>
 #include <lamarck_msgs/RunInfo.h>
 
@@ -56,18 +54,5 @@ class RunRecorder {
   std::string path_;
   bool exists_;
 };
-
-/// The eight traits as a message.
-lamarck_msgs::MorphologicalTraits traitsToMsg(const lamarck::MorphologicalTraits& traits);
-/// Conversions between the core's individuals and the recorded messages.
-lamarck_msgs::Individual individualToMsg(const lamarck::Individual& individual,
-                                         const lamarck_msgs::Trajectory& trajectory);
-lamarck::LearningResult learningFromMsg(const lamarck_msgs::Individual& msg);
-/// What a Learn response says of a newborn's learning.
-lamarck::LearningResult learningFromResponse(const lamarck_msgs::Learn::Response& msg);
-lamarck_msgs::CppnGenome genomeToMsg(const lamarck::CppnGenome& genome);
-lamarck::CppnGenome genomeFromMsg(const lamarck_msgs::CppnGenome& msg);
-lamarck_msgs::Generation generationToMsg(const lamarck::GenerationSummary& summary, std::uint64_t evaluations,
-                                         double wall_seconds);
 
 }  // namespace lamarck_evolution

@@ -101,7 +101,4 @@ class Learner {
   ros::WallTime last_count_;
 };
 
-/// The result of one server's Evaluate response as core results (fitness, path, motion).
-std::vector<lamarck::EvaluationResult> resultsFromResponse(const lamarck_msgs::Evaluate::Response& res);
-
 }  // namespace lamarck_learning
