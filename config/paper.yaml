@@ -46,10 +46,13 @@ physics:
   kp: 1.0
   kv: 0.05
   friction: [0.7, 0.1, 0.1]            # robot geoms (sliding, torsional, rolling)
-  ground_friction: [1.0, 0.005, 0.0001]  # MuJoCo's default; a contact takes the larger: slides at 1.0
   actuator_force_limited: false        # true: both actuators of a hinge within +-robot.hinge_effort
   gravity: -9.81
-  ground_size: 20.0
+  ground_size: 20.0                    # side of the ground plane (flat and slope)
+
+environment:                           # the ground (docs/environments.md)
+  kind: flat                           # flat | rough | slope
+  friction: [1.0, 0.005, 0.0001]       # MuJoCo's default; a contact takes the larger: slides at 1.0
 
 cpg:
   initial_state: 0.70710678118654752   # sqrt(2)/2 (the paper's text; its code used 0.785)
@@ -120,6 +123,8 @@ evolution:
   mutation_probability: 0.8     # of the body genome (the paper's table)
   brain_parent: before_learning # the parent with the better fitness before learning gives the brain (the code)
   darwinian_initial_write_back: false   # the paper: no Darwinian individual inherits learned weights
+  environment_schedule: static  # every generation in the section environment (docs/environments.md)
+  survivors_in_new_environment: keep    # when the schedule changes the world: keep | reevaluate
 
 recording:                      # what the bag keeps besides the results (changes no result)
   motion_rate: 25               # Hz of each individual's whole recorded state, for replay in rviz; 0: none

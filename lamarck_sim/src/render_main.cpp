@@ -144,10 +144,10 @@ std::string toCsv(const std::vector<double>& values) {
 
 /// Puts `data` in the simulator's starting pose (lamarck::Simulator does the same): the model's
 /// qpos0, the core at the origin and every hinge at 0, raised so that the lowest corner of the
-/// robot's boxes touches the ground.
-void setStartingPose(const mjModel* model, mjData* data) {
+/// robot's boxes touches the ground (or clears the highest ground under it: startHeight).
+void setStartingPose(const mjModel* model, mjData* data, const lamarck::EnvironmentConfig& environment) {
   mj_resetData(model, data);
-  data->qpos[2] = lamarck::dropHeight(model);
+  data->qpos[2] = lamarck::startHeight(model, environment);
 }
 
 /// Sets the pose (velocities zero) and computes everything the renderer reads.
@@ -219,10 +219,11 @@ int main(int argc, char** argv) {
     const lamarck::Config config = lamarck::loadConfig(lamarck_conversions::configPathOrDefault(config_path));
     const lamarck::RobotFile robot = lamarck::loadRobotFile(robot_path);
     const lamarck::Body body = lamarck::Body::fromSpecs(robot.modules, config.robot.max_modules);
-    lamarck::ModelPtr model = lamarck::compileMjcf(lamarck::buildMjcf(body, config.robot, config.physics));
+    lamarck::ModelPtr model = lamarck::compileMjcf(
+        lamarck::buildMjcf(body, config.robot, config.physics, config.environment), config.environment);
     const int nq = model->nq;
     DataPtr data(mj_makeData(model.get()));
-    setStartingPose(model.get(), data.get());
+    setStartingPose(model.get(), data.get(), config.environment);
     const std::vector<double> start_qpos(data->qpos, data->qpos + nq);
     if (print_qpos) {
       std::cout << toCsv(start_qpos) << std::endl;
@@ -245,7 +246,9 @@ int main(int argc, char** argv) {
     if (targets_option->count() > 0) {
       targets = targets_text.empty() ? config.task.targets : parseTargets(targets_text);
     }
-    const Ground ground = findGround(model.get());
+    // The checker lies on the flat plane; a slope or a height field is drawn as MuJoCo has it.
+    const bool flat = config.environment.kind == lamarck::EnvironmentKind::kFlat;
+    const Ground ground = flat ? findGround(model.get()) : Ground{};
 
     // The picture looks at the centre of the robot's bounds; the frames look at the core's xy
     // at the height of the first frame's centre, from one distance that fits every frame.
@@ -289,7 +292,9 @@ int main(int argc, char** argv) {
       setPose(model.get(), data.get(), qpos);
       mjvCamera camera = freeCamera(lookat, distance);
       renderer.update(model.get(), data.get(), &camera);
-      addGroundChecker(renderer.scene(), ground, lookat[0], lookat[1], distance);
+      if (flat) {
+        addGroundChecker(renderer.scene(), ground, lookat[0], lookat[1], distance);
+      }
       addTargetMarkers(renderer.scene(), targets, config.task.target_tolerance, ground.height);
       addSunLight(renderer.scene(), lookat);
       writePng(path, renderer.draw(), width, height);

@@ -26,8 +26,9 @@ class ConfigCommandTest(unittest.TestCase):
         self.assertEqual(merged["revde"]["iterations"], 2)     # test_evolution.yaml over test.yaml's 3
         self.assertEqual(merged["physics"]["integrator"], "Euler")  # paper.yaml, two bases down
         self.assertEqual(merged["robot"]["max_modules"], 10)   # a key no file gives: the default
-        self.assertEqual(set(merged), {"robot", "physics", "cpg", "task", "brain", "cppn", "revde", "evolution",
-                                       "recording"})
+        self.assertEqual(set(merged), {"robot", "physics", "environment", "cpg", "task", "brain", "cppn", "revde",
+                                       "evolution", "recording"})
+        self.assertEqual(merged["environment"]["kind"], "flat")  # paper.yaml
 
     def test_one_key(self):
         done = config(os.path.join(CONFIG, "quick.yaml"), "--key", "evolution.offspring")

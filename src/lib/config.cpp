@@ -102,7 +102,49 @@ const std::vector<std::pair<InheritanceRule, std::string>>& enumNames(Inheritanc
   return names;
 }
 
+const std::vector<std::pair<EnvironmentKind, std::string>>& enumNames(EnvironmentKind*) {
+  static const std::vector<std::pair<EnvironmentKind, std::string>> names{
+      {EnvironmentKind::kFlat, "flat"}, {EnvironmentKind::kRough, "rough"}, {EnvironmentKind::kSlope, "slope"}};
+  return names;
+}
+
+const std::vector<std::pair<EnvironmentSchedule, std::string>>& enumNames(EnvironmentSchedule*) {
+  static const std::vector<std::pair<EnvironmentSchedule, std::string>> names{
+      {EnvironmentSchedule::kStatic, "static"},
+      {EnvironmentSchedule::kSwitch, "switch"},
+      {EnvironmentSchedule::kAlternate, "alternate"},
+      {EnvironmentSchedule::kRandom, "random"}};
+  return names;
+}
+
+const std::vector<std::pair<SurvivorsInNewEnvironment, std::string>>& enumNames(SurvivorsInNewEnvironment*) {
+  static const std::vector<std::pair<SurvivorsInNewEnvironment, std::string>> names{
+      {SurvivorsInNewEnvironment::kKeep, "keep"}, {SurvivorsInNewEnvironment::kReevaluate, "reevaluate"}};
+  return names;
+}
+
+bool EnvironmentConfig::operator==(const EnvironmentConfig& o) const {
+  return kind == o.kind && friction == o.friction && seed == o.seed && amplitude == o.amplitude &&
+         feature_size == o.feature_size && size == o.size && resolution == o.resolution && angle == o.angle &&
+         direction == o.direction;
+}
+
 namespace {
+
+/// The keys of one environment, in the order of the documentation (a Section reads them, a
+/// Writer writes them).
+template <typename Visitor>
+void visitEnvironment(Visitor& s, EnvironmentConfig& e) {
+  s.read("kind", e.kind);
+  s.read("friction", e.friction);
+  s.read("seed", e.seed);
+  s.read("amplitude", e.amplitude);
+  s.read("feature_size", e.feature_size);
+  s.read("size", e.size);
+  s.read("resolution", e.resolution);
+  s.read("angle", e.angle);
+  s.read("direction", e.direction);
+}
 
 /// Which file each key of a merged configuration came from (dotted key -> path), for errors.
 struct Origins {
@@ -157,6 +199,26 @@ class Section {
       }
       value.push_back(Vec2{yaml_values::valueAs<double>(item[0], "config", name(key) + " x", at(key)),
                            yaml_values::valueAs<double>(item[1], "config", name(key) + " y", at(key))});
+    }
+  }
+
+  void read(const std::string& key, std::vector<EnvironmentConfig>& value) {
+    used_.push_back(key);
+    if (!node_ || !node_[key]) {
+      return;
+    }
+    const YAML::Node list = node_[key];
+    if (!list.IsSequence()) {
+      throw std::runtime_error("config: '" + name(key) + "' (" + at(key) + ") must be a list of environments, not " +
+                               yaml_values::describe(list));
+    }
+    value.clear();
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      Section item(list[k], name(key) + "[" + std::to_string(k) + "]", origins_);
+      EnvironmentConfig environment;
+      visitEnvironment(item, environment);
+      item.finish();
+      value.push_back(environment);
     }
   }
 
@@ -244,10 +306,14 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("kp", p.kp);
     s.read("kv", p.kv);
     s.read("friction", p.friction);
-    s.read("ground_friction", p.ground_friction);
     s.read("actuator_force_limited", p.actuator_force_limited);
     s.read("gravity", p.gravity);
     s.read("ground_size", p.ground_size);
+    s.finish();
+  }
+  {
+    auto s = section_of("environment");
+    visitEnvironment(s, c.environment);
     s.finish();
   }
   {
@@ -335,6 +401,10 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("darwinian_initial_write_back", e.darwinian_initial_write_back);
     s.read("inheritance", e.inheritance);
     s.read("inheritance_amount", e.inheritance_amount);
+    s.read("environment_schedule", e.environment_schedule);
+    s.read("environment_period", e.environment_period);
+    s.read("environments", e.environments);
+    s.read("survivors_in_new_environment", e.survivors_in_new_environment);
     s.finish();
   }
   {
@@ -345,6 +415,13 @@ void visitConfig(Config& c, Visitor&& section_of) {
 }
 
 Config fromNode(const YAML::Node& root, const Origins* origins = nullptr) {
+  const YAML::Node& top_node = root;
+  if (top_node.IsMap() && top_node["physics"] && top_node["physics"].IsMap() &&
+      top_node["physics"]["ground_friction"]) {
+    throw std::runtime_error("config: 'physics.ground_friction' (" +
+                             yaml_values::lineOf(top_node["physics"]["ground_friction"]) +
+                             ") is now 'environment.friction'");
+  }
   Config c;
   Section top(root, "", origins);
   visitConfig(c, [&top](const std::string& key) { return top.child(key); });
@@ -374,6 +451,24 @@ void validateTask(const TaskConfig& t) {
   require(std::isfinite(t.lateral_penalty) && t.lateral_penalty >= 0.0, "task.lateral_penalty must be non-negative");
 }
 
+void validateEnvironment(const EnvironmentConfig& e, const std::string& key) {
+  for (double f : e.friction) {
+    require(std::isfinite(f) && f >= 0.0, key + ".friction must be finite and non-negative");
+  }
+  require(std::isfinite(e.amplitude) && e.amplitude > 0.0 && e.amplitude <= 1.0,
+          key + ".amplitude must be in (0, 1] m (for no bumps: kind flat)");
+  require(std::isfinite(e.size) && e.size > 0.0 && e.size <= 100.0, key + ".size must be in (0, 100] m");
+  require(std::isfinite(e.feature_size) && e.feature_size > 0.0 && e.feature_size <= e.size,
+          key + ".feature_size must be positive and at most " + key + ".size");
+  require(std::isfinite(e.resolution) && e.resolution > 0.0, key + ".resolution must be positive");
+  const double samples = e.size / e.resolution + 1.0;
+  require(samples >= 3.0 && samples <= 2001.0,
+          key + ".size / " + key + ".resolution must give 3 to 2001 samples a side");
+  require(std::isfinite(e.angle) && e.angle >= 0.0 && e.angle <= 0.7853981633974483,
+          key + ".angle must be in [0, pi/4] rad");
+  require(std::isfinite(e.direction), key + ".direction must be finite");
+}
+
 void validateConfig(const Config& c) {
   require(c.robot.max_modules >= 1, "robot.max_modules must be at least 1");
   require(std::isfinite(c.robot.root_body_density) && c.robot.root_body_density > 0.0,
@@ -381,9 +476,38 @@ void validateConfig(const Config& c) {
   require(c.physics.timestep > 0.0 && c.physics.timestep <= 0.05, "physics.timestep must be in (0, 0.05] s");
   require(c.physics.armature >= 0.0, "physics.armature must be non-negative");
   for (int k = 0; k < 3; ++k) {
-    require(std::isfinite(c.physics.friction[k]) && c.physics.friction[k] >= 0.0 &&
-                std::isfinite(c.physics.ground_friction[k]) && c.physics.ground_friction[k] >= 0.0,
-            "physics.friction and physics.ground_friction must be finite and non-negative");
+    require(std::isfinite(c.physics.friction[k]) && c.physics.friction[k] >= 0.0,
+            "physics.friction must be finite and non-negative");
+  }
+  validateEnvironment(c.environment, "environment");
+  {
+    const EvolutionConfig& e = c.evolution;
+    require(e.environment_period >= 1, "evolution.environment_period must be at least 1");
+    for (std::size_t k = 0; k < e.environments.size(); ++k) {
+      validateEnvironment(e.environments[k], "evolution.environments[" + std::to_string(k) + "]");
+    }
+    const std::size_t n = e.environments.size();
+    switch (e.environment_schedule) {
+      case EnvironmentSchedule::kStatic:
+        require(n == 0,
+                "evolution.environments lists environments, but evolution.environment_schedule is static (the "
+                "section environment is the world of a static run)");
+        break;
+      case EnvironmentSchedule::kSwitch:
+        require(n == 2,
+                "evolution.environments must list 2 environments for the schedule switch (before and from "
+                "generation evolution.environment_period)");
+        break;
+      case EnvironmentSchedule::kAlternate:
+        require(n >= 2, "evolution.environments must list at least 2 environments for the schedule alternate");
+        break;
+      case EnvironmentSchedule::kRandom:
+        require(n >= 1, "evolution.environments must list at least 1 environment for the schedule random");
+        break;
+    }
+    require(e.environment_schedule == EnvironmentSchedule::kStatic || c.environment == EnvironmentConfig{},
+            "environment: with a schedule other than static, give every world in evolution.environments and leave "
+            "the section environment out");
   }
   require(!c.physics.actuator_force_limited || c.robot.hinge_effort > 0.0,
           "robot.hinge_effort must be positive when physics.actuator_force_limited is true");
@@ -551,6 +675,19 @@ class Writer {
     }
     out_ << YAML::EndSeq;
   }
+  void read(const std::string& key, std::vector<EnvironmentConfig>& value) {
+    if (!enabled_) {
+      return;
+    }
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+    for (EnvironmentConfig& e : value) {
+      out_ << YAML::BeginMap;
+      Writer item(out_, true);
+      visitEnvironment(item, e);
+      item.finish();
+    }
+    out_ << YAML::EndSeq;
+  }
   void finish() {
     if (enabled_) {
       out_ << YAML::EndMap;
@@ -582,7 +719,7 @@ std::string sectionsToYaml(const Config& config, Keep&& keep) {
 
 /// The sections that decide what a simulation or a learning computes.
 bool isSimulationSection(const std::string& key) {
-  return key == "robot" || key == "physics" || key == "cpg" || key == "revde";
+  return key == "robot" || key == "physics" || key == "environment" || key == "cpg" || key == "revde";
 }
 
 }  // namespace
@@ -608,6 +745,17 @@ Config parseRecordedConfig(const std::string& yaml_text) {
         root[section].remove(key);
       }
     }
+    // Before environments, the ground's friction was a physics key.
+    if (root["physics"] && root["physics"].IsMap() && root["physics"]["ground_friction"]) {
+      const YAML::Node friction = root["physics"]["ground_friction"];
+      root["physics"].remove("ground_friction");
+      if (!root["environment"]) {
+        root["environment"] = YAML::Node(YAML::NodeType::Map);
+      }
+      if (root["environment"].IsMap() && !root["environment"]["friction"]) {
+        root["environment"]["friction"] = friction;
+      }
+    }
   }
   return parseConfig(YAML::Dump(root));
 }
@@ -625,7 +773,8 @@ Config configFromSimulationSettings(const std::string& yaml_text) {
   for (const auto& item : root) {
     const auto key = item.first.as<std::string>();
     if (!isSimulationSection(key)) {
-      throw std::runtime_error("settings: '" + key + "' is not a simulation section (robot, physics, cpg, revde)");
+      throw std::runtime_error("settings: '" + key +
+                               "' is not a simulation section (robot, physics, environment, cpg, revde)");
     }
   }
   return fromNode(root);

@@ -9,9 +9,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "lamarck_core/environment.hpp"
+
 namespace lamarck {
 
 namespace {
+
+/// m: how deep a rough ground's height field reaches below its lowest point.
+constexpr double kHeightFieldBase = 0.1;
 
 struct Vec3 {
   double x = 0.0;
@@ -140,8 +145,9 @@ namespace {
 
 class Builder {
  public:
-  Builder(const Body& body, const RobotConfig& robot, const PhysicsConfig& physics)
-      : body_(body), robot_(robot), physics_(physics) {
+  Builder(const Body& body, const RobotConfig& robot, const PhysicsConfig& physics,
+          const EnvironmentConfig& environment)
+      : body_(body), robot_(robot), physics_(physics), environment_(environment) {
     owner_.assign(body.size(), 0);
     attachment_.assign(body.size(), Pose{});
     place(0, 0, Pose{});
@@ -156,12 +162,8 @@ class Builder {
         << "<option timestep=\"" << numbers({physics_.timestep}) << "\" integrator=\"" << enumName(physics_.integrator)
         << "\" gravity=\"0 0 " << numbers({physics_.gravity}) << "\"/>\n"
         << "<default><geom friction=\"" << numbers({physics_.friction[0], physics_.friction[1], physics_.friction[2]})
-        << "\"/></default>\n"
-        << "<worldbody>\n"
-        << "<geom name=\"ground\" type=\"plane\" size=\""
-        << numbers({physics_.ground_size / 2.0, physics_.ground_size / 2.0, 0.1}) << "\" friction=\""
-        << numbers({physics_.ground_friction[0], physics_.ground_friction[1], physics_.ground_friction[2]})
-        << "\" rgba=\"0.8 0.9 0.8 1\"/>\n";
+        << "\"/></default>\n";
+    emitGround(xml);
     emitBody(xml, 0);
     xml << "</worldbody>\n<actuator>\n";
     for (int h : body_.hinges()) {
@@ -178,6 +180,37 @@ class Builder {
   }
 
  private:
+  /// The ground geom "ground" (and a rough ground's height field asset), then <worldbody> open.
+  /// Flat ground is the plane of the paper, in the very text it always had.
+  void emitGround(std::ostringstream& xml) const {
+    const std::array<double, 3>& f = environment_.friction;
+    const std::string friction = "friction=\"" + numbers({f[0], f[1], f[2]}) + "\" rgba=\"0.8 0.9 0.8 1\"/>\n";
+    const std::string plane = "<geom name=\"ground\" type=\"plane\" size=\"" +
+                              numbers({physics_.ground_size / 2.0, physics_.ground_size / 2.0, 0.1}) + "\" ";
+    switch (environment_.kind) {
+      case EnvironmentKind::kFlat:
+        xml << "<worldbody>\n" << plane << friction;
+        return;
+      case EnvironmentKind::kSlope: {
+        const std::array<double, 3> n = slopeNormal(environment_);
+        xml << "<worldbody>\n" << plane << "zaxis=\"" << numbers({n[0], n[1], n[2]}) << "\" " << friction;
+        return;
+      }
+      case EnvironmentKind::kRough: {
+        // The elevations (in [0, 1], times 2 amplitude above the geom at -amplitude) are set after
+        // compiling (compileMjcf with the environment); MuJoCo starts them at 0.
+        const int samples = heightFieldSamples(environment_);
+        const double a = environment_.amplitude;
+        xml << "<asset>\n<hfield name=\"terrain\" nrow=\"" << samples << "\" ncol=\"" << samples << "\" size=\""
+            << numbers({environment_.size / 2.0, environment_.size / 2.0, 2.0 * a, kHeightFieldBase})
+            << "\"/>\n</asset>\n<worldbody>\n<geom name=\"ground\" type=\"hfield\" hfield=\"terrain\" pos=\""
+            << numbers({0.0, 0.0, -a}) << "\" " << friction;
+        return;
+      }
+    }
+    throw std::logic_error("buildMjcf: an environment kind without a case");
+  }
+
   /// The actuators' force limit attributes, or nothing when they are not limited.
   std::string forceLimit() const {
     if (!physics_.actuator_force_limited) {
@@ -312,6 +345,7 @@ class Builder {
   const Body& body_;
   const RobotConfig& robot_;
   const PhysicsConfig& physics_;
+  const EnvironmentConfig& environment_;
   std::vector<int> owner_;        // MuJoCo body (0 core, else hinge module index) of each module
   std::vector<Pose> attachment_;  // where each module attaches, in its owner's frame
 };
@@ -319,7 +353,12 @@ class Builder {
 }  // namespace
 
 std::string buildMjcf(const Body& body, const RobotConfig& robot, const PhysicsConfig& physics) {
-  return Builder(body, robot, physics).build();
+  return buildMjcf(body, robot, physics, EnvironmentConfig{});
+}
+
+std::string buildMjcf(const Body& body, const RobotConfig& robot, const PhysicsConfig& physics,
+                      const EnvironmentConfig& environment) {
+  return Builder(body, robot, physics, environment).build();
 }
 
 void ModelDeleter::operator()(mjModel_* model) const { mj_deleteModel(model); }
@@ -341,6 +380,26 @@ ModelPtr compileMjcf(const std::string& xml) {
     throw std::runtime_error(std::string("MuJoCo could not compile the robot: ") + error.data());
   }
   return ModelPtr(model);
+}
+
+ModelPtr compileMjcf(const std::string& xml, const EnvironmentConfig& environment) {
+  ModelPtr model = compileMjcf(xml);
+  if (environment.kind != EnvironmentKind::kRough) {
+    return model;
+  }
+  const int id = mj_name2id(model.get(), mjOBJ_HFIELD, "terrain");
+  const HeightField field = roughTerrain(environment);
+  if (id < 0 || model->hfield_nrow[id] != field.samples || model->hfield_ncol[id] != field.samples) {
+    throw std::runtime_error("compileMjcf: the model has no height field 'terrain' of " +
+                             std::to_string(field.samples) + " x " + std::to_string(field.samples) +
+                             " samples: it was not built for this environment");
+  }
+  float* data = model->hfield_data + model->hfield_adr[id];
+  const double span = 2.0 * environment.amplitude;
+  for (std::size_t k = 0; k < field.heights.size(); ++k) {
+    data[k] = static_cast<float>((field.heights[k] + environment.amplitude) / span);
+  }
+  return model;
 }
 
 }  // namespace lamarck

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lamarck_core/environment.hpp"
 #include "lamarck_core/locomotion.hpp"
 #include "lamarck_core/point_navigation.hpp"
 #include "lamarck_core/worker_pool.hpp"
@@ -82,15 +83,15 @@ Simulator::Simulator(const Body& body, const Config& config)
     : body_(body),
       config_(config),
       layout_(CpgLayout::fromBody(body, config.cpg)),
-      mjcf_(buildMjcf(body, config.robot, config.physics)),
-      model_(compileMjcf(mjcf_)) {
+      mjcf_(buildMjcf(body, config.robot, config.physics, config.environment)),
+      model_(compileMjcf(mjcf_, config.environment)) {
   mju_user_warning = quietWarning;
   for (int h : body_.hinges()) {
     const int joint = mj_name2id(model_.get(), mjOBJ_JOINT, ("hinge_" + std::to_string(h)).c_str());
     hinge_joint_.push_back(joint);
     hinge_qpos_.push_back(model_->jnt_qposadr[joint]);
   }
-  start_height_ = dropHeight(model_.get());
+  start_height_ = startHeight(model_.get(), config.environment);
 }
 
 double dropHeight(const mjModel* model) {
@@ -108,6 +109,38 @@ double dropHeight(const mjModel* model) {
     lowest = std::min(lowest, data->geom_xpos[3 * g + 2] - reach);
   }
   return std::isfinite(lowest) ? -lowest : 0.0;
+}
+
+double startHeight(const mjModel* model, const EnvironmentConfig& environment) {
+  const double drop = dropHeight(model);
+  if (environment.kind == EnvironmentKind::kFlat) {
+    return drop;
+  }
+  // The robot's footprint in its initial pose (the core over the origin), and the highest ground
+  // under it: the lowest corner clears that.
+  DataPtr data(mj_makeData(model));
+  mj_kinematics(model, data.get());
+  std::array<double, 4> box{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (int g = 0; g < model->ngeom; ++g) {
+    if (model->geom_bodyid[g] == 0 || model->geom_type[g] != mjGEOM_BOX) {
+      continue;
+    }
+    const mjtNum* axes = data->geom_xmat + 9 * static_cast<std::ptrdiff_t>(g);
+    const mjtNum* half = model->geom_size + 3 * static_cast<std::ptrdiff_t>(g);
+    const double reach_x = std::fabs(axes[0]) * half[0] + std::fabs(axes[1]) * half[1] + std::fabs(axes[2]) * half[2];
+    const double reach_y = std::fabs(axes[3]) * half[0] + std::fabs(axes[4]) * half[1] + std::fabs(axes[5]) * half[2];
+    const mjtNum* centre = data->geom_xpos + 3 * static_cast<std::ptrdiff_t>(g);
+    box[0] = std::min(box[0], centre[0] - reach_x);
+    box[1] = std::max(box[1], centre[0] + reach_x);
+    box[2] = std::min(box[2], centre[1] - reach_y);
+    box[3] = std::max(box[3], centre[1] + reach_y);
+  }
+  if (!std::isfinite(box[0])) {
+    return drop;
+  }
+  const HeightField field = environment.kind == EnvironmentKind::kRough ? roughTerrain(environment) : HeightField{};
+  return drop + highestGround(environment, &field, box[0], box[1], box[2], box[3]);
 }
 
 Simulator::~Simulator() = default;

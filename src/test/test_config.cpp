@@ -54,7 +54,7 @@ TEST(Config, TheTwoProfilesDifferWhereThePaperAndItsCodeDo) {
   const lamarck::Config code = lamarck::loadConfig(std::string(LAMARCK_CONFIG_DIR) + "/paper_code.yaml");
   // Both: the original's physics and timing where the paper is silent.
   for (const lamarck::Config* c : {&paper, &code}) {
-    EXPECT_DOUBLE_EQ(c->physics.ground_friction[0], 1.0);
+    EXPECT_DOUBLE_EQ(c->environment.friction[0], 1.0);
     EXPECT_FALSE(c->physics.actuator_force_limited);
     EXPECT_EQ(c->robot.root_body_mass, lamarck::RootBodyMass::kDensity);
     EXPECT_EQ(c->task.control_timing, lamarck::ControlTiming::kDelayed);
@@ -89,7 +89,8 @@ TEST(Config, NewKeysRejectUnknownValues) {
   EXPECT_THROW(lamarck::parseConfig("task: {control_timing: late}"), std::runtime_error);
   EXPECT_THROW(lamarck::parseConfig("revde: {triples: random}"), std::runtime_error);
   EXPECT_THROW(lamarck::parseConfig("robot: {root_body_mass: heavy}"), std::runtime_error);
-  EXPECT_THROW(lamarck::parseConfig("physics: {ground_friction: [-1, 0, 0]}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("environment: {friction: [-1, 0, 0]}"), std::runtime_error);
+  EXPECT_THROW(lamarck::parseConfig("physics: {ground_friction: [1, 0, 0]}"), std::runtime_error);
   EXPECT_THROW(lamarck::parseConfig("evolution: {fixed_body_lamarckian: true}"), std::runtime_error);
 }
 
@@ -178,7 +179,8 @@ TEST(Config, AnUnknownKeyIsNamedWithItsLineAndTheValidKeys) {
   EXPECT_EQ(parseError("recording:\n  motion_rat: 5\n"),
             "config: unknown key 'recording.motion_rat' (line 2); valid keys: motion_rate");
   EXPECT_EQ(parseError("evolutoin: {}\n"),
-            "config: unknown key 'evolutoin' (line 1); valid keys: robot, physics, cpg, task, brain, cppn, revde, "
+            "config: unknown key 'evolutoin' (line 1); valid keys: robot, physics, environment, cpg, task, brain, "
+            "cppn, revde, "
             "evolution and recording");
 }
 

@@ -72,7 +72,7 @@ def merged_config(config_path):
     return merged
 
 
-SIMULATION_SECTIONS = ("robot", "physics", "cpg", "revde")
+SIMULATION_SECTIONS = ("robot", "physics", "environment", "cpg", "revde")
 
 
 def load_settings(config_path, **overrides):

@@ -78,14 +78,42 @@ struct PhysicsConfig {
   double kv = 0.05;       ///< velocity actuator gain (target velocity 0)
   /// Sliding, torsional and rolling friction of the robot's geoms.
   std::array<double, 3> friction{0.7, 0.1, 0.1};
-  /// Friction of the ground plane (MuJoCo's default). A contact takes the larger value of its
-  /// two geoms in each component, so robot-ground contacts slide at max(0.7, 1.0) = 1.0.
-  std::array<double, 3> ground_friction{1.0, 0.005, 0.0001};
   /// Limit both actuators of a hinge to +-robot.hinge_effort. The original code's actuators
   /// had no force limit (the URDF's effort was lost before they were added).
   bool actuator_force_limited = false;
   double gravity = -9.81;
   double ground_size = 20.0;  ///< side of the square ground plane (m)
+};
+
+/// The ground a robot walks on (environment.kind; docs/environments.md).
+enum class EnvironmentKind : std::uint8_t {
+  kFlat,   ///< the plane z = 0 (the paper)
+  kRough,  ///< a height field of smoothed value noise, drawn from environment.seed
+  kSlope,  ///< a plane through the origin, tilted by environment.angle, rising toward environment.direction
+};
+const std::vector<std::pair<EnvironmentKind, std::string>>& enumNames(EnvironmentKind*);
+
+/// The world of an evaluation (the section "environment", or one entry of
+/// evolution.environments). The defaults are the paper's flat ground; the keys of the other kinds
+/// are read, checked and kept whatever the kind, and used only by their kind.
+struct EnvironmentConfig {
+  EnvironmentKind kind = EnvironmentKind::kFlat;
+  /// Sliding, torsional and rolling friction of the ground (MuJoCo's default). A contact takes
+  /// the larger value of its two geoms in each component, so robot-ground contacts slide at
+  /// max(0.7, 1.0) = 1.0.
+  std::array<double, 3> friction{1.0, 0.005, 0.0001};
+  // rough
+  std::uint32_t seed = 1;     ///< the height field's random stream
+  double amplitude = 0.05;    ///< m: heights lie in [-amplitude, amplitude]
+  double feature_size = 0.5;  ///< m: spacing of the noise lattice (the size of a bump)
+  double size = 10.0;         ///< m: side of the square field, centred on the origin
+  double resolution = 0.05;   ///< m: spacing of the field's samples
+  // slope
+  double angle = 0.0;      ///< rad: the inclination, in [0, pi/4]
+  double direction = 0.0;  ///< rad: uphill direction, from +x toward +y
+
+  bool operator==(const EnvironmentConfig& other) const;
+  bool operator!=(const EnvironmentConfig& other) const { return !(*this == other); }
 };
 
 /// How hinges that share a 2D cell (stacked in z) take their CPG weights (cpg.stacked_hinges).
@@ -263,6 +291,26 @@ enum class InheritanceRule : std::uint8_t {
 };
 const std::vector<std::pair<InheritanceRule, std::string>>& enumNames(InheritanceRule*);
 
+/// Which environment each generation's newborns learn and are evaluated in
+/// (evolution.environment_schedule), over the list evolution.environments, with K =
+/// evolution.environment_period.
+enum class EnvironmentSchedule : std::uint8_t {
+  kStatic,     ///< every generation in the section "environment" (the list stays empty)
+  kSwitch,     ///< generations 0 .. K-1 in the first of two environments, K and later in the second
+  kAlternate,  ///< generation g in environment floor(g / K) mod n
+  kRandom,     ///< every K generations, one of the n drawn from the run's seed
+};
+const std::vector<std::pair<EnvironmentSchedule, std::string>>& enumNames(EnvironmentSchedule*);
+
+/// What happens to the survivors of the old population when the environment changes
+/// (evolution.survivors_in_new_environment).
+enum class SurvivorsInNewEnvironment : std::uint8_t {
+  kKeep,        ///< they keep the fitness measured in the environment they were evaluated in
+  kReevaluate,  ///< their learned brains are evaluated once in the new one (no learning): that
+                ///< fitness is theirs from then on
+};
+const std::vector<std::pair<SurvivorsInNewEnvironment, std::string>>& enumNames(SurvivorsInNewEnvironment*);
+
 struct EvolutionConfig {
   int population = 50;
   int offspring = 25;
@@ -280,6 +328,10 @@ struct EvolutionConfig {
   bool darwinian_initial_write_back = false;
   InheritanceRule inheritance = InheritanceRule::kFraction;
   double inheritance_amount = 1.0;  ///< a: the fraction written back, or its probability
+  EnvironmentSchedule environment_schedule = EnvironmentSchedule::kStatic;
+  int environment_period = 1;  ///< K of the schedule, in generations
+  std::vector<EnvironmentConfig> environments;
+  SurvivorsInNewEnvironment survivors_in_new_environment = SurvivorsInNewEnvironment::kKeep;
 };
 
 /// What a run records besides what the experiment computes. Changes no result.
@@ -293,6 +345,7 @@ struct RecordingConfig {
 struct Config {
   RobotConfig robot;
   PhysicsConfig physics;
+  EnvironmentConfig environment;
   CpgConfig cpg;
   TaskConfig task;
   BrainConfig brain;
@@ -356,10 +409,11 @@ std::string configToYaml(const Config& config);
 /// A configuration a run recorded (RunInfo.config_yaml). Keys that earlier versions recorded and
 /// that are no longer part of the experiment are dropped first: threads and
 /// evolution.max_in_flight (deployment settings, now node parameters) and
-/// cppn.overall_mutation_rate (never used).
+/// cppn.overall_mutation_rate (never used). A physics.ground_friction recorded before
+/// environments existed is read as environment.friction.
 Config parseRecordedConfig(const std::string& yaml_text);
 /// The settings that decide what a simulation or a learning computes besides the task (sections
-/// robot, physics, cpg, revde), as sent in every Evaluate and Learn request (the task travels
+/// robot, physics, environment, cpg, revde), as sent in every Evaluate and Learn request (the task travels
 /// as a TaskSettings message of its own).
 std::string simulationSettingsYaml(const Config& config);
 /// Parses settings made by simulationSettingsYaml (other sections are refused; sections left
@@ -371,5 +425,7 @@ std::string settingsDigest(const std::string& text);
 /// Checks values that the types cannot: positive timestep, known integrator, and so on.
 void validateConfig(const Config& config);
 void validateTask(const TaskConfig& task);
+/// Checks one environment; `key` names it in the error ("environment", "evolution.environments[1]").
+void validateEnvironment(const EnvironmentConfig& environment, const std::string& key);
 
 }  // namespace lamarck

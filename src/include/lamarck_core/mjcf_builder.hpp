@@ -7,7 +7,7 @@
 // (kp) and a velocity actuator with target 0 (kv), force-limited only with
 // physics.actuator_force_limited, in hinge order: actuator 2i is the position actuator of hinge
 // i, 2i+1 its velocity actuator. Robot geoms carry physics.friction, the ground
-// physics.ground_friction. With robot.inertia "original" the bodies behind a hinge get the
+// environment.friction. With robot.inertia "original" the bodies behind a hinge get the
 // inertia the original code's URDF gave them (originalCodeInertia); the core's body takes its
 // inertia from its geoms either way (the original's URDF import dropped it). Every module has a
 // site named
@@ -47,8 +47,13 @@ struct Inertia {
 /// parallel-axis term.
 Inertia originalCodeInertia(const std::vector<InertiaBox>& boxes);
 
-/// MJCF text of a body on the ground plane.
+/// MJCF text of a body on the ground plane (the default environment: flat).
 std::string buildMjcf(const Body& body, const RobotConfig& robot, const PhysicsConfig& physics);
+/// MJCF text of a body in an environment: the ground geom "ground" is a plane (flat; a slope's
+/// tilted by its zaxis) or a height field "terrain" (rough), whose elevations compileMjcf with the
+/// environment fills in.
+std::string buildMjcf(const Body& body, const RobotConfig& robot, const PhysicsConfig& physics,
+                      const EnvironmentConfig& environment);
 
 struct ModelDeleter {
   void operator()(mjModel_* model) const;
@@ -58,5 +63,9 @@ using ModelPtr = std::unique_ptr<mjModel_, ModelDeleter>;
 /// Compiles MJCF text through MuJoCo's virtual file system (no temporary files).
 /// Throws std::runtime_error with MuJoCo's message when the model does not compile.
 ModelPtr compileMjcf(const std::string& xml);
+/// Compiles MJCF text built for `environment` and sets a rough ground's elevations from its
+/// height field (roughTerrain): MuJoCo 2.2.2 leaves a height field without a file at 0, and
+/// simulates and draws whatever m->hfield_data then holds.
+ModelPtr compileMjcf(const std::string& xml, const EnvironmentConfig& environment);
 
 }  // namespace lamarck

@@ -80,7 +80,7 @@ class Simulator {
   CpgLayout layout_;
   std::string mjcf_;
   ModelPtr model_;
-  double start_height_ = 0.0;    // free-joint z that puts the lowest point on the ground
+  double start_height_ = 0.0;    // free-joint z that puts the lowest point on (or above) the ground
   std::vector<int> hinge_qpos_;  // qpos address of each hinge joint
   std::vector<int> hinge_joint_;
 };
@@ -92,6 +92,10 @@ Vec2 corePosition(const mjData_* data);
 /// The free joint's height that puts the lowest corner of the robot's boxes, in the model's
 /// initial pose, on the ground (z = 0): where every evaluation drops the robot from.
 double dropHeight(const mjModel_* model);
+/// The free joint's height every evaluation in `environment` starts from: dropHeight on flat
+/// ground; elsewhere raised by the highest ground under the robot's footprint (the core over the
+/// origin), so that the robot starts above the terrain and drops onto it.
+double startHeight(const mjModel_* model, const EnvironmentConfig& environment);
 
 /// Number of physics steps in `period` seconds; throws std::invalid_argument unless the period
 /// is a whole number of timesteps.
