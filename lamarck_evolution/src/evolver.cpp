@@ -119,8 +119,6 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   mode_ = lamarck::parseEvolutionMode(mode);
   seed_ = static_cast<std::uint64_t>(seed);
   config_yaml_ = lamarck::configToYaml(config_);
-  settings_ = lamarck::simulationSettingsYaml(config_);
-  settings_digest_ = lamarck::settingsDigest(settings_);
   evolution_ = std::make_unique<lamarck::Evolution>(config_, mode_, seed_);
   warnAboutCost(config_);
   progress_ = nh.advertise<lamarck_msgs::Progress>("progress", 10, true);
@@ -174,6 +172,74 @@ Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ro
   ROS_INFO("evolver: %s run, seed %d, %d generations of %d offspring (population %d), %d in flight over %zu learner(s)",
            mode.c_str(), seed, config_.evolution.generations, config_.evolution.offspring, config_.evolution.population,
            max_in_flight_, learners_.size());
+}
+
+void Evolver::setGenerationSettings(std::uint32_t generation) {
+  // The generation's environment is part of the settings, and so of their digest: every sim
+  // server of a generation runs the same world.
+  settings_ = lamarck::simulationSettingsYaml(lamarck::generationConfig(config_, seed_, generation));
+  settings_digest_ = lamarck::settingsDigest(settings_);
+}
+
+bool Evolver::reevaluateSurvivors() {
+  const auto generation = static_cast<std::uint32_t>(evolution_->completedGenerations());
+  const auto recorded = previous_.generations.find(generation);
+  if (recorded != previous_.generations.end() && recorded->second.survivors_reevaluated) {
+    // Re-evaluated before the crash: the bag has what that gave (simulation is deterministic, so
+    // evaluating again would give the same).
+    const lamarck_msgs::Generation& g = recorded->second;
+    for (std::size_t k = 0; k < g.reevaluated.size() && k < g.reevaluated_fitness.size(); ++k) {
+      evolution_->setReevaluated(g.reevaluated[k], g.reevaluated_fitness[k]);
+      // One evaluation each, as the learner counts it (none for a body without hinges).
+      evaluations_total_ += evolution_->individual(g.reevaluated[k]).body.hinges().empty() ? 0 : 1;
+    }
+    if (evolution_->survivorsToReevaluate().empty()) {
+      return true;
+    }
+    ROS_WARN("evolver: generation %u: the bag's re-evaluations do not cover the survivors; evaluating the rest",
+             generation);
+  }
+  const std::vector<std::uint32_t> todo = evolution_->survivorsToReevaluate();
+  ROS_INFO("evolver: generation %u: a new environment (%u of the schedule): evaluating the %zu survivors again",
+           generation, lamarck::environmentIndex(config_.evolution, seed_, generation), todo.size());
+  std::vector<LearnJob> jobs;
+  for (std::uint32_t id : todo) {
+    const lamarck::Individual& survivor = evolution_->individual(id);
+    auto job = std::make_shared<lamarck_msgs::Learn::Request>();
+    job->settings = settings_;
+    job->settings_digest = settings_digest_;
+    job->body = lamarck_conversions::bodyToMsg(survivor.body);
+    // The brain it lives with: the learned one (the inherited one when it was not learned).
+    job->inherited = lamarck_conversions::weightsToMsg(survivor.result.weights);
+    job->seed = evolution_->learningSeed(id);
+    job->task = lamarck_conversions::taskToMsg(config_.task);
+    job->motion_rate = 0.0;
+    job->evaluate_only = true;
+    jobs.push_back(job);
+  }
+  bool failed = false;
+  LearnDispatcher::Hooks hooks;
+  hooks.keep_going = [&failed]() { return ros::ok() && !failed; };
+  hooks.on_done = [&](std::size_t k, const lamarck_msgs::Learn::Response& response) {
+    try {
+      evolution_->setReevaluated(todo[k], response.fitness_after);
+    } catch (const std::exception& e) {
+      ROS_ERROR("evolver: survivor %u: %s", todo[k], e.what());
+      failed = true;
+      return;
+    }
+    evaluations_total_ += response.evaluations;
+    evaluations_here_ += response.evaluations;
+  };
+  try {
+    learners().run(jobs, hooks);
+  } catch (const std::exception& e) {
+    if (ros::ok() && !failed) {
+      ROS_ERROR("evolver: the survivors of generation %u could not be evaluated again: %s", generation, e.what());
+    }
+    return false;
+  }
+  return !failed && ros::ok();
 }
 
 bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
@@ -281,8 +347,7 @@ LearnDispatcher& Evolver::learners() {
     LearnDispatcher::Server server;
     server.name = name;
     server.concurrent_calls = max_in_flight_;
-    const std::string digest = settings_digest_;
-    server.call = [name, digest](const std::vector<LearnJob>& jobs) {
+    server.call = [name](const std::vector<LearnJob>& jobs) {
       std::vector<lamarck_msgs::Learn::Response> responses;
       for (const LearnJob& job : jobs) {
         lamarck_msgs::Learn srv;
@@ -290,6 +355,7 @@ LearnDispatcher& Evolver::learners() {
         if (!ros::service::call(name, srv)) {
           throw std::runtime_error("the call to " + name + " failed");
         }
+        const std::string& digest = job->settings_digest;
         if (!srv.response.settings_digest.empty() && srv.response.settings_digest != digest) {
           throw lamarck::IncompatibleServer("it learned with settings " + srv.response.settings_digest +
                                             ", not this run's " + digest);
@@ -385,6 +451,10 @@ void Evolver::logWallTimeEstimate(const std::vector<std::uint32_t>& newborns) {
 bool Evolver::run() {
   bool estimated = false;
   while (!evolution_->done() && ros::ok()) {
+    setGenerationSettings(static_cast<std::uint32_t>(evolution_->completedGenerations()));
+    if (!evolution_->survivorsToReevaluate().empty() && !reevaluateSurvivors()) {
+      return false;
+    }
     const std::vector<std::uint32_t> newborns = evolution_->breed();
     if (!estimated) {
       logWallTimeEstimate(newborns);

@@ -178,6 +178,10 @@ lamarck_msgs::Generation generationToMsg(const lamarck::GenerationSummary& summa
   msg.diversity = summary.diversity;
   msg.mean_traits = traitsToMsg(summary.mean_traits);
   msg.mean_tree_distance_to_parent = summary.mean_tree_distance_to_parent;
+  msg.environment = summary.environment;
+  msg.survivors_reevaluated = summary.survivors_reevaluated;
+  msg.reevaluated = summary.reevaluated;
+  msg.reevaluated_fitness = summary.reevaluated_fitness;
   return msg;
 }
 

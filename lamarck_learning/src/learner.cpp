@@ -172,6 +172,33 @@ lamarck_msgs::Motion Learner::recordMotion(EvaluationContext context, const lama
   return lamarck_conversions::motionToMsg(again.front().motion);
 }
 
+void Learner::evaluateOnly(const lamarck_msgs::Learn::Request& req, const lamarck::Body& body,
+                           const std::shared_ptr<EvaluationContext>& context, std::vector<long>& counts,
+                           lamarck_msgs::Learn::Response& res) {
+  res.success = true;
+  res.learned = false;
+  res.weights = req.inherited;
+  if (body.hinges().empty()) {
+    // As learning has it: a body without hinges cannot move, fitness 0.
+    res.message = "a body without hinges cannot move: fitness 0, not evaluated";
+  } else {
+    context->motion_rate = req.motion_rate;
+    const std::vector<lamarck::EvaluationResult> results = evaluate(context, {req.inherited.weights}, counts);
+    const lamarck::EvaluationResult& r = results.front();
+    res.fitness_before = r.fitness;
+    res.fitness_after = r.fitness;
+    res.evaluations = 1;
+    res.trajectory = lamarck_conversions::trajectoryToMsg(r);
+    if (req.motion_rate > 0.0) {
+      res.motion = lamarck_conversions::motionToMsg(r.motion);
+    }
+    res.message = "evaluated once, not learned";
+  }
+  for (long c : counts) {
+    res.evaluations_per_server.push_back(static_cast<std::uint32_t>(c));
+  }
+}
+
 namespace {
 
 void fail(lamarck_msgs::Learn::Response& res, std::uint8_t failure, const std::string& message) {
@@ -223,6 +250,11 @@ bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Resp
     context->settings_digest = settings.digest;
     context->steps_per_evaluation = lamarck::stepsPerEvaluation(task.duration, config.physics.timestep);
     std::vector<long> counts(servers_.size(), 0);
+    if (req.evaluate_only) {
+      evaluateOnly(req, body, context, counts, res);
+      res.settings_digest = settings.digest;
+      return true;
+    }
     const lamarck::LearningOutcome outcome = lamarck::learnBrain(
         body, req.inherited.weights, req.seed, config,
         [&](const std::vector<std::vector<double>>& batch) { return evaluate(context, batch, counts); });

@@ -129,6 +129,41 @@ std::vector<std::size_t> nonSurvivors(const std::vector<double>& fitness, std::s
   return losers;
 }
 
+std::uint32_t environmentIndex(const EvolutionConfig& e, std::uint64_t seed, std::uint32_t generation) {
+  const auto n = static_cast<std::uint32_t>(e.environments.size());
+  const auto period = static_cast<std::uint32_t>(std::max(1, e.environment_period));
+  switch (e.environment_schedule) {
+    case EnvironmentSchedule::kStatic:
+      return 0;
+    case EnvironmentSchedule::kSwitch:
+      return generation < period ? 0 : 1;
+    case EnvironmentSchedule::kAlternate:
+      return (generation / period) % n;
+    case EnvironmentSchedule::kRandom: {
+      Rng rng(deriveSeed(seed, {generation / period, 0, static_cast<std::uint64_t>(RandomPurpose::kEnvironment)}));
+      return static_cast<std::uint32_t>(rng.below(n));
+    }
+  }
+  throw std::logic_error("environmentIndex: a schedule without a case");
+}
+
+const EnvironmentConfig& environmentOf(const Config& config, std::uint64_t seed, std::uint32_t generation) {
+  if (config.evolution.environment_schedule == EnvironmentSchedule::kStatic) {
+    return config.environment;
+  }
+  const std::uint32_t k = environmentIndex(config.evolution, seed, generation);
+  if (k >= config.evolution.environments.size()) {
+    throw std::invalid_argument("environmentOf: evolution.environments lists too few environments for the schedule");
+  }
+  return config.evolution.environments[k];
+}
+
+Config generationConfig(const Config& config, std::uint64_t seed, std::uint32_t generation) {
+  Config c = config;
+  c.environment = environmentOf(config, seed, generation);
+  return c;
+}
+
 Evolution::Evolution(const Config& config, EvolutionMode mode, std::uint64_t seed)
     : config_(config), mode_(mode), seed_(seed) {}
 
@@ -186,7 +221,8 @@ Individual Evolution::makeIndividual(std::uint32_t generation, std::vector<std::
                   -1,
                   0.0,
                   false,
-                  LearningResult{}};
+                  LearningResult{},
+                  std::nullopt};
   born.traits = morphologicalTraits(born.body);
   if (born.parents.size() == 2) {
     const Individual& fitter =
@@ -224,9 +260,41 @@ CppnGenome Evolution::breedBody(const Individual& first, const Individual& secon
   return genome;
 }
 
+std::vector<std::uint32_t> Evolution::survivorsToReevaluate() const {
+  if (completed_ == 0 || done() || !newborns_.empty() ||
+      config_.evolution.survivors_in_new_environment != SurvivorsInNewEnvironment::kReevaluate) {
+    return {};
+  }
+  const auto generation = static_cast<std::uint32_t>(completed_);
+  if (environmentOf(config_, seed_, generation) == environmentOf(config_, seed_, generation - 1)) {
+    return {};
+  }
+  std::vector<std::uint32_t> todo;
+  for (std::uint32_t id : population_) {
+    if (std::find(reevaluated_.begin(), reevaluated_.end(), id) == reevaluated_.end()) {
+      todo.push_back(id);
+    }
+  }
+  return todo;
+}
+
+void Evolution::setReevaluated(std::uint32_t id, double fitness) {
+  const std::vector<std::uint32_t> todo = survivorsToReevaluate();
+  if (std::find(todo.begin(), todo.end(), id) == todo.end()) {
+    throw std::invalid_argument("setReevaluated: individual " + std::to_string(id) +
+                                " is not a survivor awaiting re-evaluation");
+  }
+  individuals_.at(id).reevaluated_fitness = fitness;
+  reevaluated_.push_back(id);
+  reevaluated_fitness_.push_back(fitness);
+}
+
 std::vector<std::uint32_t> Evolution::breed() {
   if (!newborns_.empty()) {
     throw std::logic_error("breed: the newborns of the last generation have not all been selected yet");
+  }
+  if (!survivorsToReevaluate().empty()) {
+    throw std::logic_error("breed: survivors of the last generation await their re-evaluation");
   }
   if (done()) {
     throw std::logic_error("breed: the run is complete");
@@ -313,6 +381,12 @@ GenerationSummary Evolution::select() {
   GenerationSummary summary;
   summary.index = static_cast<std::uint32_t>(completed_);
   summary.offspring = newborns_;
+  summary.environment = environmentIndex(config_.evolution, seed_, summary.index);
+  summary.survivors_reevaluated = !reevaluated_.empty();
+  summary.reevaluated = std::move(reevaluated_);
+  summary.reevaluated_fitness = std::move(reevaluated_fitness_);
+  reevaluated_.clear();
+  reevaluated_fitness_.clear();
   if (completed_ == 0) {
     population_ = newborns_;
   } else {

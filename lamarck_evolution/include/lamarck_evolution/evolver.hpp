@@ -46,6 +46,11 @@ class Evolver {
  private:
   /// Learns the newborns that the bag does not hold yet, writing each to the bag when done.
   bool learnNewborns(const std::vector<std::uint32_t>& ids);
+  /// The settings (and digest) of generation `generation`'s requests: its environment's.
+  void setGenerationSettings(std::uint32_t generation);
+  /// Evaluates the survivors' learned brains once in the next generation's environment (Learn
+  /// requests with evaluate_only), or takes what the bag recorded of that.
+  bool reevaluateSurvivors();
   /// The learners as the dispatcher sees them (made at first use): a learner that fails or
   /// misses its deadline is set aside and probed, and its newborns go to the others.
   LearnDispatcher& learners();
@@ -60,8 +65,8 @@ class Evolver {
 
   lamarck::Config config_;
   std::string config_yaml_;
-  std::string settings_;         // sent with every Learn request
-  std::string settings_digest_;  // what every response must state it ran
+  std::string settings_;         // sent with every Learn request of the current generation
+  std::string settings_digest_;  // what every response to one must state it ran
   lamarck::DispatchSettings dispatch_;
   std::unique_ptr<LearnDispatcher> learners_dispatcher_;
   lamarck::EvolutionMode mode_;

@@ -68,6 +68,9 @@ class GenerationRecord:
     evaluations: int
     wall_seconds: float
     diversity: float = math.nan  # mean pairwise tree edit distance; NaN in older bags
+    environment: int = 0         # index in evolution.environments; 0 in bags before environments
+    survivors_reevaluated: bool = False  # False in bags before environments
+    reevaluated: dict = field(default_factory=dict)  # survivor id -> its fitness in this environment
 
 
 @dataclass
@@ -114,7 +117,11 @@ def generation_from_message(msg: Any) -> GenerationRecord:
                             mean_fitness=float(msg.mean_fitness),
                             evaluations=int(msg.evaluations),
                             wall_seconds=float(msg.wall_seconds),
-                            diversity=report_morphology.diversity_from_message(msg))
+                            diversity=report_morphology.diversity_from_message(msg),
+                            environment=int(getattr(msg, "environment", 0)),
+                            survivors_reevaluated=bool(getattr(msg, "survivors_reevaluated", False)),
+                            reevaluated={int(i): float(f) for i, f in zip(getattr(msg, "reevaluated", ()),
+                                                                          getattr(msg, "reevaluated_fitness", ()))})
 
 
 def read_run(path: str | Path, notes: Notes) -> Run:

@@ -62,6 +62,10 @@ class Learner {
 
  private:
   bool learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res);
+  /// A request with evaluate_only: the inherited vector simulated once (fitness 0 without hinges).
+  void evaluateOnly(const lamarck_msgs::Learn::Request& req, const lamarck::Body& body,
+                    const std::shared_ptr<EvaluationContext>& context, std::vector<long>& counts,
+                    lamarck_msgs::Learn::Response& res);
   /// The dispatcher over the sim servers, made at the first request (pieces are sized by each
   /// server's threads and limits, asked then, for evaluations of `steps_per_evaluation` steps
   /// lasting `task_duration` simulated seconds).

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -82,7 +83,11 @@ struct Individual {
   double written_back = 0.0;
   bool has_result = false;
   LearningResult result;
-  double fitness() const { return result.fitness_after; }
+  /// The fitness of its learned brain evaluated again in a later generation's environment
+  /// (evolution.survivors_in_new_environment "reevaluate"); none while it keeps its own.
+  std::optional<double> reevaluated_fitness;
+  /// The fitness selection uses: after learning, or from the latest re-evaluation.
+  double fitness() const { return reevaluated_fitness.value_or(result.fitness_after); }
 };
 
 struct GenerationSummary {
@@ -100,7 +105,25 @@ struct GenerationSummary {
   MorphologicalTraits mean_traits;
   /// Mean tree_distance_to_parent of the offspring (NaN for the initial population).
   double mean_tree_distance_to_parent = 0.0;
+  /// The generation's environment: its index in evolution.environments (0 when static).
+  std::uint32_t environment = 0;
+  /// Whether the old population was evaluated again in this generation's environment before it
+  /// bred, and the ids and fitnesses that gave.
+  bool survivors_reevaluated = false;
+  std::vector<std::uint32_t> reevaluated;
+  std::vector<double> reevaluated_fitness;
 };
+
+/// The index in evolution.environments of generation `generation`'s environment under
+/// evolution.environment_schedule (0 for "static", whose world is the section environment);
+/// "random" draws from a stream of the run's seed (RandomPurpose::kEnvironment) per block of
+/// evolution.environment_period generations, disturbing no other stream.
+std::uint32_t environmentIndex(const EvolutionConfig& evolution, std::uint64_t seed, std::uint32_t generation);
+/// The environment of a generation.
+const EnvironmentConfig& environmentOf(const Config& config, std::uint64_t seed, std::uint32_t generation);
+/// The configuration a generation's newborns learn and are evaluated with: `config` with its
+/// environment section replaced by the generation's environment.
+Config generationConfig(const Config& config, std::uint64_t seed, std::uint32_t generation);
 
 /// A k-tournament with replacement: k random members, the fittest wins (ties: the first drawn).
 /// Returns an index into `fitness`.
@@ -137,8 +160,18 @@ class Evolution {
   bool done() const { return completed_ >= config_.evolution.generations; }
 
   /// Makes the newborns of the next generation (the initial population first) and returns
-  /// their ids. Throws std::logic_error while newborns of the last call still await results.
+  /// their ids. Throws std::logic_error while newborns of the last call still await results, or
+  /// survivors their re-evaluation.
   std::vector<std::uint32_t> breed();
+
+  /// Before the next generation breeds: the members of the population still to be evaluated
+  /// again in its environment, i.e. the whole population when the generation's environment
+  /// differs from the previous one's and evolution.survivors_in_new_environment is "reevaluate";
+  /// otherwise none.
+  std::vector<std::uint32_t> survivorsToReevaluate() const;
+  /// Gives a survivor the fitness its learned brain had in the next generation's environment.
+  /// Throws std::invalid_argument for an id survivorsToReevaluate does not list.
+  void setReevaluated(std::uint32_t id, double fitness);
 
   /// The seed of a newborn's learning.
   std::uint64_t learningSeed(std::uint32_t id) const;
@@ -174,6 +207,9 @@ class Evolution {
   std::vector<std::uint32_t> newborns_;
   std::uint32_t next_id_ = 0;
   int completed_ = 0;
+  /// The re-evaluations of the generation being bred (survivorsToReevaluate), in order given.
+  std::vector<std::uint32_t> reevaluated_;
+  std::vector<double> reevaluated_fitness_;
 };
 
 }  // namespace lamarck

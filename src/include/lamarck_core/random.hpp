@@ -43,7 +43,8 @@ enum class RandomPurpose : std::uint64_t {
   kBrainMutation = 6,
   kLearning = 7,
   // 8 was a test-only purpose; it stays unused so that no stream of older runs changes.
-  kInheritance = 9,  ///< whether a newborn's learned brain is written back (evolution.inheritance)
+  kInheritance = 9,   ///< whether a newborn's learned brain is written back (evolution.inheritance)
+  kEnvironment = 10,  ///< the environments of evolution.environment_schedule "random"
 };
 
 /// xoshiro256** generator with hand-written distributions.
