@@ -2,7 +2,11 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
+
+#include "lamarck_core/environment.hpp"
 
 namespace lamarck_conversions {
 
@@ -33,7 +37,96 @@ geometry_msgs::Point groundPoint(const lamarck::Vec2& p) {
   return point;
 }
 
+constexpr double kSlopeThickness = 0.002;  // m
+
+void groundColour(visualization_msgs::Marker& m) {
+  // The MuJoCo ground's colour (mjcf_builder.cpp).
+  m.color.r = 0.8F;
+  m.color.g = 0.9F;
+  m.color.b = 0.8F;
+  m.color.a = 1.0F;
+}
+
 }  // namespace
+
+visualization_msgs::MarkerArray environmentMarkers(const lamarck::EnvironmentConfig& environment, double ground_size,
+                                                   const SceneFrames& frames, const ros::Time& stamp, int max_cells) {
+  visualization_msgs::MarkerArray markers;
+  switch (environment.kind) {
+    case lamarck::EnvironmentKind::kFlat:
+      break;
+    case lamarck::EnvironmentKind::kSlope: {
+      visualization_msgs::Marker plane = marker(stamp, frames, "environment", 0, visualization_msgs::Marker::CUBE);
+      // The rotation taking z to the slope's normal: about the horizontal axis across the
+      // direction, by the angle.
+      const double half = environment.angle / 2.0;
+      plane.pose.orientation.w = std::cos(half);
+      plane.pose.orientation.x = std::sin(environment.direction) * std::sin(half);
+      plane.pose.orientation.y = -std::cos(environment.direction) * std::sin(half);
+      plane.pose.orientation.z = 0.0;
+      // Its top face in the plane.
+      const std::array<double, 3> n = lamarck::slopeNormal(environment);
+      plane.pose.position.x = -n[0] * kSlopeThickness / 2.0;
+      plane.pose.position.y = -n[1] * kSlopeThickness / 2.0;
+      plane.pose.position.z = -n[2] * kSlopeThickness / 2.0;
+      plane.scale.x = ground_size;
+      plane.scale.y = ground_size;
+      plane.scale.z = kSlopeThickness;
+      groundColour(plane);
+      markers.markers.push_back(plane);
+      break;
+    }
+    case lamarck::EnvironmentKind::kRough: {
+      const lamarck::HeightField field = lamarck::roughTerrain(environment);
+      const int cells = field.samples - 1;
+      const int stride = std::max(1, (cells + max_cells - 1) / std::max(1, max_cells));
+      std::vector<int> lines;  // the samples kept along a side
+      for (int k = 0; k < cells; k += stride) {
+        lines.push_back(k);
+      }
+      lines.push_back(cells);
+      visualization_msgs::Marker mesh =
+          marker(stamp, frames, "environment", 0, visualization_msgs::Marker::TRIANGLE_LIST);
+      mesh.scale.x = 1.0;
+      mesh.scale.y = 1.0;
+      mesh.scale.z = 1.0;
+      groundColour(mesh);
+      const double step = field.step();
+      const auto point = [&](int row, int column) {
+        geometry_msgs::Point p;
+        p.x = -field.size / 2.0 + column * step;
+        p.y = -field.size / 2.0 + row * step;
+        p.z = field.at(row, column);
+        return p;
+      };
+      // Shade by height, so that the bumps show without lighting.
+      const auto colour = [&](int row, int column) {
+        std_msgs::ColorRGBA c;
+        const double t = 0.5 + 0.5 * field.at(row, column) / field.amplitude;
+        c.r = static_cast<float>(0.45 + 0.4 * t);
+        c.g = static_cast<float>(0.55 + 0.4 * t);
+        c.b = static_cast<float>(0.45 + 0.4 * t);
+        c.a = 1.0F;
+        return c;
+      };
+      for (std::size_t j = 0; j + 1 < lines.size(); ++j) {
+        for (std::size_t i = 0; i + 1 < lines.size(); ++i) {
+          const int r0 = lines[j];
+          const int r1 = lines[j + 1];
+          const int c0 = lines[i];
+          const int c1 = lines[i + 1];
+          for (const auto& [r, c] : {std::pair<int, int>{r0, c0}, {r0, c1}, {r1, c1}, {r0, c0}, {r1, c1}, {r1, c0}}) {
+            mesh.points.push_back(point(r, c));
+            mesh.colors.push_back(colour(r, c));
+          }
+        }
+      }
+      markers.markers.push_back(mesh);
+      break;
+    }
+  }
+  return markers;
+}
 
 std::string framePrefixOf(const std::string& ns) {
   std::string prefix = ns;

@@ -4,9 +4,9 @@
 // Plays an individual of a run's bag in rviz from its recorded motion, without simulating it,
 // at real time or R times faster: the body's URDF as the parameter robot_description, its hinge
 // angles on joint_states (robot_state_publisher turns them into the links' tf frames), its
-// floating base as the transform world -> <prefix>core, and markers for its path and the
-// targets. A bag without the individual's motion (recorded before motions were) is simulated
-// again here, with the configuration the bag records, and the replay says so.
+// floating base as the transform world -> <prefix>core, markers for its path and the targets,
+// and (latched) the ground of its generation's environment. A bag without the individual's motion (recorded before
+// motions were) is simulated again here, with the configuration the bag records, and the replay says so.
 #include <ros/ros.h>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +15,7 @@
 
 #include "lamarck_conversions/master_watch.hpp"
 #include "lamarck_conversions/scene_publisher.hpp"
+#include "lamarck_core/evolution.hpp"
 #include "lamarck_evolution/replay_scene.hpp"
 #include "lamarck_evolution/replay_source.hpp"
 
@@ -100,7 +101,10 @@ int main(int argc, char** argv) {
                         : lamarck_evolution::Selection::rank(options.rank > 0 ? options.rank : 1);
     const std::uint32_t chosen = source.select(selection);
     const lamarck_msgs::Individual& individual = source.individual(chosen);
-    lamarck_evolution::ReplayScene scene(individual, source.motion(chosen), source.config(), options.inherited);
+    // The world of the individual's generation (evolution.environment_schedule).
+    const lamarck::Config config =
+        lamarck::generationConfig(source.config(), source.info().seed, individual.generation);
+    lamarck_evolution::ReplayScene scene(individual, source.motion(chosen), config, options.inherited);
     std::cout << "replay: " << selection.describe() << ": individual " << individual.id << " of generation "
               << individual.generation << ", recorded fitness " << scene.recordedFitness() << "; " << scene.note()
               << std::endl;
@@ -114,6 +118,8 @@ int main(int argc, char** argv) {
     private_nh.param("master_probe_period", master_probe_period, master_probe_period);
     const lamarck_conversions::MasterWatch master({}, master_probe_period);
     publisher.describe(scene.urdf(frames.prefix));
+    publisher.publishEnvironment(lamarck_conversions::environmentMarkers(config.environment, config.physics.ground_size,
+                                                                         frames, ros::Time::now()));
     lamarck_conversions::SceneStream stream = scene.stream(frames);
     // Give rviz and tf listeners a moment to connect before the first frame.
     ros::WallDuration(0.5).sleep();

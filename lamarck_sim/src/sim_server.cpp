@@ -171,6 +171,8 @@ bool SimServer::watch(lamarck_msgs::Watch::Request& req, lamarck_msgs::Watch::Re
     }
     // The URDF first, so that a robot_state_publisher or rviz started now shows this body.
     scene_->describe(lamarck::buildUrdf(simulator.model(), config->robot, scene_->frames().prefix));
+    scene_->publishEnvironment(lamarck_conversions::environmentMarkers(config->environment, config->physics.ground_size,
+                                                                       scene_->frames(), ros::Time::now()));
     lamarck_conversions::SceneStream stream(simulator.model(), task.targets, task.target_tolerance, scene_->frames());
     const ros::WallTime start = ros::WallTime::now();
     const auto on_frame = [&](const mjModel_* /*model*/, const mjData_* d) {

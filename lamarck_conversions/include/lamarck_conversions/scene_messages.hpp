@@ -64,6 +64,15 @@ class SceneStream {
   ros::Time targets_drawn_;
 };
 
+/// Markers of an environment's ground (namespace <prefix>environment): none for flat ground
+/// (rviz's grid shows it), a thin box in the slope's plane for a slope (`ground_size` its side),
+/// and the height field as a triangle list for rough ground, at most `max_cells` cells a side
+/// (the field's samples thinned out evenly). They never change during a walk: publish them once,
+/// latched (ScenePublisher::publishEnvironment).
+visualization_msgs::MarkerArray environmentMarkers(const lamarck::EnvironmentConfig& environment, double ground_size,
+                                                   const SceneFrames& frames, const ros::Time& stamp,
+                                                   int max_cells = 100);
+
 /// The frame prefix of a node in `ns`: "" in the root namespace, else the namespace without
 /// its leading slash and with a trailing one ("/lamarckian_1" gives "lamarckian_1/").
 std::string framePrefixOf(const std::string& ns);
