@@ -65,6 +65,10 @@ class Learner {
 
  private:
   bool learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res);
+  /// A request with evaluate_only: the inherited vector simulated once (fitness 0 without hinges).
+  void evaluateOnly(const lamarck_msgs::Learn::Request& req, const lamarck::Body& body,
+                    const std::shared_ptr<EvaluationContext>& context, std::vector<long>& counts,
+                    lamarck_msgs::Learn::Response& res);
   /// Serves one Learn request; a failure is stated in `res`.
   void learnRequest(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res);
   /// Publishes the evaluations done so far: at once when `now`, else when ~count_period has
