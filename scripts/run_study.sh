@@ -120,6 +120,10 @@ def leaves(tree, prefix=()):
 
 
 def same(a, b):
+    """Whether recorded value a is wanted value b. A wanted map (an entry of a list of sections,
+    e.g. evolution.environments) names only some keys: the recorded one has every key."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return all(key in a and same(a[key], value) for key, value in b.items())
     if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
         return math.isclose(float(a), float(b), rel_tol=1e-12, abs_tol=1e-15)
     if isinstance(a, list) and isinstance(b, list):

@@ -26,6 +26,8 @@ REPO = Path(__file__).resolve().parents[2]
 STUDY = REPO / "scripts" / "run_study.sh"
 PLAN = REPO / "lamarck_evolution" / "scripts" / "plan_study"
 TINY = REPO / "config" / "test_evolution.yaml"
+# TINY in a world that changes: its list of environments names only some keys of each.
+CHANGING = REPO / "config" / "test_environment.yaml"
 
 
 def study(config, out, *arguments, timeout=600):
@@ -77,6 +79,18 @@ class StudyCommand(unittest.TestCase):
         for mode in ("lamarckian", "darwinian"):
             self.assertIn(f"skipped {mode} seed 1: its bag is finished", self.second.stdout)
         self.assertNotIn("started ", self.second.stdout)
+
+
+class StudyInAChangingWorld(unittest.TestCase):
+
+    def test_a_finished_run_with_a_list_of_sections_is_known_as_finished(self):
+        with tempfile.TemporaryDirectory(prefix="test_study_changing_") as tmp:
+            first = study(CHANGING, Path(tmp) / "out", "--seeds", "1", "--systems", "darwinian")
+            self.assertEqual(first.returncode, 0, first.stdout + first.stderr)
+            self.assertIn("finished darwinian seed 1", first.stdout)
+            again = study(CHANGING, Path(tmp) / "out", "--seeds", "1", "--systems", "darwinian")
+            self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+            self.assertIn("skipped darwinian seed 1: its bag is finished", again.stdout)
 
 
 class StudyFailures(unittest.TestCase):

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "lamarck_core/config.hpp"
+#include "parse_error.hpp"
 
 TEST(Config, PaperFileMatchesTheProtocol) {
   const lamarck::Config c = lamarck::loadConfig(std::string(LAMARCK_CONFIG_DIR) + "/paper.yaml");
@@ -147,19 +148,7 @@ TEST(Config, AConfigurationRecordedByAnEarlierVersionStillReads) {
   EXPECT_THROW(lamarck::parseRecordedConfig("evolution: {max_in_flights: 2}\n"), std::runtime_error);
 }
 
-namespace {
-
-/// The message of the error that parsing `yaml` raises ("" if it raises none).
-std::string parseError(const std::string& yaml) {
-  try {
-    lamarck::parseConfig(yaml);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
+using lamarck_test::parseError;
 
 TEST(Config, AValueErrorNamesTheKeyItsLineAndTheTypeExpected) {
   EXPECT_EQ(parseError("task:\n  duration: 3\nevolution:\n  generations: three\n"),

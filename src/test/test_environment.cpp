@@ -18,8 +18,11 @@
 #include "lamarck_core/mjcf_builder.hpp"
 #include "lamarck_core/robot_file.hpp"
 #include "lamarck_core/simulator.hpp"
+#include "parse_error.hpp"
 
 namespace {
+
+using lamarck_test::parseError;
 
 /// The bodies of the robot files and of a run's initial population.
 std::vector<lamarck::Body> sampleBodies(const lamarck::Config& config) {
@@ -51,16 +54,6 @@ lamarck::EnvironmentConfig rough(std::uint32_t seed) {
   e.size = 4.0;
   e.resolution = 0.05;
   return e;
-}
-
-/// The message of the runtime_error that parsing `yaml` throws ("" when it parses).
-std::string parseError(const std::string& yaml) {
-  try {
-    lamarck::parseConfig(yaml);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 std::string allModels(const lamarck::Config& config) {
