@@ -234,6 +234,25 @@ class SystemNames(unittest.TestCase):
                           "darwinian [evolution.schedule=switch]"])
 
 
+class PictureGround(unittest.TestCase):
+    """A best robot is pictured on the ground it lived on."""
+
+    def test_the_world_of_the_robots_generation(self):
+        from lamarck_report.pictures import robot_environment
+        rough = {"kind": "rough", "seed": 4, "amplitude": 0.03}
+        scheduled = {"evolution": {"environment_schedule": "alternate", "environment_period": 2,
+                                   "environments": [{"kind": "flat"}, rough]}}
+        generations = [SimpleNamespace(index=g, environment=(g // 2) % 2) for g in range(6)]
+        run = SimpleNamespace(config=scheduled, generations=generations)
+        self.assertEqual(robot_environment(run, SimpleNamespace(generation=2)), rough)
+        self.assertEqual(robot_environment(run, SimpleNamespace(generation=5)), {"kind": "flat"})
+        slope = {"kind": "slope", "angle": 0.1}
+        static = SimpleNamespace(config={"environment": slope}, generations=generations)
+        self.assertEqual(robot_environment(static, SimpleNamespace(generation=3)), slope)
+        older = SimpleNamespace(config={"robot": {}}, generations=generations)  # a bag before environments
+        self.assertIsNone(robot_environment(older, SimpleNamespace(generation=3)))
+
+
 class ReportOnOneSystem(unittest.TestCase):
     """A single Lamarckian run: no tests, no comparison, the figures it allows."""
 

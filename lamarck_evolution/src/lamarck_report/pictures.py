@@ -58,10 +58,31 @@ def robot_file(robot: Robot, path: Path) -> None:
     write_robot_file(path, f"robot_{robot.id}", robot.body, robot.learned)
 
 
-def config_file(run: Run, path: Path) -> None:
-    """The run's module geometry: all a picture needs (mass and friction do not show)."""
-    robot = run.config.get("robot") if isinstance(run.config, dict) else None
-    path.write_text(yaml.safe_dump({"robot": robot} if isinstance(robot, dict) else {}, sort_keys=False))
+def robot_environment(run: Run, robot: Robot) -> Optional[dict]:
+    """The ground the robot lived on: the section environment, or, under a schedule, the world
+    its generation's record names (docs/environments.md); None for the flat floor of older bags."""
+    config = run.config if isinstance(run.config, dict) else {}
+    evolution = config.get("evolution") if isinstance(config.get("evolution"), dict) else {}
+    environments = evolution.get("environments") or []
+    if evolution.get("environment_schedule", "static") == "static" or not environments:
+        environment = config.get("environment")
+        return environment if isinstance(environment, dict) else None
+    record = next((g for g in run.generations if g.index == robot.generation), None)
+    index = record.environment if record is not None else 0
+    return environments[index] if 0 <= index < len(environments) else None
+
+
+def config_file(run: Run, robot: Robot, path: Path) -> None:
+    """What a picture needs of the run: the module geometry and the ground the robot lived on
+    (mass and the robot's friction do not show)."""
+    config = {}
+    geometry = run.config.get("robot") if isinstance(run.config, dict) else None
+    if isinstance(geometry, dict):
+        config["robot"] = geometry
+    environment = robot_environment(run, robot)
+    if environment is not None:
+        config["environment"] = environment
+    path.write_text(yaml.safe_dump(config, sort_keys=False))
 
 
 def targets_argument(run: Run, notes: Notes) -> str:
@@ -90,7 +111,7 @@ def plot_best_robots(systems: list[System], out: Path, notes: Notes) -> Optional
                 name = f"{system.name}_{rank}.png"
                 robot_path, config_path = tmp / f"{system.name}_{rank}.yaml", tmp / f"{system.name}_{rank}_config.yaml"
                 robot_file(robot, robot_path)
-                config_file(run, config_path)
+                config_file(run, robot, config_path)
                 result = subprocess.run(command + [str(robot_path), "--config", str(config_path), "--out",
                                                    str(pictures_dir / name), "--width", "480", "--height", "360"],
                                         capture_output=True, text=True, timeout=RENDER_TIMEOUT)

@@ -139,7 +139,7 @@ def write_video(systems: list[System], out: Path, notes: Notes) -> list[dict]:
         with tempfile.TemporaryDirectory() as tmp:
             tmp = Path(tmp)
             robot_file(robot, tmp / "robot.yaml")
-            config_file(run, tmp / "config.yaml")
+            config_file(run, robot, tmp / "config.yaml")
             np.savetxt(tmp / "states.csv", motion.qpos, delimiter=",", fmt="%.9g")
             frames = tmp / "frames"
             frames.mkdir()
