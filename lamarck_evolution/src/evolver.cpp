@@ -188,6 +188,20 @@ void Evolver::setGenerationSettings(std::uint32_t generation) {
   settings_digest_ = lamarck::settingsDigest(settings_);
 }
 
+LearnJob Evolver::learnRequest(std::uint32_t id, const std::vector<double>& weights, double motion_rate,
+                               bool evaluate_only) const {
+  auto job = std::make_shared<lamarck_msgs::Learn::Request>();
+  job->settings = settings_;
+  job->settings_digest = settings_digest_;
+  job->body = lamarck_conversions::bodyToMsg(evolution_->individual(id).body);
+  job->inherited = lamarck_conversions::weightsToMsg(weights);
+  job->seed = evolution_->learningSeed(id);
+  job->task = lamarck_conversions::taskToMsg(config_.task);
+  job->motion_rate = motion_rate;
+  job->evaluate_only = evaluate_only;
+  return job;
+}
+
 bool Evolver::reevaluateSurvivors() {
   const auto generation = static_cast<std::uint32_t>(evolution_->completedGenerations());
   const auto recorded = previous_.generations.find(generation);
@@ -211,18 +225,8 @@ bool Evolver::reevaluateSurvivors() {
            generation, lamarck::environmentIndex(config_.evolution, seed_, generation), todo.size());
   std::vector<LearnJob> jobs;
   for (std::uint32_t id : todo) {
-    const lamarck::Individual& survivor = evolution_->individual(id);
-    auto job = std::make_shared<lamarck_msgs::Learn::Request>();
-    job->settings = settings_;
-    job->settings_digest = settings_digest_;
-    job->body = lamarck_conversions::bodyToMsg(survivor.body);
     // The brain it lives with: the learned one (the inherited one when it was not learned).
-    job->inherited = lamarck_conversions::weightsToMsg(survivor.result.weights);
-    job->seed = evolution_->learningSeed(id);
-    job->task = lamarck_conversions::taskToMsg(config_.task);
-    job->motion_rate = 0.0;
-    job->evaluate_only = true;
-    jobs.push_back(job);
+    jobs.push_back(learnRequest(id, evolution_->individual(id).result.weights, 0.0, true));
   }
   bool failed = false;
   LearnDispatcher::Hooks hooks;
@@ -273,16 +277,7 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
   std::vector<LearnJob> jobs;
   jobs.reserve(todo.size());
   for (std::uint32_t id : todo) {
-    const lamarck::Individual& born = evolution_->individual(id);
-    auto job = std::make_shared<lamarck_msgs::Learn::Request>();
-    job->settings = settings_;
-    job->settings_digest = settings_digest_;
-    job->body = lamarck_conversions::bodyToMsg(born.body);
-    job->inherited = lamarck_conversions::weightsToMsg(born.inherited);
-    job->seed = evolution_->learningSeed(id);
-    job->task = lamarck_conversions::taskToMsg(config_.task);
-    job->motion_rate = config_.recording.motion_rate;
-    jobs.push_back(job);
+    jobs.push_back(learnRequest(id, evolution_->individual(id).inherited, config_.recording.motion_rate, false));
   }
   bool failed = false;
   LearnDispatcher::Hooks hooks;

@@ -52,6 +52,10 @@ class Evolver {
   bool waitForOpenCalls(double timeout) const;
 
  private:
+  /// The Learn request of individual `id` in this generation's settings: its body and `weights`,
+  /// learned from (or, with `evaluate_only`, evaluated once as they are).
+  LearnJob learnRequest(std::uint32_t id, const std::vector<double>& weights, double motion_rate,
+                        bool evaluate_only) const;
   /// Learns the newborns that the bag does not hold yet, writing each to the bag when done.
   bool learnNewborns(const std::vector<std::uint32_t>& ids);
   /// The settings (and digest) of generation `generation`'s requests: its environment's.
