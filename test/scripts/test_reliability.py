@@ -160,20 +160,31 @@ class ReliabilityTest(unittest.TestCase):
         self.assertEqual([(g.index, tuple(g.population)) for g in other_generations.values()],
                          [(g.index, tuple(g.population)) for g in generations.values()])
 
-    def killed_run(self, bag, individuals):
-        """A run killed (SIGKILL) once its bag holds `individuals` individuals."""
-        process = self.graph.evolver(bag)
-        deadline = time.time() + 300
-        while time.time() < deadline and process.poll() is None:
+    def killed_run(self, bag, individuals, attempts=5):
+        """A run killed (SIGKILL) once its bag holds `individuals` individuals, between two of its
+        writes: a kill that lands inside a write leaves a torn bag, and the tests below tear the
+        bag themselves, where they choose; such a run is started again on a fresh bag."""
+        for _ in range(attempts):
+            if os.path.exists(bag):
+                os.remove(bag)
+            process = self.graph.evolver(bag)
+            deadline = time.time() + 300
+            while time.time() < deadline and process.poll() is None:
+                try:
+                    if len(read_run_bag(bag)[1]) >= individuals:
+                        break
+                except Exception:  # not written yet, or between writes
+                    pass
+                time.sleep(0.02)
+            process.kill()
+            process.wait()
             try:
-                if len(read_run_bag(bag)[1]) >= individuals:
-                    break
-            except Exception:  # not written yet, or between writes
-                pass
-            time.sleep(0.02)
-        process.kill()
-        process.wait()
-        self.assertGreaterEqual(len(read_run_bag(bag)[1]), individuals, "the run ended before it could be killed")
+                recorded = len(read_run_bag(bag)[1])
+            except rosbag.ROSBagException:
+                continue  # killed inside a write
+            self.assertGreaterEqual(recorded, individuals, "the run ended before it could be killed")
+            return
+        self.fail("every one of %d runs was killed inside a write" % attempts)
 
     def test_a_torn_bag_is_recovered_and_the_run_ends_as_the_unbroken_one(self):
         killed = os.path.join(self.dir, "killed.bag")
