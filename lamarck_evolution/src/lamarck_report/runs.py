@@ -52,6 +52,12 @@ class Robot:
     tree_distance: int = None    # tree edit distance to the fitter parent; None if unknown
     body: tuple = ()             # (type, rotation, parent, slot) per module, as recorded
     learned: tuple = ()          # the learned CPG weights
+    written_back: float = 0.0    # fraction of the learned change written into its genotype
+    # The inheritance twin (bags before it: None): the fitness of the brain it would have been
+    # born with had its brain parent's learned change been handled the other way, and the gain,
+    # fitness with that change minus fitness without it.
+    fitness_twin: Optional[float] = None
+    inheritance_gain: Optional[float] = None
 
     @property
     def learning_delta(self) -> float:
@@ -107,7 +113,17 @@ def robot_from_message(msg: Any) -> Robot:
                  traits=report_morphology.traits_from_message(msg),
                  tree_distance=report_morphology.tree_distance_from_message(msg),
                  body=tuple((int(m.type), int(m.rotation), int(m.parent), int(m.slot)) for m in msg.body.modules),
-                 learned=tuple(float(w) for w in msg.learned.weights))
+                 learned=tuple(float(w) for w in msg.learned.weights),
+                 written_back=float(getattr(msg, "written_back", 0.0)),
+                 **twin_from_message(msg))
+
+
+def twin_from_message(msg: Any) -> dict:
+    """The twin's fitness and the inheritance gain of an Individual message, None without a
+    twin (generation 0, a body without hinges, the twin off, or a bag from before the twin)."""
+    if not getattr(msg, "has_twin", False):
+        return {"fitness_twin": None, "inheritance_gain": None}
+    return {"fitness_twin": float(msg.fitness_twin), "inheritance_gain": float(msg.inheritance_gain)}
 
 
 def generation_from_message(msg: Any) -> GenerationRecord:
