@@ -123,6 +123,9 @@ evolution:
   mutation_probability: 0.8     # of the body genome (the paper's table)
   brain_parent: before_learning # the parent with the better fitness before learning gives the brain (the code)
   darwinian_initial_write_back: false   # the paper: no Darwinian individual inherits learned weights
+  inheritance_twin: true        # a measurement beyond the paper: each learned newborn of generation 1
+                                # onwards is evaluated once more with its brain parent's learned change
+                                # handled the other way (docs/inheritance_twin.md); changes no result
   environment_schedule: static  # every generation in the section environment (docs/environments.md)
   survivors_in_new_environment: keep    # when the schedule changes the world: keep | reevaluate
 

@@ -30,7 +30,8 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-add_library(lamarck_evolution_ros src/run_record.cpp src/bag_repair.cpp src/evolver.cpp src/replay_source.cpp src/replay_scene.cpp)
+add_library(lamarck_evolution_ros src/run_record.cpp src/bag_repair.cpp src/evolver.cpp src/evolver_learning.cpp
+  src/replay_source.cpp src/replay_scene.cpp)
 target_link_libraries(lamarck_evolution_ros ${catkin_LIBRARIES} BZip2::BZip2 mujoco::mujoco)
 add_dependencies(lamarck_evolution_ros ${catkin_EXPORTED_TARGETS})
 
@@ -57,7 +58,7 @@ target_link_libraries(body_variation ${catkin_LIBRARIES} nlohmann_json::nlohmann
 # Where cluster.launch finds it: $(find lamarck_evolution)/scripts/env_loader.sh
 install(PROGRAMS scripts/env_loader.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 catkin_install_python(PROGRAMS scripts/report.py scripts/export_robot scripts/progress_display.py
-                      scripts/make_test_bags.py scripts/compare_body_variation scripts/plan_study
+                      scripts/make_test_bags.py scripts/compare_body_variation scripts/plan_study scripts/run_summary
                       scripts/play_replay
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -68,6 +69,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_report_truth.py)
   catkin_add_nosetests(test/test_progress_display.py)
   catkin_add_nosetests(test/test_findings.py)
+  catkin_add_nosetests(test/test_summaries.py)
   # Starts real runs through scripts/run_study.sh (the repository's, beside the package).
   catkin_add_nosetests(test/test_study_command.py)
   catkin_add_nosetests(test/test_body_variation.py)

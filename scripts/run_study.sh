@@ -1,11 +1,20 @@
 #!/usr/bin/env bash
-# A study: every system over seeds 1..N for one configuration, several runs at once, then the
-# report of all of them.
+# A study: every system over a set of seeds for one configuration, several runs at once, then
+# the report of all of them.
 #
-#   scripts/run_study.sh CONFIG OUT_DIR --seeds N [--systems a,b,..] [--parallel K] [--threads T]
-#                        [--max-in-flight M] [--learn-deadline-floor S] [--no-pictures]
+#   scripts/run_study.sh CONFIG OUT_DIR --seeds SEEDS [--systems a,b,..] [--summaries DIR]
+#                        [--parallel K] [--threads T] [--max-in-flight M]
+#                        [--learn-deadline-floor S] [--no-pictures]
 #
 # e.g. scripts/run_study.sh config/pilot.yaml results/pilot --seeds 3
+#
+# SEEDS: N (seeds 1..N), a range A-B, or a list of both (3,7 or 1-5,9).
+#
+# Every finished run leaves a run summary (run_summary write): OUT_DIR/<mode>_<seed>.json beside
+# its bag, and DIR/<mode>_<seed>.json with --summaries DIR. With --summaries a run whose summary
+# in DIR is of a finished run of this mode, seed and configuration is not run again (its bag may
+# be on another machine), and the report is made from DIR's summaries: the runs of a study split
+# over machines meet there.
 #
 # Systems: lamarckian, darwinian, fixed_body_lamarckian, fixed_body_darwinian (default: all
 # four). Runs go seed by seed (every system of seed 1, then of seed 2, ...), K at a time (default
@@ -44,20 +53,42 @@ export PYTHONUNBUFFERED=1 ROSCONSOLE_STDOUT_LINE_BUFFERED=1
 ALL_SYSTEMS="lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian"
 
 usage() {
-  echo "usage: run_study.sh CONFIG OUT_DIR --seeds N [--systems a,b,..] [--parallel K] [--threads T]" \
-       "[--max-in-flight M] [--learn-deadline-floor S] [--no-pictures]" >&2
+  echo "usage: run_study.sh CONFIG OUT_DIR --seeds SEEDS [--systems a,b,..] [--summaries DIR] [--parallel K]" \
+       "[--threads T] [--max-in-flight M] [--learn-deadline-floor S] [--no-pictures]" \
+       "(SEEDS: N for 1..N, A-B, or a list: 3,7 or 1-5,9)" >&2
   exit 2
+}
+
+# expand_seeds SPEC: the seeds SPEC names, one per line, in order and without repeats; nothing
+# when SPEC is malformed.
+expand_seeds() {
+  local part a b list=() seen=" "
+  if [[ "$1" =~ ^[1-9][0-9]*$ ]]; then
+    seq 1 "$1"
+    return
+  fi
+  [[ "$1" =~ ^[1-9][0-9]*(-[1-9][0-9]*)?(,[1-9][0-9]*(-[1-9][0-9]*)?)*$ ]] || return
+  IFS=, read -ra parts <<< "$1"
+  for part in "${parts[@]}"; do
+    a="${part%-*}" b="${part#*-}"
+    [ "$a" -le "$b" ] || return
+    for s in $(seq "$a" "$b"); do
+      [[ "$seen" == *" $s "* ]] || { list+=("$s"); seen+="$s "; }
+    done
+  done
+  printf '%s\n' "${list[@]}"
 }
 
 [ $# -ge 2 ] || usage
 config="$(realpath "$1")" || usage
 out="$(realpath -m "$2")"
 shift 2
-seeds="" systems="$ALL_SYSTEMS" parallel=1 threads=0 max_in_flight=2 deadline_floor=14400 report_args=()
+seeds="" systems="$ALL_SYSTEMS" summaries="" parallel=1 threads=0 max_in_flight=2 deadline_floor=14400 report_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds="${2:-}"; shift 2 ;;
     --systems) systems="${2:-}"; systems="${systems//,/ }"; shift 2 ;;
+    --summaries) summaries="$(realpath -m "${2:-}")"; shift 2 ;;
     --parallel) parallel="${2:-}"; shift 2 ;;
     --threads) threads="${2:-}"; shift 2 ;;
     --max-in-flight) max_in_flight="${2:-}"; shift 2 ;;
@@ -67,7 +98,8 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -f "$config" ] || { echo "run_study.sh: no configuration file $config" >&2; exit 2; }
-[[ "$seeds" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --seeds N (a positive number) is required" >&2; usage; }
+mapfile -t seed_list < <(expand_seeds "$seeds")
+[ ${#seed_list[@]} -gt 0 ] || { echo "run_study.sh: --seeds is required: N (seeds 1..N), A-B with A <= B, or a list such as 3,7 or 1-5,9" >&2; usage; }
 [[ "$parallel" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --parallel must be a positive number" >&2; exit 2; }
 [[ "$threads" =~ ^[0-9]+$ ]] || { echo "run_study.sh: --threads must be a number (0: all cores)" >&2; exit 2; }
 [[ "$max_in_flight" =~ ^[0-9]+$ ]] || { echo "run_study.sh: --max-in-flight must be a number (0: a generation)" >&2; exit 2; }
@@ -86,13 +118,14 @@ set -u
 rospack find lamarck_evolution > /dev/null || { echo "run_study.sh: no workspace with lamarck_evolution is sourced" >&2; exit 1; }
 
 mkdir -p "$out/logs"
+[ -z "$summaries" ] || mkdir -p "$summaries"
 state="$out/logs/study"      # what the progress line reads: the plan, the runs, the running ones
 mkdir -p "$state"
-lamarck_evolution/scripts/plan_study "$config" --seeds "$seeds" --systems "${systems// /,}" --no-measure --json \
+lamarck_evolution/scripts/plan_study "$config" --seeds "${#seed_list[@]}" --systems "${systems// /,}" --no-measure --json \
   > "$state/plan.json" || { echo "run_study.sh: cannot read the configuration $config" >&2; exit 2; }
 
 runs=()                      # "mode seed", in the order they run
-for seed in $(seq 1 "$seeds"); do
+for seed in "${seed_list[@]}"; do
   for mode in $systems; do
     runs+=("$mode $seed")
   done
@@ -100,66 +133,22 @@ done
 printf '%s\n' "${runs[@]}" > "$state/runs"
 : > "$state/running"
 
-# bag_state BAG MODE SEED: prints "finished", "missing", "partial K G" or "foreign WHY" (a bag of
-# another run or configuration, or unreadable). Finished means: the generations the bag's own
-# configuration asks for are all recorded (as make run checks), and the bag is this run's.
+# bag_state BAG MODE SEED / summary_state MODE SEED (its summary in --summaries DIR):
+# "finished", "missing", "partial K G" or "foreign WHY" (lamarck_evolution/scripts/run_summary state).
 bag_state() {
-  /usr/bin/python3 - "$state/plan.json" "$@" <<'PY'
-import json, math, sys
-import yaml
-
-plan_path, bag_path, mode, seed = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
-
-
-def leaves(tree, prefix=()):
-    for key, value in tree.items():
-        if isinstance(value, dict):
-            yield from leaves(value, prefix + (key,))
-        else:
-            yield prefix + (key,), value
-
-
-def same(a, b):
-    """Whether recorded value a is wanted value b. A wanted map (an entry of a list of sections,
-    e.g. evolution.environments) names only some keys: the recorded one has every key."""
-    if isinstance(a, dict) and isinstance(b, dict):
-        return all(key in a and same(a[key], value) for key, value in b.items())
-    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
-        return math.isclose(float(a), float(b), rel_tol=1e-12, abs_tol=1e-15)
-    if isinstance(a, list) and isinstance(b, list):
-        return len(a) == len(b) and all(same(x, y) for x, y in zip(a, b))
-    return a == b
-
-
-try:
-    import rosbag
-    with rosbag.Bag(bag_path) as bag:
-        info = next((m for _, m, _ in bag.read_messages(topics=["/lamarck/run_info"])), None)
-        done = {m.index for _, m, _ in bag.read_messages(topics=["/lamarck/generations"])}
-except FileNotFoundError:
-    print("missing")
-    sys.exit(0)
-except Exception as error:  # rosbag raises many types for a damaged or unindexed bag
-    print(f"foreign unreadable ({type(error).__name__}: {error})")
-    sys.exit(0)
-if info is None:
-    print("foreign no run information")
-    sys.exit(0)
-recorded = yaml.safe_load(info.config_yaml) or {}
-wanted = json.load(open(plan_path))["config"]
-if info.mode != mode or int(info.seed) != seed:
-    print(f"foreign a run of mode {info.mode}, seed {info.seed}")
-    sys.exit(0)
-for path, value in leaves(wanted):
-    node = recorded
-    for key in path:
-        node = node.get(key) if isinstance(node, dict) else None
-    if node is not None and not same(node, value):
-        print(f"foreign recorded with {'.'.join(path)} = {node!r}, not {value!r}")
-        sys.exit(0)
-generations = int(recorded.get("evolution", {}).get("generations", 0))
-print("finished" if generations and len(done) >= generations else f"partial {len(done)} {generations}")
-PY
+  lamarck_evolution/scripts/run_summary state "$1" --mode "$2" --seed "$3" --plan "$state/plan.json"
+}
+summary_state() {
+  [ -n "$summaries" ] || { echo missing; return; }
+  lamarck_evolution/scripts/run_summary state "$summaries/$1_$2.json" --mode "$1" --seed "$2" --plan "$state/plan.json"
+}
+# write_summary MODE SEED: the run summary of a finished bag, beside it and in --summaries DIR.
+write_summary() {
+  local bag="$out/$1_$2.bag" file
+  for file in "$out/$1_$2.json" ${summaries:+"$summaries/$1_$2.json"}; do
+    lamarck_evolution/scripts/run_summary write "$bag" --out "$file" ||
+      fail "$1 seed $2: its run summary $file could not be written"
+  done
 }
 
 # The study's progress line: reads the bags' generation records (the bags are complete on disk
@@ -378,12 +367,13 @@ finish_run() {
     grep -E "ERROR|FATAL|died|refused" "$log" | tail -n 3 | sed "s/^/    /" >&2
   else
     echo "${clear_line}finished $mode seed $seed in $seconds s"
+    write_summary "$mode" "$seed"
   fi
 }
 
 each="$threads sim threads each"
 [ "$threads" != 0 ] || each="each with all cores"
-echo "study: $config -> $out: systems $systems, seeds 1-$seeds, $parallel run(s) at once, $each"
+echo "study: $config -> $out: systems $systems, seeds $seeds (${#seed_list[@]}), $parallel run(s) at once, $each"
 rm -f "$state/baseline"
 progress &
 progress_pid=$!
@@ -392,9 +382,17 @@ while [ ${#pending[@]} -gt 0 ] || [ ${#run_of_pid[@]} -gt 0 ]; do
   while [ ${#pending[@]} -gt 0 ] && [ ${#run_of_pid[@]} -lt "$parallel" ]; do
     read -r mode seed <<< "${pending[0]}"
     pending=("${pending[@]:1}")
+    summary="$(summary_state "$mode" "$seed")"
+    case "$summary" in
+      finished) echo "${clear_line}skipped $mode seed $seed: its summary is in $summaries"; continue ;;
+      foreign*) fail "$mode seed $seed: $summaries/${mode}_${seed}.json holds ${summary#foreign }; move it away to run it"
+                continue ;;
+    esac
     verdict="$(bag_state "$out/${mode}_${seed}.bag" "$mode" "$seed")"
     case "$verdict" in
-      finished) echo "${clear_line}skipped $mode seed $seed: its bag is finished" ;;
+      finished) echo "${clear_line}skipped $mode seed $seed: its bag is finished"
+                [ -f "$out/${mode}_${seed}.json" ] && { [ -z "$summaries" ] || [ -f "$summaries/${mode}_${seed}.json" ]; } ||
+                  write_summary "$mode" "$seed" ;;
       foreign*) fail "$mode seed $seed: $out/${mode}_${seed}.bag holds ${verdict#foreign }; move it away to run it" ;;
       *) start_run "$mode" "$seed" ;;
     esac
@@ -408,11 +406,15 @@ done
 stop_progress
 (progress --once)
 
-# The report of every finished run.
+# The report of every finished run: from the bags, or with --summaries from the summaries.
 bags=()
 for run in "${runs[@]}"; do
   read -r mode seed <<< "$run"
-  [ "$(bag_state "$out/${mode}_${seed}.bag" "$mode" "$seed")" = finished ] && bags+=("$out/${mode}_${seed}.bag")
+  if [ -n "$summaries" ]; then
+    [ "$(summary_state "$mode" "$seed")" = finished ] && bags+=("$summaries/${mode}_${seed}.json")
+  else
+    [ "$(bag_state "$out/${mode}_${seed}.bag" "$mode" "$seed")" = finished ] && bags+=("$out/${mode}_${seed}.bag")
+  fi
 done
 status=0
 if [ ${#failures[@]} -gt 0 ]; then
@@ -425,6 +427,7 @@ if [ ${#bags[@]} -eq 0 ]; then
   exit 1
 fi
 [ ${#failures[@]} -eq 0 ] || echo "the report covers the ${#bags[@]} finished runs only" >&2
+[ -z "$summaries" ] || report_args+=(--summaries)
 if ! lamarck_evolution/scripts/report.py "${bags[@]}" --out "$out/report" "${report_args[@]}" > "$out/logs/report.log" 2>&1; then
   echo "run_study.sh: the report failed; see $out/logs/report.log" >&2
   tail -n 5 "$out/logs/report.log" >&2

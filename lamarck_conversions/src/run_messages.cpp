@@ -68,6 +68,12 @@ lamarck_msgs::Individual individualToMsg(const lamarck::Individual& individual,
   msg.traits = traitsToMsg(individual.traits);
   msg.tree_distance_to_parent = individual.tree_distance_to_parent;
   msg.written_back = individual.written_back;
+  msg.has_twin = individual.hasTwin() && individual.twin_fitness.has_value();
+  if (msg.has_twin) {
+    msg.twin = weightsToMsg(individual.twin);
+    msg.fitness_twin = *individual.twin_fitness;
+    msg.inheritance_gain = individual.inheritanceGain();
+  }
   return msg;
 }
 

@@ -20,6 +20,7 @@ import tempfile
 import unittest
 from pathlib import Path
 
+from lamarck_report import summaries
 from lamarck_report.runs import Notes, read_run
 
 REPO = Path(__file__).resolve().parents[2]
@@ -129,10 +130,58 @@ class StudyFailures(unittest.TestCase):
 
     def test_bad_arguments(self):
         for arguments in ((), ("--systems", "lamarckian"), ("--seeds", "1", "--systems", "baldwinian"),
-                          ("--seeds", "0")):
+                          ("--seeds", "0"), ("--seeds", "5-3"), ("--seeds", "1,,2"), ("--seeds", "a")):
             result = study(TINY, self.tmp / "out", *arguments, timeout=60)
             self.assertEqual(result.returncode, 2, arguments)
             self.assertIn("run_study.sh", result.stderr)
+
+
+class StudySeedsAndSummaries(unittest.TestCase):
+    """--seeds as a range, run summaries beside the bags and in --summaries DIR, a study that meets
+    its runs there, and a run made again from its seed with the same summary."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = Path(tempfile.mkdtemp(prefix="test_study_summaries_"))
+        cls.shared = cls.tmp / "summaries"
+        cls.first = study(TINY, cls.tmp / "first", "--seeds", "4-5", "--systems", "darwinian",
+                          "--summaries", str(cls.shared))
+        cls.second = study(TINY, cls.tmp / "second", "--seeds", "4,5", "--systems", "darwinian",
+                           "--summaries", str(cls.shared))
+        cls.again = study(TINY, cls.tmp / "again", "--seeds", "5-5", "--systems", "darwinian")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_a_range_runs_exactly_its_seeds(self):
+        self.assertEqual(self.first.returncode, 0, self.first.stdout + self.first.stderr)
+        self.assertEqual(sorted(p.name for p in (self.tmp / "first").glob("*.bag")),
+                         ["darwinian_4.bag", "darwinian_5.bag"])
+        self.assertIn("seeds 4-5 (2)", self.first.stdout)
+
+    def test_every_finished_run_leaves_its_summary(self):
+        for directory in (self.tmp / "first", self.shared):
+            self.assertEqual(sorted(p.name for p in directory.glob("*.json")),
+                             ["darwinian_4.json", "darwinian_5.json"])
+        doc = summaries.read_summary(self.shared / "darwinian_4.json")
+        self.assertEqual((doc["mode"], doc["seed"], doc["generations_completed"]), ("darwinian", 4, 2))
+
+    def test_runs_whose_summaries_are_there_are_not_run_again(self):
+        self.assertEqual(self.second.returncode, 0, self.second.stdout + self.second.stderr)
+        for seed in (4, 5):
+            self.assertIn(f"skipped darwinian seed {seed}: its summary is in {self.shared}", self.second.stdout)
+        self.assertNotIn("started ", self.second.stdout)
+        # The report is made from the summaries: no bag of these runs is in this study's directory.
+        report = json.loads((self.tmp / "second" / "report" / "summary.json").read_text())
+        self.assertEqual(report["bags"], [str(self.shared / f"darwinian_{seed}.json") for seed in (4, 5)])
+        self.assertEqual(list(report["systems"]), ["darwinian"])
+
+    def test_a_run_made_again_from_its_seed_gives_its_summary(self):
+        self.assertEqual(self.again.returncode, 0, self.again.stdout + self.again.stderr)
+        made_again = summaries.read_summary(self.tmp / "again" / "darwinian_5.json")
+        first = summaries.read_summary(self.shared / "darwinian_5.json")
+        self.assertEqual(summaries.comparable(made_again), summaries.comparable(first))
 
 
 class PlanStudy(unittest.TestCase):

@@ -19,3 +19,12 @@ MorphologicalTraits traits      # of the body
 int32 tree_distance_to_parent   # tree edit distance to the fitter parent's body; -1 in generation 0
 float64 written_back            # fraction of the learned change written into brain_genotype
                                 # (evolution.inheritance): 0 none (Darwinian), 1 the learned weights
+bool has_twin                   # an inheritance twin was evaluated: generation 1 onwards, a body with
+                                # hinges, evolution.inheritance_twin on
+CpgWeights twin                 # the twin brain's weights as this body reads them: the brain it would
+                                # have been born with had its brain parent's learned change been
+                                # handled the other way (removed if it was written back, added if
+                                # not), with the same mutation noise
+float64 fitness_twin            # fitness of the twin weights on this body (0 without a twin)
+float64 inheritance_gain        # fitness with the brain parent's learned change minus fitness
+                                # without it (0 without a twin)

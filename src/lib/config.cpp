@@ -282,6 +282,7 @@ void visitConfig(Config& c, Visitor&& section_of) {
     s.read("darwinian_initial_write_back", e.darwinian_initial_write_back);
     s.read("inheritance", e.inheritance);
     s.read("inheritance_amount", e.inheritance_amount);
+    s.read("inheritance_twin", e.inheritance_twin);
     s.read("environment_schedule", e.environment_schedule);
     s.read("environment_period", e.environment_period);
     s.read("environments", e.environments);

@@ -201,6 +201,25 @@ std::vector<double> blendWeights(const std::vector<double>& inherited, const std
   return blended;
 }
 
+double Individual::inheritanceGain() const {
+  if (!twin_fitness) {
+    throw std::logic_error("inheritanceGain: individual " + std::to_string(id) + " has no twin fitness");
+  }
+  return twin_lacks_change ? result.fitness_before - *twin_fitness : *twin_fitness - result.fitness_before;
+}
+
+BrainGenotype flippedBrain(const Individual& parent, const CpgConfig& cpg) {
+  BrainGenotype flipped = parent.brain;
+  if (!parent.result.learned) {
+    return flipped;
+  }
+  const CpgLayout layout = CpgLayout::fromBody(parent.body, cpg);
+  // The written cells read the inherited weights at birth, so writing them again restores the
+  // genotype at birth exactly.
+  flipped.writeBack(layout, parent.written_back > 0.0 ? parent.inherited : parent.result.weights);
+  return flipped;
+}
+
 std::uint64_t Evolution::learningSeed(std::uint32_t id) const {
   return deriveSeed(seed_, {id, static_cast<std::uint64_t>(RandomPurpose::kLearning)});
 }
@@ -222,6 +241,9 @@ Individual Evolution::makeIndividual(std::uint32_t generation, std::vector<std::
                   0.0,
                   false,
                   LearningResult{},
+                  std::nullopt,
+                  {},
+                  false,
                   std::nullopt};
   born.traits = morphologicalTraits(born.body);
   if (born.parents.size() == 2) {
@@ -332,10 +354,22 @@ std::vector<std::uint32_t> Evolution::breed() {
     const Individual& second = individual(population_[b]);
     CppnGenome genome = isFixedBody(mode_) ? individual(population_[losers[static_cast<std::size_t>(i)]]).body_genome
                                            : breedBody(first, second, generation, n);
-    BrainGenotype brain = fitterParent(first, second, e.brain_parent).brain;
+    const Individual& brain_parent = fitterParent(first, second, e.brain_parent);
+    BrainGenotype brain = brain_parent.brain;
     Rng brain_mutation = stream(generation, n, RandomPurpose::kBrainMutation);
     brain.mutate(config_.brain, brain_mutation);
+    std::optional<BrainGenotype> twin;
+    if (e.inheritance_twin) {
+      // The same stream again: the twin gets the newborn's mutation noise, and no other draw moves.
+      twin = flippedBrain(brain_parent, config_.cpg);
+      Rng same_noise = stream(generation, n, RandomPurpose::kBrainMutation);
+      twin->mutate(config_.brain, same_noise);
+    }
     Individual born = makeIndividual(generation, {first.id, second.id}, std::move(genome), std::move(brain));
+    if (twin && !born.body.hinges().empty()) {
+      born.twin = twin->read(CpgLayout::fromBody(born.body, config_.cpg));
+      born.twin_lacks_change = brain_parent.written_back > 0.0;
+    }
     newborns_.push_back(born.id);
     individuals_.emplace(born.id, std::move(born));
   }
@@ -369,6 +403,14 @@ void Evolution::setLearned(std::uint32_t id, const LearningResult& result) {
   born.has_result = true;
 }
 
+void Evolution::setTwinFitness(std::uint32_t id, double fitness) {
+  if (std::find(newborns_.begin(), newborns_.end(), id) == newborns_.end() || !individual(id).hasTwin()) {
+    throw std::invalid_argument("setTwinFitness: individual " + std::to_string(id) +
+                                " is not a newborn with an inheritance twin");
+  }
+  individuals_.at(id).twin_fitness = fitness;
+}
+
 GenerationSummary Evolution::select() {
   if (newborns_.empty()) {
     throw std::logic_error("select: nothing was bred");
@@ -376,6 +418,9 @@ GenerationSummary Evolution::select() {
   for (std::uint32_t id : newborns_) {
     if (!individual(id).has_result) {
       throw std::logic_error("select: individual " + std::to_string(id) + " has not been learned");
+    }
+    if (individual(id).hasTwin() && !individual(id).twin_fitness) {
+      throw std::logic_error("select: the twin of individual " + std::to_string(id) + " has not been evaluated");
     }
   }
   GenerationSummary summary;

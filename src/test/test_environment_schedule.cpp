@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "evolution_test_helpers.hpp"
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/evolution.hpp"
 
@@ -17,6 +18,7 @@ using lamarck::Config;
 using lamarck::EnvironmentSchedule;
 using lamarck::Evolution;
 using lamarck::EvolutionMode;
+using lamarck_test::learnWithTwin;
 
 namespace {
 
@@ -64,7 +66,7 @@ lamarck::LearningResult fakeLearning(const lamarck::Individual& born) {
 
 void learnAll(Evolution& evolution, const std::vector<std::uint32_t>& ids) {
   for (std::uint32_t id : ids) {
-    evolution.setLearned(id, fakeLearning(evolution.individual(id)));
+    learnWithTwin(evolution, id, fakeLearning(evolution.individual(id)));
   }
 }
 

@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "evolution_test_helpers.hpp"
 #include "lamarck_core/cpg.hpp"
 #include "lamarck_core/evolution.hpp"
 #include "lamarck_core/tree_edit_distance.hpp"
@@ -15,6 +16,7 @@ using lamarck::Config;
 using lamarck::Evolution;
 using lamarck::EvolutionMode;
 using lamarck::LearningResult;
+using lamarck_test::learnWithTwin;
 
 namespace {
 
@@ -55,7 +57,7 @@ Evolution runAll(EvolutionMode mode, std::uint64_t seed, bool reverse_order, con
       std::reverse(ids.begin(), ids.end());
     }
     for (std::uint32_t id : ids) {
-      evolution.setLearned(id, learn(evolution.individual(id)));
+      learnWithTwin(evolution, id, learn(evolution.individual(id)));
     }
     evolution.select();
   }
@@ -309,7 +311,7 @@ TEST(Inheritance, LamarckianWritesBackExactlyTheLearnedCells) {
     for (std::uint32_t id : ids) {
       const lamarck::BrainGenotype born = evolution.individual(id).brain;
       const LearningResult result = fakeLearning(evolution.individual(id));
-      evolution.setLearned(id, result);
+      learnWithTwin(evolution, id, result);
       const lamarck::Individual& after = evolution.individual(id);
       const lamarck::CpgLayout layout = lamarck::CpgLayout::fromBody(after.body, config.cpg.neighbour_distance);
       std::set<std::size_t> learned_genes;
@@ -342,7 +344,7 @@ TEST(Inheritance, AFractionMovesTheReadGenesByExactlyThatFraction) {
     for (std::uint32_t id : evolution.breed()) {
       const lamarck::BrainGenotype born = evolution.individual(id).brain;
       const LearningResult result = fakeLearning(evolution.individual(id));
-      evolution.setLearned(id, result);
+      learnWithTwin(evolution, id, result);
       const lamarck::Individual& after = evolution.individual(id);
       const lamarck::CpgLayout layout = lamarck::CpgLayout::fromBody(after.body, config.cpg);
       std::set<std::size_t> read_genes;
@@ -376,7 +378,7 @@ TEST(Inheritance, AProbabilityWritesBackWholeBrainsThatShareOfTheTime) {
     std::vector<double> written;
     for (std::uint32_t id : evolution.breed()) {
       const LearningResult result = fakeLearning(evolution.individual(id));
-      evolution.setLearned(id, result);
+      learnWithTwin(evolution, id, result);
       const lamarck::Individual& after = evolution.individual(id);
       if (!result.learned) {
         continue;
@@ -486,7 +488,7 @@ TEST(Evolution, FixedBodyPopulationIsAPermutationOfTheInitialBodiesEveryGenerati
   };
   while (!evolution.done()) {
     for (std::uint32_t id : evolution.breed()) {
-      evolution.setLearned(id, fakeLearning(evolution.individual(id)));
+      learnWithTwin(evolution, id, fakeLearning(evolution.individual(id)));
     }
     evolution.select();
     if (initial.empty()) {
@@ -501,14 +503,14 @@ TEST(Evolution, FixedBodyPopulationIsAPermutationOfTheInitialBodiesEveryGenerati
 TEST(Evolution, PopulationIsTheBestOldPlusOffspring) {
   Evolution evolution(smallConfig(), EvolutionMode::kDarwinian, 2);
   for (std::uint32_t id : evolution.breed()) {
-    evolution.setLearned(id, fakeLearning(evolution.individual(id)));
+    learnWithTwin(evolution, id, fakeLearning(evolution.individual(id)));
   }
   const auto first = evolution.select();
   EXPECT_EQ(first.population.size(), 8U);
   const std::vector<std::uint32_t> old = evolution.population();
   const std::vector<std::uint32_t> newborns = evolution.breed();
   for (std::uint32_t id : newborns) {
-    evolution.setLearned(id, fakeLearning(evolution.individual(id)));
+    learnWithTwin(evolution, id, fakeLearning(evolution.individual(id)));
   }
   const auto second = evolution.select();
   ASSERT_EQ(second.population.size(), 8U);
@@ -550,7 +552,7 @@ TEST(Morphology, RecordedMeasuresFollowTheBodies) {
   std::vector<lamarck::GenerationSummary> summaries;
   while (!evolution.done()) {
     for (std::uint32_t id : evolution.breed()) {
-      evolution.setLearned(id, fakeLearning(evolution.individual(id)));
+      learnWithTwin(evolution, id, fakeLearning(evolution.individual(id)));
     }
     summaries.push_back(evolution.select());
   }
@@ -585,7 +587,7 @@ TEST(Morphology, DiversityOfTheFixedBodyControlNeverChanges) {
   std::vector<double> diversity;
   while (!evolution.done()) {
     for (std::uint32_t id : evolution.breed()) {
-      evolution.setLearned(id, fakeLearning(evolution.individual(id)));
+      learnWithTwin(evolution, id, fakeLearning(evolution.individual(id)));
     }
     diversity.push_back(evolution.select().diversity);
   }

@@ -2,7 +2,9 @@
 """rostest: tiny evolution runs of every system through the real nodes, recorded to bags:
 every individual and generation is in the bag; the same seed gives the same run (also with
 another number of sim threads), another seed another run; a run killed mid-generation and
-resumed ends as an unbroken run; the progress messages the runs publish are consistent."""
+resumed ends as an unbroken run; the progress messages the runs publish are consistent; every
+learned newborn after the initial generation has its inheritance twin, exact where its body is
+its brain parent's, reproduced by `evaluate`, and a run without twins is the same run."""
 import json
 import os
 import signal
@@ -251,6 +253,100 @@ class EvolutionTest(unittest.TestCase):
         self.assertEqual(values, sorted(values), "the count never goes down")
         # The evolver's rate is the sim servers' work: positive once learning has begun.
         self.assertTrue(any(msg.evaluations_per_second > 0.0 for msg in self.progress))
+
+    # ----------------------------------------------------------------------------------------
+    # The inheritance twin (docs/inheritance_twin.md)
+
+    def copying_config(self, twin):
+        """The test's configuration with bodies copied from the first parent unmutated (so many
+        newborns have their brain parent's body) and a whole population of newborns, the twin on
+        or off (the generations stay the test's: its progress test reads every run's messages)."""
+        path = os.path.join(self.dir, "copying_twin_%s.yaml" % ("on" if twin else "off"))
+        with open(path, "w") as stream:
+            stream.write("base: %s\ncppn:\n  crossover: first_parent\nevolution:\n  mutation_probability: 0.0\n"
+                         "  offspring: 4\n  inheritance_twin: %s\n"
+                         % (self.config, "true" if twin else "false"))
+        return path
+
+    def twin_run(self, mode, twin):
+        key = (mode, "twin", twin)
+        if key not in self.runs:
+            bag = os.path.join(self.dir, "%s_twin_%s.bag" % (mode, "on" if twin else "off"))
+            process = self.evolver(mode, 5, bag, extra=("_config:=" + self.copying_config(twin),))
+            _, err = process.communicate(timeout=900)
+            self.assertEqual(process.returncode, 0, err.decode()[-2000:])
+            self.runs[key] = read_bag(bag)
+            self.bags[key] = bag
+        return self.runs[key]
+
+    @staticmethod
+    def brain_parent(individuals, newborn):
+        first, second = (individuals[p] for p in newborn.parent_ids)
+        return second if second.fitness_before > first.fitness_before else first  # before_learning, ties first
+
+    def test_every_learned_newborn_has_an_exact_twin(self):
+        for mode, sign in (("lamarckian", -1.0), ("darwinian", 1.0)):
+            _, individuals, _ = self.twin_run(mode, True)
+            same_body = 0
+            for individual in individuals.values():
+                expected = individual.generation > 0 and individual.was_learned
+                self.assertEqual(individual.has_twin, expected, "%s %d" % (mode, individual.id))
+                if not expected:
+                    continue
+                parent = self.brain_parent(individuals, individual)
+                gain = individual.fitness_twin - individual.fitness_before
+                self.assertEqual(individual.inheritance_gain, -gain if mode == "lamarckian" else gain)
+                if parent.body.modules != individual.body.modules or not parent.was_learned:
+                    continue
+                same_body += 1
+                # Lamarckian: inherited minus the parent's learned change; Darwinian: plus it. Two
+                # weights read from one genotype cell (stacked hinges) read the same gene at birth;
+                # write-back keeps the later one's change there, so those are left out.
+                shared = {w for w in parent.inherited.weights if list(parent.inherited.weights).count(w) > 1}
+                for k, (twin, inherited) in enumerate(zip(individual.twin.weights, individual.inherited.weights)):
+                    if parent.inherited.weights[k] in shared:
+                        continue
+                    change = parent.learned.weights[k] - parent.inherited.weights[k]
+                    self.assertAlmostEqual(twin, inherited + sign * change, delta=1e-12,
+                                           msg="%s %d weight %d" % (mode, individual.id, k))
+            self.assertGreater(same_body, 0, mode)
+
+    def test_evaluate_gives_the_recorded_twin_fitness(self):
+        _, individuals, _ = self.twin_run("lamarckian", True)
+        bag = self.bags[("lamarckian", "twin", True)]
+        newborn = next(i for i in individuals.values() if i.has_twin)
+        robot = os.path.join(self.dir, "twin.yaml")
+        config = os.path.join(self.dir, "twin_config.yaml")
+        out = subprocess.run(["rosrun", "lamarck_evolution", "export_robot", bag, str(newborn.id), "--twin",
+                              "--out", robot, "--config-out", config], capture_output=True, text=True, timeout=120)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn("of its inheritance twin", out.stdout)
+        evaluated = subprocess.run(["rosrun", "lamarck_sim", "evaluate", robot, "--config", config],
+                                   capture_output=True, text=True, timeout=300)
+        self.assertEqual(evaluated.returncode, 0, evaluated.stderr)
+        self.assertEqual(json.loads(evaluated.stdout.strip().splitlines()[-1])["fitness"], newborn.fitness_twin)
+        initial = next(i for i in individuals.values() if i.generation == 0)
+        refused = subprocess.run(["rosrun", "lamarck_evolution", "export_robot", bag, str(initial.id), "--twin",
+                                  "--out", os.path.join(self.dir, "none.yaml")], capture_output=True, text=True,
+                                 timeout=120)
+        self.assertEqual(refused.returncode, 1)
+        self.assertIn("has no inheritance twin", refused.stderr)
+
+    def test_a_run_without_twins_is_the_same_run(self):
+        twin_fields = {"has_twin", "twin", "fitness_twin", "inheritance_gain", "trajectory"}
+        for mode in ("lamarckian", "darwinian"):
+            _, with_twins, generations = self.twin_run(mode, True)
+            _, without, generations_without = self.twin_run(mode, False)
+            self.assertEqual(sorted(with_twins), sorted(without))
+            for i, a in with_twins.items():
+                b = without[i]
+                self.assertFalse(b.has_twin)
+                for field in a.__slots__:
+                    if field not in twin_fields:
+                        self.assertEqual(getattr(a, field), getattr(b, field), "%s %d %s" % (mode, i, field))
+                self.assertEqual(a.trajectory.core, b.trajectory.core)
+            self.assertEqual({g: tuple(m.population) for g, m in generations.items()},
+                             {g: tuple(m.population) for g, m in generations_without.items()})
 
     def test_resume_refuses_another_run(self):
         bag = os.path.join(self.dir, "other.bag")

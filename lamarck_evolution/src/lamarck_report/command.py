@@ -19,6 +19,7 @@ from .page import (TABLE_HEADER, TEST_HEADER, finding_rows, findings, json_clean
                    method_text, table_rows, test_rows, write_html, write_markdown)
 from .plotting import plt
 from .runs import Notes, ReportError, name_systems, read_run
+from .summaries import read_runs as read_summaries
 from .scale import fitness_scale
 from .stats import (CONFIDENCE, TEST_METHOD, efficiency, group_systems,
                     learning_delta_summary, run_tests, system_summary)
@@ -49,12 +50,17 @@ def run_scale(runs: list, notes: Notes) -> Optional[dict]:
     return scales[0] if scales else None
 
 
-def make_report(bags: Sequence[str | Path], out: Path, make_video: bool = False, robot_pictures: bool = True) -> dict:
+def make_report(bags: Sequence[str | Path], out: Path, make_video: bool = False, robot_pictures: bool = True,
+                from_summaries: bool = False) -> dict:
     """Read the bags, write figures and pages into `out`, return the summary dict. With
     `make_video`, also an MP4 of the best robot of each system; `robot_pictures` renders the best
-    robots (MuJoCo, offscreen)."""
+    robots (MuJoCo, offscreen). With `from_summaries`, `bags` are run summaries or directories of
+    them (summaries.py): everything but what needs the recorded paths and motions (trajectories,
+    pictures, videos)."""
     notes = Notes()
-    runs = [read_run(Path(bag), notes) for bag in bags]
+    runs = read_summaries(bags) if from_summaries else [read_run(Path(bag), notes) for bag in bags]
+    if from_summaries:
+        make_video = robot_pictures = False
     name_systems(runs)
     for run in runs:
         report_morphology.fill_missing(run, notes)
@@ -66,8 +72,9 @@ def make_report(bags: Sequence[str | Path], out: Path, make_video: bool = False,
                draw_figure("newborn fitness before learning", notes, plot_newborn_before,
                            systems, out, tests),
                draw_figure("parents vs offspring", notes, plot_parents_offspring, systems, out),
-               draw_figure("learning delta", notes, plot_learning_delta, systems, out, tests),
-               draw_figure("trajectories", notes, plot_trajectories, systems, out, notes)]
+               draw_figure("learning delta", notes, plot_learning_delta, systems, out, tests)]
+    if not from_summaries:
+        figures.append(draw_figure("trajectories", notes, plot_trajectories, systems, out, notes))
     morphology = report_morphology.morphology_summary(systems)
     for name, recorded in morphology["recorded"].items():
         if not recorded:
@@ -111,7 +118,12 @@ def make_report(bags: Sequence[str | Path], out: Path, make_video: bool = False,
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = argparse.ArgumentParser(
         description="Figures, summary table and statistics of evolution runs, from their bags.")
-    parser.add_argument("bags", nargs="+", metavar="BAG", help="one bag per run")
+    parser.add_argument("bags", nargs="+", metavar="BAG", help="one bag per run (with --summaries: run summaries "
+                                                            "or directories of them)")
+    parser.add_argument("--summaries", action="store_true",
+                        help="the inputs are run summaries (run_summary write), not bags: the findings, "
+                             "tables and figures of fitness, learning and morphology, without trajectories, "
+                             "pictures or videos")
     parser.add_argument("--out", required=True, type=Path, help="directory to write into")
     parser.add_argument("--video", action="store_true",
                         help="also write best_<system>.mp4: the best robot of each system walking its "
@@ -120,7 +132,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                         help="do not render the best robots (MuJoCo, offscreen, under xvfb-run without a display)")
     args = parser.parse_args(argv)
     try:
-        summary = make_report(args.bags, args.out, make_video=args.video, robot_pictures=not args.no_pictures)
+        summary = make_report(args.bags, args.out, make_video=args.video, robot_pictures=not args.no_pictures,
+                              from_summaries=args.summaries)
     except ReportError as error:
         print(f"report.py: error: {error}", file=sys.stderr)
         return 2

@@ -328,6 +328,10 @@ struct EvolutionConfig {
   bool darwinian_initial_write_back = false;
   InheritanceRule inheritance = InheritanceRule::kFraction;
   double inheritance_amount = 1.0;  ///< a: the fraction written back, or its probability
+  /// Evaluate every learned newborn of generation 1 onwards once more with its inheritance twin
+  /// (evolution.hpp: twinBrainOfParent): one evaluation each, no random draw, no other result
+  /// changed.
+  bool inheritance_twin = true;
   EnvironmentSchedule environment_schedule = EnvironmentSchedule::kStatic;
   int environment_period = 1;  ///< K of the schedule, in generations
   std::vector<EnvironmentConfig> environments;

@@ -86,9 +86,31 @@ struct Individual {
   /// The fitness of its learned brain evaluated again in a later generation's environment
   /// (evolution.survivors_in_new_environment "reevaluate"); none while it keeps its own.
   std::optional<double> reevaluated_fitness;
+  /// The CPG weights of its inheritance twin, as its body reads them: the brain it would have
+  /// been born with had its brain parent's learned change been handled the other way, with the
+  /// same mutation noise (flippedBrain). Empty when it has none: generation 0, a body without
+  /// hinges, or evolution.inheritance_twin off.
+  std::vector<double> twin;
+  /// Whether the twin lacks the brain parent's learned change (it was written into the parent's
+  /// genotype, so the newborn has it) rather than adds it.
+  bool twin_lacks_change = false;
+  /// The fitness of the twin weights on its body, once evaluated.
+  std::optional<double> twin_fitness;
   /// The fitness selection uses: after learning, or from the latest re-evaluation.
   double fitness() const { return reevaluated_fitness.value_or(result.fitness_after); }
+  bool hasTwin() const { return !twin.empty(); }
+  /// The inheritance gain: fitness with the brain parent's learned change minus fitness without
+  /// it (fitness_before - twin when the twin lacks it, twin - fitness_before when it adds it).
+  /// Throws std::logic_error before the twin's fitness is known.
+  double inheritanceGain() const;
 };
+
+/// The brain genotype `parent` would pass on had its learned change been handled the other way:
+/// when its change was written back (written_back > 0), its genotype at birth (its inherited
+/// weights written again at the cells it wrote); when not, its genotype with its learned weights
+/// written whole (the twin of a Darwinian newborn, or of one whose Lamarckian parent wrote
+/// nothing by evolution.inheritance). Its own genotype when it learned nothing.
+BrainGenotype flippedBrain(const Individual& parent, const CpgConfig& cpg);
 
 struct GenerationSummary {
   std::uint32_t index = 0;
@@ -183,7 +205,12 @@ class Evolution {
   /// genotype. Throws std::invalid_argument for an unknown id or weights of the wrong length.
   void setLearned(std::uint32_t id, const LearningResult& result);
 
-  /// After every newborn has a result: survivor selection and the generation's statistics.
+  /// Gives a newborn with a twin (Individual::twin) the fitness of its twin weights. Throws
+  /// std::invalid_argument for an id that is no newborn awaiting it.
+  void setTwinFitness(std::uint32_t id, double fitness);
+
+  /// After every newborn has a result (and every twin its fitness): survivor selection and the
+  /// generation's statistics.
   GenerationSummary select();
 
   const Individual& individual(std::uint32_t id) const { return individuals_.at(id); }
