@@ -61,8 +61,8 @@ class Summaries(unittest.TestCase):
             for i, robot in from_bag.robots.items():
                 kept = from_summary.robots[i]
                 for field in ("generation", "parent_ids", "fitness_before", "fitness_after", "was_learned",
-                              "evaluations", "traits", "tree_distance", "body", "written_back", "fitness_twin",
-                              "inheritance_gain"):
+                              "evaluations", "traits", "tree_distance", "body", "written_back", "learning_curve",
+                              "fitness_twin", "inheritance_gain"):
                     self.assertEqual(getattr(kept, field), getattr(robot, field), f"{bag.name} {i} {field}")
 
     def test_findings_from_summaries_equal_those_from_the_bags(self):

@@ -53,6 +53,7 @@ class Robot:
     body: tuple = ()             # (type, rotation, parent, slot) per module, as recorded
     learned: tuple = ()          # the learned CPG weights
     written_back: float = 0.0    # fraction of the learned change written into its genotype
+    learning_curve: tuple = ()   # the best fitness after each RevDE iteration
     # The inheritance twin (bags before it: None): the fitness of the brain it would have been
     # born with had its brain parent's learned change been handled the other way, and the gain,
     # fitness with that change minus fitness without it.
@@ -115,6 +116,7 @@ def robot_from_message(msg: Any) -> Robot:
                  body=tuple((int(m.type), int(m.rotation), int(m.parent), int(m.slot)) for m in msg.body.modules),
                  learned=tuple(float(w) for w in msg.learned.weights),
                  written_back=float(getattr(msg, "written_back", 0.0)),
+                 learning_curve=tuple(float(f) for f in msg.learning_curve),
                  **twin_from_message(msg))
 
 

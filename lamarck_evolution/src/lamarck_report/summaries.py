@@ -4,8 +4,8 @@ A study spans sessions and machines, and bags stay behind; a summary keeps what 
 need. It holds the run's identity (mode, seed, the configuration as recorded and its digest, the
 commit that ran it, the bag's checksum), its cost (evaluations, wall time) and the run reduced to
 what the report's statistics read: every individual without its trajectory and brain weights
-(fitness before and after learning, the inheritance twin, traits, tree distance, the body), and
-every generation record. `summary_to_run` turns it back into the Run the report reads from a
+(fitness before and after learning, its learning curve, the inheritance twin, traits, tree
+distance, the body), and every generation record. `summary_to_run` turns it back into the Run the report reads from a
 bag, so the findings from summaries are those from the bags, number for number.
 
 Floats are written with Python's repr (the shortest text that reads back the same double), so
@@ -67,7 +67,7 @@ def robot_entry(robot: Robot) -> dict:
             "traits": list(robot.traits) if robot.traits is not None else None,
             "tree_distance": robot.tree_distance, "written_back": robot.written_back,
             "fitness_twin": robot.fitness_twin, "inheritance_gain": robot.inheritance_gain,
-            "body": [list(m) for m in robot.body]}
+            "learning_curve": list(robot.learning_curve), "body": [list(m) for m in robot.body]}
 
 
 def robot_of(entry: dict) -> Robot:
@@ -79,6 +79,7 @@ def robot_of(entry: dict) -> Robot:
                  tree_distance=entry["tree_distance"],
                  body=tuple(tuple(m) for m in entry["body"]),
                  written_back=float(entry["written_back"]),
+                 learning_curve=tuple(entry["learning_curve"]),
                  fitness_twin=entry["fitness_twin"], inheritance_gain=entry["inheritance_gain"])
 
 
