@@ -5,7 +5,8 @@ testing report.py without running a simulation.
     make_test_bags.py --out DIR [--runs 2] [--population 8] [--offspring 4]
                       [--generations 5] [--seed 1]
                       [--systems lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian]
-                      [--no-effect] [--trait-shift TRAIT=VALUE ...] [--no-motions]
+                      [--no-effect] [--trait-shift TRAIT=VALUE ...] [--gain G] [--no-twins]
+                      [--no-motions]
 
 Writes DIR/<mode>_<run>.bag. The numbers come from a small seeded model, not from physics:
 each body has a learning potential (the fitness that learning adds) and a number of hinges
@@ -15,7 +16,10 @@ copy a parent's body unchanged. Parents are chosen by binary tournament and the 
 `population` of parents and offspring survive. Effects can be planted or taken away, to test
 the report's findings: `--no-effect` makes Lamarckian newborns start as Darwinian ones do (the
 two systems then differ only by chance), `--trait-shift branching=0.3` adds 0.3 to a trait of
-every Lamarckian body. Messages are written in the evolver's layout:
+every Lamarckian body, `--gain 0.05` makes the inheritance gain of every newborn with a twin
+(generation 1 on, a body with hinges) 0.05 on average (default 0: no gain, only noise; its twin's
+fitness is fitness before learning minus the gain for a Lamarckian newborn, plus it for a
+Darwinian one). Messages are written in the evolver's layout:
 RunInfo first, then per generation its individuals (in a shuffled completion order) and its
 Generation record.
 """
@@ -38,6 +42,7 @@ TARGETS = [[1.0, -1.0], [0.0, -2.0]]
 SAMPLE_RATE = 5.0
 MOTION_RATE = 25.0                 # recording.motion_rate of the evolver's default
 GRID_SIZE = 3
+GAIN_NOISE = 0.05                  # sd of a newborn's inheritance gain about the planted mean
 CORE_SLOT_CELLS = ((1, 0), (0, -1), (-1, 0), (0, 1))   # core slots front, right, back, left
 # The order of MorphologicalTraits (and of lamarck_report.morphology.TRAITS).
 TRAIT_NAMES = ("branching", "limbs", "length_of_limbs", "coverage", "joints", "proportion", "size",
@@ -57,6 +62,9 @@ class Settings:
     # from their inherited fitness, as Darwinian ones), and shifts added to Lamarckian traits.
     lamarckian_advantage: bool = True
     trait_shift: dict = field(default_factory=dict)
+    # The inheritance twin of each newborn of generation 1 on with hinges, and its planted mean gain.
+    twins: bool = True
+    gain: float = 0.0
 
     @property
     def evaluations_per_learning(self):
@@ -75,7 +83,10 @@ class Robot:
     evaluations: int = 0
     heading: float = 0.0
     traits: tuple = ()            # the eight traits, synthetic but tied to the body
+    lamarckian: bool = False      # its learned change is written back (written_back 1)
     tree_distance: int = -1       # to the fitter parent; -1 without parents
+    fitness_twin: float = None    # the inheritance twin's fitness; None without a twin
+    inheritance_gain: float = None  # fitness with the brain parent's learned change minus without
 
 
 @dataclass
@@ -160,6 +171,18 @@ def learn(rng, robot, mode, settings):
     robot.heading = rng.gauss(-0.8, 0.4)
 
 
+def add_twin(rng, robot, mode, settings):
+    """The newborn's inheritance twin: the gain is drawn about settings.gain (from its own
+    generator, so that the bags' other numbers stay those of a seed without twins); a Lamarckian
+    newborn carries the learned change, its twin not, and a Darwinian one the other way round."""
+    if not settings.twins or robot.generation == 0 or robot.hinges == 0:
+        return
+    gain = settings.gain + rng.gauss(0.0, GAIN_NOISE)
+    lamarckian = mode in ("lamarckian", "fixed_body_lamarckian")
+    robot.inheritance_gain = gain
+    robot.fitness_twin = robot.fitness_before - gain if lamarckian else robot.fitness_before + gain
+
+
 def tournament(rng, robots):
     a, b = rng.sample(robots, 2)
     return a if (a.fitness_after, -a.id) >= (b.fitness_after, -b.id) else b
@@ -233,7 +256,9 @@ def individual_message(rng, robot, settings):
         fitness_before=robot.fitness_before, fitness_after=robot.fitness_after,
         evaluations=robot.evaluations, learning_curve=curve if robot.hinges else [],
         trajectory=trajectory_message(times, states),
-        traits=MorphologicalTraits(*robot.traits), tree_distance_to_parent=robot.tree_distance)
+        traits=MorphologicalTraits(*robot.traits), tree_distance_to_parent=robot.tree_distance,
+        written_back=1.0 if robot.lamarckian else 0.0, has_twin=robot.fitness_twin is not None,
+        fitness_twin=robot.fitness_twin or 0.0, inheritance_gain=robot.inheritance_gain or 0.0)
     return message, motion_message(robot.id, times, states)
 
 
@@ -260,6 +285,7 @@ def write_run(path, mode, seed, settings, duplicate=False):
     """Write one run's bag; return its RunTruth. With `duplicate`, one individual is
     recorded a second time (identical), as a resumed run may do."""
     rng = random.Random(f"{mode}-{seed}")
+    twin_rng = random.Random(f"twin-{mode}-{seed}")
     truth = RunTruth(mode=mode, seed=seed, bag=str(path))
     clock = [0]
 
@@ -284,6 +310,8 @@ def write_run(path, mode, seed, settings, duplicate=False):
             messages = []
             for robot in born:
                 learn(rng, robot, mode, settings)
+                add_twin(twin_rng, robot, mode, settings)
+                robot.lamarckian = mode in ("lamarckian", "fixed_body_lamarckian")
                 truth.robots[robot.id] = robot
                 messages.append(individual_message(rng, robot, settings))
             rng.shuffle(messages)                     # completion order, not id order
@@ -328,6 +356,9 @@ def main():
     parser.add_argument("--offspring", type=int, default=Settings.offspring)
     parser.add_argument("--generations", type=int, default=Settings.generations)
     parser.add_argument("--samples", type=int, default=Settings.samples)
+    parser.add_argument("--gain", type=float, default=0.0,
+                        help="the planted mean inheritance gain of the newborns with a twin (default 0)")
+    parser.add_argument("--no-twins", action="store_true", help="record no inheritance twins (a bag from before them)")
     parser.add_argument("--no-motions", action="store_true", help="record no motions (a bag of an early version)")
     parser.add_argument("--duplicate", action="store_true",
                         help="record one individual twice in each system's first run")
@@ -349,7 +380,8 @@ def main():
             parser.error(f"--trait-shift: '{item}' is not TRAIT=NUMBER")
     settings = Settings(population=args.population, offspring=args.offspring,
                         generations=args.generations, samples=args.samples,
-                        lamarckian_advantage=not args.no_effect, trait_shift=shifts, motions=not args.no_motions)
+                        lamarckian_advantage=not args.no_effect, trait_shift=shifts, motions=not args.no_motions,
+                        twins=not args.no_twins, gain=args.gain)
     for truth in make_bags(args.out, args.runs, args.systems, args.seed, settings,
                            args.duplicate):
         print(truth.bag)

@@ -20,9 +20,10 @@ import unittest
 from pathlib import Path
 
 import numpy as np
-from lamarck_report import findings, stats
+from lamarck_report import findings, inference, power, stats, verdicts
 from lamarck_report.runs import Notes, read_run
 from scipy import stats as scipy_stats
+from statsmodels.stats.multitest import multipletests
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from report_test_helpers import SCRIPTS, load_script  # noqa: E402
@@ -50,19 +51,28 @@ def newborn_before(truth):
     return float(np.mean([r.fitness_before for r in truth.newborns() if r.generation > 0]))
 
 
+def run_gain(truth):
+    """A run's mean inheritance gain by the definition, from the truth's twins: with the brain
+    parent's learned change minus without it (Lamarckian: before - twin; Darwinian: twin - before)."""
+    lamarckian = truth.mode in ("lamarckian", "fixed_body_lamarckian")
+    return float(np.mean([(r.fitness_before - r.fitness_twin) if lamarckian else (r.fitness_twin - r.fitness_before)
+                          for r in truth.newborns() if r.generation > 0 and r.fitness_twin is not None]))
+
+
 def final_trait(k):
     return lambda truth: float(np.mean([truth.robots[i].traits[k] for i in truth.populations[-1]]))
 
 
 class PlantedEffects(unittest.TestCase):
     """Eight runs of every system; Lamarckian newborns start from their parents' learned fitness
-    (the model's inheritance), and every Lamarckian body has 0.4 more branching."""
+    (the model's inheritance), every Lamarckian body has 0.4 more branching, and every newborn
+    with a twin gains 0.05 from its brain parent's learned change."""
 
     @classmethod
     def setUpClass(cls):
         cls.tmp = Path(tempfile.mkdtemp(prefix="test_findings_"))
         settings = make_test_bags.Settings(population=8, offspring=4, generations=8, samples=4,
-                                           trait_shift={"branching": 0.4})
+                                           trait_shift={"branching": 0.4}, gain=0.05)
         cls.truths, cls.summary, cls.notes = study(cls.tmp, 8, settings)
         cls.rows = {r["id"]: r for r in cls.summary["rows"]}
 
@@ -74,7 +84,11 @@ class PlantedEffects(unittest.TestCase):
         expected = {"final_mean_fitness", "final_best_fitness", "efficiency", "newborn_fitness_before",
                     "learning_delta_lamarckian_vs_control", "learning_delta_darwinian_vs_control",
                     "morphological_intelligence_amplified", "diversity_lamarckian", "diversity_darwinian",
-                    "tree_distance_vs_fitness", "pca"} | {f"trait_{t}" for t in make_test_bags.TRAIT_NAMES}
+                    "tree_distance_vs_fitness", "tree_distance_vs_fitness_darwinian",
+                    "tree_distance_vs_fitness_lamarckian_vs_darwinian", "inheritance_gain",
+                    "inheritance_gain_lamarckian", "inheritance_gain_darwinian",
+                    "inheritance_gain_lamarckian_vs_darwinian", "pca"} | {
+                        f"trait_{t}" for t in make_test_bags.TRAIT_NAMES}
         self.assertEqual(set(self.rows), expected)
         self.assertEqual([r["finding"] for r in self.summary["rows"]][0], "i")
         for r in self.summary["rows"]:
@@ -88,13 +102,20 @@ class PlantedEffects(unittest.TestCase):
         self.assertAlmostEqual(r["values"]["lamarckian"]["mean"], np.mean(lam), places=12)
         self.assertAlmostEqual(r["values"]["darwinian"]["mean"], np.mean(dar), places=12)
         self.assertEqual(r["runs"], {"lamarckian": 8, "darwinian": 8})
+        self.assertEqual(r["family"], verdicts.PRIMARY)
         self.assertGreater(r["difference"], 0)
         self.assertGreater(r["effect"], 1)
         self.assertLess(r["effect_ci"][0], r["effect"])
         self.assertGreater(r["effect_ci"][1], r["effect"])
+        # Seed by seed (make_test_bags gives run k of every system the same seed): the paired
+        # t-test, the signed-rank test beside it, and Welch's as the independent view.
+        self.assertEqual(r["pairs"], 8)
+        paired = scipy_stats.ttest_rel(lam, dar).pvalue
+        self.assertAlmostEqual(r["p"], paired, delta=1e-12 + 1e-9 * paired)
+        self.assertAlmostEqual(r["p_wilcoxon"], scipy_stats.wilcoxon(np.subtract(lam, dar)).pvalue, places=12)
         welch = scipy_stats.ttest_ind(lam, dar, equal_var=False).pvalue
-        self.assertAlmostEqual(r["p"], welch, delta=1e-12 + 1e-9 * welch)
-        self.assertLess(r["p_bonferroni"], 0.05)
+        self.assertAlmostEqual(r["p_independent"], welch, delta=1e-12 + 1e-9 * welch)
+        self.assertLess(r["p_holm"], 0.05)
         self.assertEqual(r["verdict"], findings.AS_IN_PAPER)
 
     def test_planted_trait_difference_is_found_with_its_sign(self):
@@ -119,21 +140,51 @@ class PlantedEffects(unittest.TestCase):
         self.assertEqual(self.rows["efficiency"]["claim"], findings.LOWER)
         self.assertLess(self.rows["efficiency"]["difference"], 0)
 
-    def test_bonferroni_over_the_rows_tested(self):
-        tested = [r for r in self.summary["rows"] if np.isfinite(r["p"])]
-        m = len(tested)
-        self.assertEqual(self.summary["method"]["bonferroni_m"], m)
-        self.assertEqual(m, len(self.summary["rows"]))
-        for r in tested:
-            self.assertAlmostEqual(r["p_bonferroni"], min(1.0, r["p"] * m), places=12)
+    def test_holm_within_each_family(self):
+        """The primary endpoints are one Holm family, every other row the other; a family holds
+        each row's p and, for a claim of (no) difference, its equivalence p."""
+        rows = self.summary["rows"]
+        primary = [r["id"] for r in rows if r["family"] == verdicts.PRIMARY]
+        self.assertEqual(primary, list(verdicts.PRIMARY_ROWS))
+        for family in (verdicts.PRIMARY, verdicts.SECONDARY):
+            slots = [(r, key) for r in rows if r["family"] == family for key in ("p", "p_equivalence")
+                     if np.isfinite(r[key])]
+            expected = multipletests([r[key] for r, key in slots], method="holm")[1]
+            for (r, key), value in zip(slots, expected):
+                self.assertAlmostEqual(r[key + "_holm"], value, places=12)
+            self.assertEqual(self.summary["method"]["families"][family], len(slots))
+            self.assertFalse(any("p_bonferroni" in r for r in rows))
 
     def test_unresolved_rows_name_the_runs_that_would_resolve_them(self):
         for r in self.summary["rows"]:
             if r["verdict"] == findings.NOT_RESOLVED and r.get("seeds_to_resolve"):
                 self.assertIn(r["resolve_by"], ("to show the difference", "to show equivalence"))
-                if r["resolve_by"] == "to show the difference":
-                    self.assertEqual(r["seeds_to_resolve"],
-                                     stats.seeds_to_detect(abs(r["effect"]), r["bonferroni_m"], r["groups"]))
+                self.assertLessEqual(r["seeds_to_resolve"], power.MAX_RUNS)
+                if r["resolve_by"] == "to show the difference" and r["power_kind"] != power.HOTELLING:
+                    self.assertEqual(r["seeds_to_resolve"], power.runs_to_detect(
+                        r["effect"], r["power_kind"], inference.ALPHA / r["family_m"]))
+
+    def test_planted_inheritance_gain_is_found(self):
+        gains = {mode: truth_values(self.truths, mode, run_gain) for mode in ("lamarckian", "darwinian")}
+        r = self.rows["inheritance_gain"]
+        self.assertEqual(r["family"], verdicts.PRIMARY)
+        together = gains["lamarckian"] + gains["darwinian"]
+        self.assertAlmostEqual(r["difference"], np.mean(together), places=12)
+        self.assertAlmostEqual(r["p"], scipy_stats.ttest_1samp(together, 0).pvalue, places=12)
+        low, high = r["difference_ci"]
+        self.assertLess(low, 0.05)
+        self.assertGreater(high, 0.05)
+        self.assertEqual(r["verdict"], findings.AS_IN_PAPER)
+        for mode in ("lamarckian", "darwinian"):
+            self.assertEqual(self.rows[f"inheritance_gain_{mode}"]["verdict"], findings.AS_IN_PAPER, mode)
+            self.assertAlmostEqual(self.rows[f"inheritance_gain_{mode}"]["difference"], np.mean(gains[mode]))
+        self.assertEqual(self.rows["inheritance_gain_lamarckian_vs_darwinian"]["pairs"], 8)
+
+    def test_gain_by_body_in_the_inheritance_table(self):
+        got = self.summary["inheritance"]["lamarckian"]
+        self.assertEqual(got["gain_same_body_runs"], 8)
+        self.assertGreater(got["gain_same_body"], 0)
+        self.assertGreater(got["gain_other_body"], 0)
 
     def test_brain_parent_bodies_and_distances(self):
         """make_test_bags' bodies are a core with k hinges on its first k slots, so two bodies
@@ -173,10 +224,10 @@ class NoEffect(unittest.TestCase):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
     def test_nothing_is_found(self):
-        for key in DIRECTIONAL + ("trait_branching", "trait_limbs", "trait_symmetry"):
+        for key in DIRECTIONAL + ("trait_branching", "trait_limbs", "trait_symmetry", "inheritance_gain"):
             r = self.rows[key]
             self.assertEqual(r["verdict"], findings.NOT_RESOLVED, key)
-            self.assertGreater(r["p_bonferroni"], 0.05, key)
+            self.assertGreater(r["p_holm"], 0.05, key)
         r = self.rows["newborn_fitness_before"]
         self.assertGreater(r["p"], 0.05)
         self.assertLess(abs(r["effect"]), 1.5)
@@ -189,62 +240,72 @@ class NoEffect(unittest.TestCase):
             self.assertEqual(self.rows[key]["verdict"], findings.NOT_TESTED, key)
             self.assertIn("fixed_body", self.rows[key]["note"])
             self.assertTrue(math.isnan(self.rows[key]["p"]))
-        tested = sum(1 for r in self.summary["rows"] if np.isfinite(r["p"]))
-        self.assertEqual(self.summary["method"]["bonferroni_m"], tested)
+        tested = sum(1 + (r["claim"] in (findings.SAME, findings.DIFFERS)) for r in self.summary["rows"]
+                     if r["family"] == verdicts.SECONDARY and r["verdict"] != findings.NOT_TESTED)
+        self.assertEqual(self.summary["method"]["families"]["secondary"], tested)
 
 
-class Statistics(unittest.TestCase):
+class NoSpreadAndNoTwins(unittest.TestCase):
+    """Two runs per system without inheritance twins (bags from before them)."""
 
-    def test_cohens_d_by_hand(self):
-        # Means 2 and 4, both standard deviations 1: d = -2.
-        self.assertAlmostEqual(stats.cohens_d([1, 2, 3], [3, 4, 5]), -2.0)
-        self.assertEqual(stats.cohens_d([1, 1], [1, 1]), 0.0)
-        self.assertEqual(stats.cohens_d([2, 2], [1, 1]), math.inf)
-        self.assertTrue(math.isnan(stats.cohens_d([1], [2])))
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = Path(tempfile.mkdtemp(prefix="test_findings_twinless_"))
+        settings = make_test_bags.Settings(population=6, offspring=3, generations=4, samples=4, twins=False)
+        cls.truths, cls.summary, _ = study(cls.tmp, 2, settings, systems=("lamarckian", "darwinian"))
+        cls.rows = {r["id"]: r for r in cls.summary["rows"]}
 
-    def test_welch_is_scipys(self):
-        a, b = [0.1, 0.4, 0.35, 0.8], [0.9, 1.3, 0.7]
-        self.assertAlmostEqual(stats.welch(a, b)[0], scipy_stats.ttest_ind(a, b, equal_var=False).pvalue, places=12)
-        self.assertTrue(math.isnan(stats.welch([1], [1, 2])[0]))
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def test_power(self):
-        # The textbook case: d = 1, alpha 0.05, power 0.8 takes 17 per group with the t-test.
-        self.assertEqual(stats.seeds_to_detect(1.0, 1), 17)
-        self.assertGreater(stats.t_test_power(1.0, 17, 2, 0.05), 0.8)
-        self.assertLess(stats.t_test_power(1.0, 16, 2, 0.05), 0.8)
-        # A Bonferroni family of 19 and a smaller effect need more; one group needs fewer.
-        self.assertGreater(stats.seeds_to_detect(1.0, 19), 17)
-        self.assertGreater(stats.seeds_to_detect(0.5, 1), stats.seeds_to_detect(1.0, 1))
-        self.assertLess(stats.seeds_to_detect(1.0, 1, groups=1), 17)
-        self.assertIsNone(stats.seeds_to_detect(0.0, 1))
-        self.assertIsNone(stats.seeds_for_equivalence(0.6, 1))
-        self.assertGreater(stats.seeds_for_equivalence(0.2, 1), stats.seeds_for_equivalence(0.0, 1))
+    def test_gain_rows_say_there_is_no_twin(self):
+        for key in ("inheritance_gain", "inheritance_gain_lamarckian", "inheritance_gain_darwinian",
+                    "inheritance_gain_lamarckian_vs_darwinian"):
+            self.assertEqual(self.rows[key]["verdict"], findings.NOT_TESTED, key)
+            self.assertEqual(findings.verdict_text(self.rows[key]), "not tested: " + findings.NO_TWIN, key)
 
-    def test_equivalence(self):
-        rng = np.random.default_rng(4)
-        same = rng.normal(0, 1, 200), rng.normal(0, 1, 200)
-        far = rng.normal(0, 1, 200), rng.normal(2, 1, 200)
-        self.assertLess(stats.welch_equivalence(*same), 0.01)
-        self.assertGreater(stats.welch_equivalence(*far), 0.99)
-        # Runs without spread (e.g. every body at the module limit): equal, or not.
-        self.assertEqual(stats.welch_equivalence([10, 10, 10], [10, 10, 10]), 0.0)
-        self.assertEqual(stats.welch_equivalence([10, 10], [9, 9]), 1.0)
+    def test_size_at_one_value_is_not_equivalence(self):
+        """Every body of make_test_bags' model has at most 5 modules; a row whose runs all give one
+        value (as the size trait at its module cap) says so, and is never "equivalent"."""
+        r = dict(self.rows["trait_size"])
+        values = {"lamarckian": {1: 10.0, 2: 10.0}, "darwinian": {1: 10.0, 2: 10.0}}
+        system = {name: FakeSystem(name, [FakeRun(seed, v) for seed, v in by_seed.items()])
+                  for name, by_seed in values.items()}
+        row = findings.two_sample("trait_size", "v", r["title"], r["paper"], findings.SAME, system,
+                                  "lamarckian", "darwinian", lambda run: run.value)
+        verdicts.resolve([row])
+        self.assertEqual(row["verdict"], findings.NOT_RESOLVED)
+        self.assertEqual(findings.verdict_text(row), "not resolved: no spread between runs")
+        self.assertTrue(math.isnan(row["p_equivalence"]))
 
-    def test_bootstrap_is_seeded(self):
-        a, b = np.array([1.0, 2.0, 4.0]), np.array([0.5, 0.7, 0.9])
-        first = stats.percentile_interval(stats.bootstrap((a, b), lambda x, y: x.mean() - y.mean()))
-        second = stats.percentile_interval(stats.bootstrap((a, b), lambda x, y: x.mean() - y.mean()))
-        self.assertEqual(first, second)
-        self.assertLessEqual(first[0], a.mean() - b.mean())
-        self.assertGreaterEqual(first[1], a.mean() - b.mean())
+    def test_two_runs_without_spread_are_not_as_in_the_paper(self):
+        system = {"lamarckian": FakeSystem("lamarckian", [FakeRun(1, 0.25), FakeRun(2, 0.25)]),
+                  "darwinian": FakeSystem("darwinian", [FakeRun(1, 0.20), FakeRun(2, 0.20)])}
+        row = findings.two_sample("final_mean_fitness", "i", "Final mean fitness", "higher", findings.HIGHER,
+                                  system, "lamarckian", "darwinian", lambda run: run.value)
+        verdicts.resolve([row])
+        self.assertEqual(findings.verdict_text(row), "not resolved: no spread between runs")
+        self.assertTrue(math.isnan(row["p"]))
 
-    def test_hotelling(self):
-        rng = np.random.default_rng(5)
-        apart = findings.hotelling(rng.normal(0, 1, (10, 2)), rng.normal(3, 1, (10, 2)))
-        together = findings.hotelling(rng.normal(0, 1, (10, 2)), rng.normal(0, 1, (10, 2)))
-        self.assertLess(apart[0], 1e-4)
-        self.assertGreater(together[0], 0.01)
-        self.assertGreater(apart[1], together[1])
+    def test_one_run_per_system_gives_no_interval_and_no_test(self):
+        system = {"lamarckian": FakeSystem("lamarckian", [FakeRun(1, 0.3)]),
+                  "darwinian": FakeSystem("darwinian", [FakeRun(1, 0.2)])}
+        row = findings.two_sample("final_mean_fitness", "i", "Final mean fitness", "higher", findings.HIGHER,
+                                  system, "lamarckian", "darwinian", lambda run: run.value)
+        verdicts.resolve([row])
+        self.assertEqual(findings.verdict_text(row), "not resolved: " + inference.ONE_RUN)
+        self.assertTrue(all(math.isnan(v) for v in row["difference_ci"] + row["effect_ci"]))
+
+
+class FakeRun:
+    def __init__(self, seed, value):
+        self.seed, self.value = seed, value
+
+
+class FakeSystem:
+    def __init__(self, name, runs):
+        self.name, self.runs = name, runs
 
 
 class InTheReport(unittest.TestCase):
@@ -259,13 +320,16 @@ class InTheReport(unittest.TestCase):
                                      "--out", str(out), "--no-pictures"], capture_output=True, text=True, timeout=600)
             self.assertEqual(result.returncode, 0, result.stderr)
             summary = json.loads((out / "summary.json").read_text())
-            self.assertEqual(len(summary["findings"]["rows"]), 19)
+            self.assertEqual(len(summary["findings"]["rows"]), 25)
             self.assertEqual(set(summary["findings"]["inheritance"]), set(make_test_bags.MODES))
             page, markdown = (out / "index.html").read_text(), (out / "summary.md").read_text()
             for text in (page, markdown):
                 self.assertIn("The paper's findings, one by one", text)
                 self.assertIn("Bodies at birth", text)
                 self.assertIn("Final mean fitness", text)
+                self.assertIn("Holm", text)
+                self.assertNotIn("Bonferroni", text)
+                self.assertNotIn("Mann-Whitney", text)
             self.assertIn("href='#findings'", page)
             self.assertIn("| (i) Final mean fitness |", result.stdout)
 

@@ -10,6 +10,7 @@ not by reading the bags back.
 
 import json
 import math
+import re
 import shutil
 import subprocess
 import sys
@@ -27,7 +28,8 @@ from report_test_helpers import SCRIPTS, load_script  # noqa: E402
 REPORT = SCRIPTS / "report.py"
 FIGURES = ("fitness_mean_max.png", "newborn_fitness_before.png", "parents_vs_offspring.png",
            "learning_delta.png", "trajectories.png", "traits.png", "tree_distance_vs_fitness.png",
-           "tree_distance_generations.png", "diversity.png", "pca_traits.png", "best_robots.png")
+           "tree_distance_generations.png", "diversity.png", "pca_traits.png", "best_robots.png",
+           "inheritance_gain.png")
 
 
 make_test_bags = load_script("make_test_bags")
@@ -135,56 +137,48 @@ class ReportOnThreeSystems(unittest.TestCase):
                                     for t in truths])
                 self.assertAlmostEqual(curve["population_mean_fitness"]["mean"][g], expected)
 
-    def test_lamarckian_vs_darwinian_p_values(self):
-        tests = {t["name"]: t for t in self.summary["tests"]}
-        self.assertEqual(set(tests), {"final_mean_fitness", "newborn_fitness_before",
-                                      "learning_delta"})
-        lam, dar = self.groups["lamarckian"], self.groups["darwinian"]
-        before = stats.mannwhitneyu([r.fitness_before for t in lam for r in t.newborns()],
-                                    [r.fitness_before for t in dar for r in t.newborns()],
-                                    alternative="two-sided").pvalue
-        final = stats.mannwhitneyu([np.mean(t.final_population_fitness()) for t in lam],
-                                   [np.mean(t.final_population_fitness()) for t in dar],
-                                   alternative="two-sided").pvalue
-        self.assertAlmostEqual(tests["newborn_fitness_before"]["p"], before, places=12)
-        self.assertAlmostEqual(tests["final_mean_fitness"]["p"], final, places=12)
-        self.assertEqual(self.summary["bonferroni_m"], 3)
-        for test in tests.values():
-            self.assertAlmostEqual(test["p_bonferroni"], min(1.0, 3 * test["p"]), places=12)
-
-    def test_trait_tests_are_welch_and_mann_whitney_over_the_final_populations(self):
-        tests = {t["trait"]: t for t in self.summary["morphology"]["trait_tests"]}
-        self.assertEqual(len(tests), 8)
-        finals = {}
-        for mode in ("lamarckian", "darwinian"):
-            finals[mode] = np.array([t.robots[i].traits for t in self.groups[mode]
-                                     for i in t.populations[-1]])
-        for k, name in enumerate(("branching", "limbs", "length_of_limbs", "coverage", "joints",
-                                  "proportion", "size", "symmetry")):
-            a, b = finals["lamarckian"][:, k], finals["darwinian"][:, k]
-            welch = stats.ttest_ind(a, b, equal_var=False).pvalue
-            self.assertAlmostEqual(tests[name]["welch_p"], welch, places=12)
-            self.assertAlmostEqual(tests[name]["welch_p_bonferroni"], min(1.0, 8 * welch), places=12)
-            self.assertAlmostEqual(tests[name]["mean_a"], a.mean(), places=12)
-        page = (self.out / "index.html").read_text()
-        self.assertIn("Traits of the final populations", page)
+    def test_no_pooled_test_anywhere(self):
+        """The run is the unit: no test over individuals pooled across runs is left in the report
+        (the Mann-Whitney tests of all newborns, the trait tests of the final populations'
+        members, the Pearson p of the pooled newborns), and every p a figure states is that of
+        a findings row."""
+        self.assertNotIn("tests", self.summary)
+        self.assertNotIn("trait_tests", self.summary["morphology"])
+        for fit in self.summary["morphology"]["distance_vs_fitness"].values():
+            self.assertNotIn("p", fit)
+        page, markdown = (self.out / "index.html").read_text(), (self.out / "summary.md").read_text()
+        for text in (page, markdown):
+            self.assertNotIn("Mann-Whitney", text)
+            self.assertNotIn("Bonferroni", text)
+            self.assertNotIn("pooled newborns)", text)
+        rows = {r["id"]: r for r in self.summary["findings"]["rows"]}
+        captions = {f["file"]: f["caption"] for f in self.summary["figures"]}
+        r = rows["newborn_fitness_before"]
+        if r.get("p_holm") is not None:
+            self.assertIn(f"p = {r['p_holm']:.3g}", captions["newborn_fitness_before.png"])
+        for caption in captions.values():
+            for p in re.findall(r"p = ([0-9.e+-]+)", caption):
+                self.assertTrue(any(f"{r.get('p_holm') or -1:.3g}" == p for r in rows.values()), (p, caption))
 
     def test_tree_distance_against_fitness(self):
+        """The figure's line is drawn over the pooled newborns; its r is finding (vii)'s."""
         fits = self.summary["morphology"]["distance_vs_fitness"]
         for mode, truths in self.groups.items():
             pairs = np.array([(r.tree_distance, r.fitness_after) for t in truths
                               for r in t.robots.values() if r.tree_distance >= 0])
             if np.ptp(pairs[:, 0]) == 0:
                 continue
-            r, _ = stats.pearsonr(pairs[:, 0], pairs[:, 1])
-            self.assertAlmostEqual(fits[mode]["pearson_r"], r, places=10)
+            slope, _ = np.polyfit(pairs[:, 0], pairs[:, 1], 1)
+            self.assertAlmostEqual(fits[mode]["slope"], slope, places=10)
             self.assertEqual(fits[mode]["n"], len(pairs))
 
     def test_learning_delta_against_fixed_bodies(self):
+        # One value per run (generations after the first, learned newborns), then the mean over
+        # runs: the review found the percentage pooled generation 0 and bodies never learned.
         means = self.summary["learning_delta"]["mean_learning_delta"]
         for mode, truths in self.groups.items():
-            expected = np.mean([r.fitness_after - r.fitness_before
-                                for t in truths for r in t.newborns()])
+            expected = np.mean([np.mean([r.fitness_after - r.fitness_before for r in t.newborns()
+                                         if r.generation > 0 and r.hinges > 0]) for t in truths])
             self.assertAlmostEqual(means[mode], expected, places=12)
         # Each system against its own control, never the other system's.
         for system, control in (("lamarckian", "fixed_body_lamarckian"),
@@ -266,7 +260,7 @@ class ReportOnOneSystem(unittest.TestCase):
             self.assertEqual(result.returncode, 0, result.stderr)
             summary = json.loads((Path(tmp) / "out" / "summary.json").read_text())
             self.assertEqual(list(summary["systems"]), ["lamarckian"])
-            self.assertEqual(summary["tests"], [])
+            self.assertNotIn("tests", summary)
             self.assertIsNone(summary["systems"]["lamarckian"]["final_best_fitness_ci"])
             self.assertAlmostEqual(summary["systems"]["lamarckian"]["final_best_fitness"],
                                    max(truths[0].final_population_fitness()))

@@ -14,14 +14,14 @@ from . import morphology as report_morphology
 from . import pictures, video
 from .figures import (Figure, task_settings, plot_fitness, plot_learning_delta, plot_newborn_before,
                       plot_parents_offspring, plot_trajectories)
+from .gain_figure import plot_inheritance_gain
 from .overview import controls_note
-from .page import (TABLE_HEADER, TEST_HEADER, finding_rows, findings, json_clean, markdown_table,
-                   method_text, table_rows, test_rows, write_html, write_markdown)
+from .page import (TABLE_HEADER, finding_rows, findings, json_clean, markdown_table, table_rows, write_html,
+                   write_markdown)
 from .plotting import plt
 from .runs import Notes, ReportError, name_systems, read_run
 from .scale import fitness_scale
-from .stats import (CONFIDENCE, TEST_METHOD, efficiency, group_systems,
-                    learning_delta_summary, run_tests, system_summary)
+from .stats import CONFIDENCE, efficiency, group_systems, system_summary
 
 
 # --------------------------------------------------------------------------------------------
@@ -60,23 +60,25 @@ def make_report(bags: Sequence[str | Path], out: Path, make_video: bool = False,
         report_morphology.fill_missing(run, notes)
     out.mkdir(parents=True, exist_ok=True)
     systems = group_systems(runs)
-    tests = run_tests(systems)
+    # The findings first: the figures cite their rows (run-level tests, one family), and make none.
+    found = paper_findings.findings_summary(systems, notes)
+    rows = {r["id"]: r for r in found["rows"]}
     eff = efficiency(systems)
     figures = [draw_figure("fitness", notes, plot_fitness, systems, out, eff),
                draw_figure("newborn fitness before learning", notes, plot_newborn_before,
-                           systems, out, tests),
+                           systems, out, rows),
                draw_figure("parents vs offspring", notes, plot_parents_offspring, systems, out),
-               draw_figure("learning delta", notes, plot_learning_delta, systems, out, tests),
+               draw_figure("learning delta", notes, plot_learning_delta, systems, out),
+               draw_figure("inheritance gain", notes, plot_inheritance_gain, systems, out, rows),
                draw_figure("trajectories", notes, plot_trajectories, systems, out, notes)]
     morphology = report_morphology.morphology_summary(systems)
     for name, recorded in morphology["recorded"].items():
         if not recorded:
             notes.add(f"the {name} bags hold no morphology and it could not be computed: its "
                       "morphology figures are left out")
-    figures += [draw_figure("traits", notes, report_morphology.plot_traits, systems, out,
-                            morphology["trait_tests"]),
+    figures += [draw_figure("traits", notes, report_morphology.plot_traits, systems, out, rows),
                 draw_figure("tree distance vs fitness", notes, report_morphology.plot_distance_vs_fitness,
-                            systems, out, morphology["distance_vs_fitness"]),
+                            systems, out, morphology["distance_vs_fitness"], rows),
                 draw_figure("tree distance over generations", notes,
                             report_morphology.plot_distance_over_generations, systems, out),
                 draw_figure("diversity", notes, report_morphology.plot_diversity, systems, out),
@@ -88,14 +90,11 @@ def make_report(bags: Sequence[str | Path], out: Path, make_video: bool = False,
         "bags": [str(b) for b in bags],
         "fitness_scale": run_scale(runs, notes),
         "systems": {s.name: system_summary(s) for s in systems},
-        "tests": tests,
-        "test_method": TEST_METHOD,
-        "bonferroni_m": len(tests),
         "confidence": CONFIDENCE,
         "efficiency": eff,
-        "learning_delta": learning_delta_summary(systems),
+        "learning_delta": paper_findings.learning_delta_summary(systems, found),
         "morphology": morphology,
-        "findings": paper_findings.findings_summary(systems, notes),
+        "findings": found,
         "figures": [vars(f) for f in figures if f is not None],
         "videos": videos,
         "best_robots": report_best.best_robots(systems),
@@ -125,10 +124,6 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         print(f"report.py: error: {error}", file=sys.stderr)
         return 2
     print(markdown_table(TABLE_HEADER, table_rows(summary)))
-    if summary["tests"]:
-        print()
-        print(markdown_table(TEST_HEADER, test_rows(summary)))
-        print(method_text(summary))
     for line in findings(summary):
         print(line)
     print()

@@ -15,7 +15,8 @@ from matplotlib.ticker import MaxNLocator
 
 from .captions import band_text, bands_drawn, coincidence_text, join, run_counts, runs_text
 from .plotting import plt
-from .stats import CONTROL_OF, TEST_METHOD
+from .findings_text import row_reference
+from .stats import CONTROL_OF
 
 if TYPE_CHECKING:
     from .runs import Notes, Robot, Run
@@ -101,15 +102,7 @@ def plot_fitness(systems: list[System], out: Path, eff: Optional[dict]) -> Optio
     return Figure("fitness_mean_max.png", "Fitness over generations", caption, bands, run_counts(drawn))
 
 
-def p_text(tests: list[dict], name: str) -> str:
-    test = next((t for t in tests if t["name"] == name), None)
-    if test is None:
-        return ""
-    return (f"{test['a']} vs {test['b']}: p = {test['p']:.3g} "
-            f"(Bonferroni ×{test['bonferroni_m']}: {test['p_bonferroni']:.3g})")
-
-
-def plot_newborn_before(systems: list[System], out: Path, tests: list[dict]) -> Optional[Figure]:
+def plot_newborn_before(systems: list[System], out: Path, rows: dict) -> Optional[Figure]:
     data = {s.name: {} for s in systems}
     for system in systems:
         for robot in system.newborns():
@@ -136,18 +129,17 @@ def plot_newborn_before(systems: list[System], out: Path, tests: list[dict]) -> 
     ax.set_xlabel("generation")
     whole_generations(ax)
     ax.set_ylabel("fitness before learning")
-    title = "Newborn fitness before learning (all runs merged)"
-    text = p_text(tests, "newborn_fitness_before")
-    ax.set_title(title + (f"\n{text}, Mann-Whitney U" if text else ""), fontsize=10)
+    ax.set_title("Newborn fitness before learning (all runs merged)", fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     bands = save(fig, out, "newborn_fitness_before.png")
     caption = ("Distribution of the fitness of the newborns before learning, per generation, all runs "
                "merged: boxes from the first to the third quartile, black lines the medians, red dots "
                "the means.")
-    if text:
-        caption += (" The p-value compares all newborns ever born (all generations, the initial one "
-                    "included, and all runs merged) with a " + TEST_METHOD + ".")
+    reference = row_reference(rows, "newborn_fitness_before")
+    if reference:
+        caption += (" The test is over runs (one mean per run, generations after the first), as in the "
+                    "findings table: " + reference + ".")
     return Figure("newborn_fitness_before.png", "Newborn fitness before learning",
                   join(caption, runs_text(drawn)), bands, run_counts(drawn))
 
@@ -178,7 +170,7 @@ def plot_parents_offspring(systems: list[System], out: Path) -> Optional[Figure]
                   join(caption, band_text(bands, drawn), runs_text(drawn)), bands, run_counts(drawn))
 
 
-def plot_learning_delta(systems: list[System], out: Path, tests: list[dict]) -> Optional[Figure]:
+def plot_learning_delta(systems: list[System], out: Path) -> Optional[Figure]:
     drawn = with_data(systems, "delta")
     if not drawn:
         return None
@@ -192,8 +184,7 @@ def plot_learning_delta(systems: list[System], out: Path, tests: list[dict]) -> 
         x, mean, half, _ = system.series("delta")
         ax.plot(x, mean, color=system.color, label=system.name)
         draw_band(ax, x, mean, half, system.color, 0.25)
-    text = p_text(tests, "learning_delta")
-    ax.set_title("Learning delta of the newborns" + (f"\n{text}" if text else ""), fontsize=10)
+    ax.set_title("Learning delta of the newborns", fontsize=10)
     ax.set_xlabel("generation")
     whole_generations(ax)
     ax.set_ylabel("fitness after - before learning")
@@ -204,8 +195,6 @@ def plot_learning_delta(systems: list[System], out: Path, tests: list[dict]) -> 
     bands = save(fig, out, "learning_delta.png")
     caption = ("Learning delta (fitness after minus before learning) of the newborns, mean per "
                "run then averaged over runs.")
-    if text:
-        caption += " The p-value compares all newborns' deltas with a " + TEST_METHOD + "."
     if panels == 2:
         caption += (" Right: the delta of the learning delta, each evolved-body system's mean "
                     "minus the mean of its own fixed-body control (same inheritance) per "

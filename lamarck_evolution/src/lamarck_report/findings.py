@@ -1,65 +1,44 @@
 """The paper's findings checked one by one, from the runs of a study.
 
-Each finding becomes a row: what the paper says, the statistic here with a standardised effect
-size and 95% intervals, the test and its Bonferroni-corrected p, the runs per system, and a
-verdict in words. The unit of replication is the run (seed): every statistic first reduces a run
-to one value (its final population's mean fitness, its newborns' mean fitness before learning,
-...), and the tests compare those values across runs, never individuals pooled over runs (which
-would count one run's correlated robots as independent evidence).
+Each finding becomes a row: what the paper says, the statistic here with Hedges' g and 95%
+intervals, the test and its Holm-adjusted p, the runs per system, the row's family and a verdict
+in words. The unit of replication is the run (seed): every statistic first reduces a run to one
+value (endpoints.py), and the tests compare those values across runs.
 
-Verdicts:
-    as in the paper             the test resolves the difference (or the equivalence) the
-                                paper reports, in the paper's direction
-    the opposite                it resolves the other way: a difference against the paper's
-                                direction, no difference where the paper finds one, or a
-                                difference where the paper finds none
-    not resolved at this scale  neither; the row names the runs per system that a power
-                                calculation from the observed effect says would resolve it
-    not tested                  the bags lack a system or a measure the row needs
-
-A claim of a difference is resolved by Welch's t-test over runs; a claim of no difference by
-an equivalence test (two one-sided Welch tests that |d| < stats.EQUIVALENCE_BOUND). Both are
-Bonferroni-corrected over every test of the table, and the power calculation uses the same
-corrected alpha, so its seed counts are for a study that reports this whole table.
-
-Besides the rows, each system's inheritance at birth: the share of newborns whose developed
-body equals the body of the parent that gave them their brain, and their tree edit distance to
-that parent (the mechanism the paper names: an inherited brain helps only a body like the one it
-was learned on).
+Lamarckian against Darwinian is compared seed by seed (both systems of one seed share generation
+0): the paired t-test of the per-seed differences, the Wilcoxon signed-rank test beside it, and
+Welch's test of the two systems' runs as a secondary view (`p_independent`). The primary endpoints
+(PRIMARY: final mean fitness, newborns before learning, the inheritance gain) are one Holm family;
+every other row is the secondary family. Verdicts and the runs that would resolve a row:
+verdicts.py; the table's text: findings_text.py.
 """
 
 from __future__ import annotations
 
-import json
 import math
-import shutil
-import subprocess
-from typing import TYPE_CHECKING, Callable, Iterable, Optional, Sequence
+from typing import TYPE_CHECKING, Callable, Iterable, Sequence
 
 import numpy as np
 from scipy import stats as scipy_stats
 
+from . import inference as inf
+from . import power
+from .endpoints import (best_series, distance_fitness_correlation, diversity_change, final_trait,
+                        first_reaching, inheritance_gain, learning_delta, newborn_before)
+from .findings_text import (FINDINGS_HEADER, INHERITANCE_HEADER, INHERITANCE_NOTE, finding_cells,  # noqa: F401
+                            finding_rows, fmt, inheritance_rows, method_text, number, verdict_text)
+from .inheritance import inheritance
 from .morphology import TRAIT_TITLES, TRAITS, population_traits
-from .stats import (ALPHA, BOOTSTRAP_REPLICATES, BOOTSTRAP_SEED, CONFIDENCE, EQUIVALENCE_BOUND,
-                    POWER, bonferroni, bootstrap, cohens_d, d_interval, finite, final_best,
-                    final_mean, mean_ci, mean_or_nan, one_sample, percentile_interval,
-                    pooled_sd, seeds_for_equivalence, seeds_to_detect, standardised, welch,
-                    welch_equivalence)
+from .stats import final_best, final_mean, mean_ci
+from .verdicts import (AS_IN_PAPER, DIFFERS, HIGHER, LOWER, NOT_RESOLVED, NOT_TESTED, OPPOSITE,  # noqa: F401
+                       PRIMARY, PRIMARY_ROWS, SAME, SECONDARY, method, resolve)
 
 if TYPE_CHECKING:
-    from .runs import Notes, Robot, Run
+    from .runs import Notes, Run
     from .stats import System
 
 LAM, DAR = "lamarckian", "darwinian"
 FIXED_LAM, FIXED_DAR = "fixed_body_lamarckian", "fixed_body_darwinian"
-
-AS_IN_PAPER = "as in the paper"
-OPPOSITE = "the opposite"
-NOT_RESOLVED = "not resolved at this scale"
-NOT_TESTED = "not tested"
-
-# What a row claims about a - b (or about one system's values, for a one-sample row).
-HIGHER, LOWER, DIFFERS, SAME = "higher", "lower", "differs", "same"
 
 # The traits the paper finds to differ between the systems; the other five do not.
 TRAITS_THAT_DIFFER = ("branching", "limbs", "symmetry")
@@ -67,82 +46,27 @@ TRAITS_THAT_DIFFER = ("branching", "limbs", "symmetry")
 # value at about generation 14 of 30.
 PAPER_EFFICIENCY = (14, 30)
 
+PAIRED = ("paired t-test of the per-seed differences (Wilcoxon signed-rank beside it; Welch's test of the "
+          "runs as the independent view), one value per run")
 WELCH = "Welch's t-test, one value per run"
 ONE_SAMPLE = "one-sample t-test of mean = 0, one value per run"
 CONTRAST = "Welch-Satterthwaite t-test of the contrast of four system means, one value per run"
 HOTELLING = "Hotelling's T^2 of the runs' centroids on PC1 and PC2"
-
-
-# --------------------------------------------------------------------------------------------
-# One value per run
-
-def later_newborns(run: Run) -> list[Robot]:
-    """The newborns of every completed generation after the initial one (generation 0 is the
-    same population in every system of one seed, so it can only dilute a difference)."""
-    return [r for g in run.generations if g.index > 0 for r in run.newborns(g.index)]
-
-
-def newborn_before(run: Run) -> float:
-    return mean_or_nan([r.fitness_before for r in later_newborns(run)])
-
-
-def learning_delta(run: Run) -> float:
-    """Mean after - before over the newborns that were learned: a body without hinges has no
-    brain to learn, and the fixed-body controls keep such bodies in every generation (they are
-    always dropped, and their bodies handed on), so counting their zero would measure bodies
-    without hinges, not learning."""
-    return mean_or_nan([r.learning_delta for r in later_newborns(run) if r.was_learned])
-
-
-def best_series(run: Run) -> np.ndarray:
-    """The population's best fitness after each generation of a run."""
-    values = []
-    for generation in run.generations:
-        fitness = [run.robots[i].fitness_after for i in generation.population if i in run.robots]
-        values.append(max(fitness) if fitness else math.nan)
-    return np.array(values, dtype=float)
-
-
-def first_reaching(series: np.ndarray, target: float) -> Optional[int]:
-    """The first generation whose best reaches `target`; len(series) (one past the last) when
-    none does, so a run that never gets there counts as the latest."""
-    reached = np.nonzero(series >= target)[0]
-    return int(reached[0]) if reached.size else len(series)
-
-
-def final_trait(k: int) -> Callable[[Run], float]:
-    def value(run):
-        traits = population_traits(run, run.final) if run.final else np.zeros((0, len(TRAITS)))
-        return float(traits[:, k].mean()) if traits.size else math.nan
-    return value
-
-
-def diversity_change(run: Run) -> float:
-    """The population's diversity after the last generation minus after the first."""
-    if len(run.generations) < 2:
-        return math.nan
-    return run.generations[-1].diversity - run.generations[0].diversity
-
-
-def distance_fitness_correlation(run: Run) -> float:
-    """Pearson r of the newborns' tree distance to their fitter parent and their fitness."""
-    pairs = np.array([(r.tree_distance, r.fitness_after) for r in later_newborns(run)
-                      if r.tree_distance is not None and np.isfinite(r.fitness_after)],
-                     dtype=float).reshape(-1, 2)
-    if len(pairs) < 3 or np.ptp(pairs[:, 0]) == 0 or np.ptp(pairs[:, 1]) == 0:
-        return math.nan
-    return float(np.corrcoef(pairs[:, 0], pairs[:, 1])[0, 1])
+NO_TWIN = "no inheritance twin in these bags"
 
 
 # --------------------------------------------------------------------------------------------
 # Rows
 
 def row(key: str, finding: str, title: str, paper: str, claim: str, test: str, **fields) -> dict:
-    base = {"id": key, "finding": finding, "title": title, "paper": paper, "claim": claim,
-            "test": test, "p": math.nan, "p_equivalence": math.nan, "effect": math.nan,
-            "effect_name": "Cohen's d", "effect_ci": [math.nan, math.nan],
-            "difference": math.nan, "difference_ci": [math.nan, math.nan],
-            "values": {}, "runs": {}, "statistic": "", "groups": 2, "note": ""}
+    base = {"id": key, "finding": finding, "title": title, "paper": paper, "claim": claim, "test": test,
+            "family": PRIMARY if key in PRIMARY_ROWS else SECONDARY,
+            "p": math.nan, "p_equivalence": math.nan, "p_wilcoxon": math.nan, "p_independent": math.nan,
+            "p_independent_equivalence": math.nan, "effect": math.nan, "effect_name": "Hedges' g",
+            "effect_ci": inf.NAN_PAIR, "effect_independent": math.nan, "effect_independent_ci": inf.NAN_PAIR,
+            "difference": math.nan, "difference_ci": inf.NAN_PAIR, "difference_independent_ci": inf.NAN_PAIR,
+            "values": {}, "runs": {}, "pairs": None, "unpaired": {}, "statistic": "", "groups": 2,
+            "power_kind": power.TWO_SAMPLE, "reason": "", "note": ""}
     base.update(fields)
     return base
 
@@ -159,93 +83,135 @@ def missing(key: str, finding: str, title: str, paper: str, claim: str, test: st
                note="no " + " and no ".join(absent) + " runs in these bags")
 
 
+def per_seed(system: System, value: Callable[[Run], float]) -> tuple[np.ndarray, dict]:
+    """The finite values of a system's runs, and seed -> value for the seeds it ran once."""
+    values = [(run.seed, value(run)) for run in system.runs]
+    counts = {}
+    for seed, _ in values:
+        counts[seed] = counts.get(seed, 0) + 1
+    return (inf.finite(v for _, v in values),
+            {seed: v for seed, v in values if counts[seed] == 1 and v is not None and np.isfinite(v)})
+
+
+def fill_comparison(result: dict, a: np.ndarray, b: np.ndarray, by_a: dict, by_b: dict, pair: bool) -> None:
+    """The tests of a - b into the row: paired by seed when `pair` and 2 or more seeds are shared,
+    Welch's test otherwise; Welch's always as the independent view."""
+    independent = inf.welch(a, b)
+    result.update(p_independent=independent["p"], effect_independent=independent["g"],
+                  effect_independent_ci=independent["g_ci"], difference_independent_ci=independent["ci"])
+    if result["claim"] in (DIFFERS, SAME):
+        result["p_independent_equivalence"] = inf.equivalence_independent(a, b)
+    matched = inf.paired(by_a, by_b) if pair else None
+    if matched is not None and matched["pairs"] >= 2:
+        result.update(p=matched["p"], p_wilcoxon=matched["p_wilcoxon"], effect=matched["g"],
+                      effect_ci=matched["g_ci"], effect_name="Hedges' g_z (paired)",
+                      difference=matched["difference"], difference_ci=matched["ci"], pairs=matched["pairs"],
+                      unpaired={"a": matched["unpaired_a"], "b": matched["unpaired_b"]}, groups=1,
+                      power_kind=power.PAIRED, reason=matched["reason"])
+        if result["claim"] in (DIFFERS, SAME):
+            result["p_equivalence"] = inf.equivalence_paired(by_a, by_b)
+        return
+    if matched is not None:
+        result.update(pairs=matched["pairs"], test=WELCH,
+                      note="fewer than 2 seeds run by both systems: Welch's test of the runs")
+    result.update(p=independent["p"], effect=independent["g"], effect_ci=independent["g_ci"],
+                  difference=independent["difference"], difference_ci=independent["ci"],
+                  reason=independent["reason"], p_equivalence=result["p_independent_equivalence"])
+
+
 def two_sample(key: str, finding: str, title: str, paper: str, claim: str, systems: dict[str, System],
                a_name: str, b_name: str, value: Callable[[Run], float], unit: str = "",
-               relative: bool = False) -> dict:
-    """A row comparing one value per run of system a with that of system b (a - b)."""
+               relative: bool = False, pair: bool = True) -> dict:
+    """A row comparing one value per run of system a with that of system b (a - b), seed by seed
+    when `pair` (Lamarckian against Darwinian)."""
+    test = PAIRED if pair else WELCH
     if a_name not in systems or b_name not in systems:
-        return missing(key, finding, title, paper, claim, WELCH, (a_name, b_name), systems)
-    a = finite(value(run) for run in systems[a_name].runs)
-    b = finite(value(run) for run in systems[b_name].runs)
-    result = row(key, finding, title, paper, claim, WELCH,
+        return missing(key, finding, title, paper, claim, test, (a_name, b_name), systems)
+    a, by_a = per_seed(systems[a_name], value)
+    b, by_b = per_seed(systems[b_name], value)
+    result = row(key, finding, title, paper, claim, test,
                  values={a_name: summarise(a), b_name: summarise(b)},
                  runs={a_name: int(a.size), b_name: int(b.size)})
     if a.size == 0 or b.size == 0:
         result.update(verdict=NOT_TESTED, note="no value in the runs of one system")
         return result
-    difference = float(a.mean() - b.mean())
-    d = cohens_d(a, b)
-    p, _ = welch(a, b)
-    result.update(difference=difference, effect=d, effect_ci=d_interval(d, (a.size, b.size)), p=p,
-                  difference_ci=percentile_interval(bootstrap((a, b), lambda x, y: x.mean() - y.mean())))
-    if claim in (DIFFERS, SAME):
-        result["p_equivalence"] = welch_equivalence(a, b)
+    fill_comparison(result, a, b, by_a, by_b, pair)
+    if result["unpaired"]:
+        result["unpaired"] = {a_name: result["unpaired"]["a"], b_name: result["unpaired"]["b"]}
     text = f"{a_name} {a.mean():.4g}{unit} vs {b_name} {b.mean():.4g}{unit}"
     if relative and b.mean() != 0:
-        percent = difference / abs(b.mean()) * 100
+        percent = float((a.mean() - b.mean()) / abs(b.mean()) * 100)
         result["relative_percent"] = percent
-        result["relative_percent_ci"] = percentile_interval(bootstrap(
-            (a, b), lambda x, y: (x.mean() - y.mean()) / abs(y.mean()) * 100 if y.mean() else math.nan))
+        result["relative_percent_ci"] = inf.bca_interval(
+            (a, b), lambda x, y: (x.mean() - y.mean()) / abs(y.mean()) * 100 if y.mean() else math.nan)
         text += f" ({percent:+.1f}%)"
     result["statistic"] = text
     return result
 
 
-def one_group(key: str, finding: str, title: str, paper: str, claim: str, systems: dict[str, System], name: str,
-              value: Callable[[Run], float], describe: Callable[..., str], others: Sequence[str] = ()) -> dict:
-    """A row on one value per run of one system against 0 (e.g. a change or a correlation);
-    `others` are systems whose values are shown beside it, untested."""
-    if name not in systems:
-        return missing(key, finding, title, paper, claim, ONE_SAMPLE, (name,), systems)
-    a = finite(value(run) for run in systems[name].runs)
-    result = row(key, finding, title, paper, claim, ONE_SAMPLE, groups=1,
-                 values={name: summarise(a)}, runs={name: int(a.size)})
+def one_group(key: str, finding: str, title: str, paper: str, claim: str, systems: dict[str, System],
+              names: Sequence[str], value: Callable[[Run], float], describe: Callable[..., str],
+              others: Sequence[str] = (), absent_note: str = "no value in these runs") -> dict:
+    """A row on one value per run of the runs of `names` (one system, or several together)
+    against 0 (e.g. a change, a correlation or a gain); `others` are shown beside it, untested."""
+    if any(n not in systems for n in names):
+        return missing(key, finding, title, paper, claim, ONE_SAMPLE, names, systems)
+    per_system = {n: inf.finite(value(run) for run in systems[n].runs) for n in names}
+    a = np.concatenate(list(per_system.values()))
+    result = row(key, finding, title, paper, claim, ONE_SAMPLE, groups=1, power_kind=power.ONE_SAMPLE,
+                 values={n: summarise(v) for n, v in per_system.items()},
+                 runs={n: int(v.size) for n, v in per_system.items()})
+    if len(names) > 1:
+        result["values"]["together"] = summarise(a)
     for other in others:
         if other in systems:
-            result["values"][other] = summarise(finite(value(run) for run in systems[other].runs))
+            result["values"][other] = summarise(inf.finite(value(run) for run in systems[other].runs))
     if a.size == 0:
-        result.update(verdict=NOT_TESTED, note="no value in these runs")
+        result.update(verdict=NOT_TESTED, note=absent_note)
         return result
-    p, d = one_sample(a)
-    result.update(p=p, effect=d, effect_ci=d_interval(d, (a.size,)) if a.size > 1 else [math.nan] * 2,
-                  difference=float(a.mean()),
-                  difference_ci=percentile_interval(bootstrap((a,), lambda x: x.mean())),
-                  statistic=describe(result["values"]))
+    test = inf.one_sample(a)
+    result.update(p=test["p"], effect=test["g"], effect_ci=test["g_ci"], difference=test["mean"],
+                  difference_ci=test["ci"], reason=test["reason"], statistic=describe(result["values"]))
     return result
 
 
 def contrast_row(key: str, finding: str, title: str, paper: str, systems: dict[str, System],
                  value: Callable[[Run], float]) -> dict:
-    """(lamarckian - its control) - (darwinian - its control): whether Lamarckism amplifies
-    the learning delta's excess over fixed bodies."""
+    """(lamarckian - its control) - (darwinian - its control): whether Lamarckism amplifies the
+    learning delta's excess over fixed bodies. scipy has no test of a contrast of four means:
+    Welch-Satterthwaite's degrees of freedom, by hand (with two groups it is Welch's test)."""
     names = (LAM, FIXED_LAM, DAR, FIXED_DAR)
     if any(n not in systems for n in names):
         return missing(key, finding, title, paper, HIGHER, CONTRAST, names, systems)
-    groups = [finite(value(run) for run in systems[n].runs) for n in names]
-    result = row(key, finding, title, paper, HIGHER, CONTRAST, groups=4,
+    groups = [inf.finite(value(run) for run in systems[n].runs) for n in names]
+    result = row(key, finding, title, paper, HIGHER, CONTRAST, groups=4, power_kind=power.CONTRAST,
                  values={n: summarise(g) for n, g in zip(names, groups)},
                  runs={n: int(g.size) for n, g in zip(names, groups)})
-    if any(g.size < 2 for g in groups):
-        result.update(verdict=NOT_RESOLVED, note="needs at least 2 runs of each of the four systems")
+    if any(g.size == 0 for g in groups):
+        result.update(verdict=NOT_TESTED, note="no value in the runs of one system")
         return result
+    difference = float((groups[0].mean() - groups[1].mean()) - (groups[2].mean() - groups[3].mean()))
+    result.update(difference=difference,
+                  statistic=f"({LAM} - control) - ({DAR} - control) = {difference:+.4g}")
+    if any(g.size < 2 for g in groups):
+        result["reason"] = inf.ONE_RUN
+        return result
+    result.update(contrast_test(groups, difference))
+    return result
 
-    def contrast(lam, fixed_lam, dar, fixed_dar):
-        return (lam.mean() - fixed_lam.mean()) - (dar.mean() - fixed_dar.mean())
 
-    difference = float(contrast(*groups))
+def contrast_test(groups: list[np.ndarray], difference: float) -> dict:
     variances = [g.var(ddof=1) / g.size for g in groups]
     se = math.sqrt(sum(variances))
     if se == 0:
-        p = 1.0 if difference == 0 else 0.0
-    else:
-        df = sum(variances) ** 2 / sum(v * v / (g.size - 1) for v, g in zip(variances, groups) if v > 0)
-        p = float(2 * scipy_stats.t.sf(abs(difference) / se, df))
-    d = standardised(difference, pooled_sd(*groups))
-    result.update(difference=difference, p=p, effect=d,
-                  effect_ci=d_interval(d, [g.size for g in groups]),
-                  difference_ci=percentile_interval(bootstrap(groups, contrast)),
-                  statistic=f"({LAM} - control) - ({DAR} - control) = {difference:+.4g}")
-    return result
+        return {"reason": inf.NO_SPREAD}
+    df = sum(variances) ** 2 / sum(v * v / (g.size - 1) for v, g in zip(variances, groups) if v > 0)
+    sd, scale = inf.pooled_sd(*groups), math.sqrt(sum(1.0 / g.size for g in groups))
+    pooled_df = sum(g.size for g in groups) - len(groups)
+    return {"p": float(2 * scipy_stats.t.sf(abs(difference) / se, df)),
+            "difference_ci": inf.t_interval(difference, se, df),
+            "effect": difference / sd * inf.hedges_j(pooled_df),
+            "effect_ci": inf.g_interval(difference / (sd * scale), pooled_df, scale)}
 
 
 def efficiency_row(systems: dict[str, System]) -> dict:
@@ -254,8 +220,8 @@ def efficiency_row(systems: dict[str, System]) -> dict:
     generation, of = PAPER_EFFICIENCY
     paper = (f"the Lamarckian mean of the best reaches the Darwinian final value at about "
              f"generation {generation} of {of}: the same result with about half the evaluations")
-    test = (WELCH + ": the first generation at which each run's best reaches the Darwinian "
-            "final mean of the best, Lamarckian runs against Darwinian runs")
+    test = (PAIRED + ": the first generation at which each run's best reaches the Darwinian "
+            "final mean of the best")
     if LAM not in systems or DAR not in systems:
         return missing(key, finding, title, paper, LOWER, test, (LAM, DAR), systems)
     lam = [best_series(run) for run in systems[LAM].runs if run.generations]
@@ -263,11 +229,10 @@ def efficiency_row(systems: dict[str, System]) -> dict:
     if not lam or not dar:
         return row(key, finding, title, paper, LOWER, test, verdict=NOT_TESTED,
                    note="no completed generation in one system")
+    target = float(np.mean([s[-1] for s in dar]))
 
-    def reach(lam_runs, dar_runs):
-        target = float(np.mean([s[-1] for s in dar_runs]))
-        return (np.array([first_reaching(s, target) for s in lam_runs]),
-                np.array([first_reaching(s, target) for s in dar_runs]), target)
+    def reach(run):
+        return first_reaching(best_series(run), target) if run.generations else math.nan
 
     def mean_curve_reach(lam_runs, dar_runs):
         """The headline: the first generation of the Lamarckian curve of means."""
@@ -275,47 +240,43 @@ def efficiency_row(systems: dict[str, System]) -> dict:
         curve = np.mean([s[:length] for s in lam_runs], axis=0)
         return first_reaching(curve, float(np.mean([s[-1] for s in dar_runs])))
 
-    g, h, target = reach(lam, dar)
-    headline = mean_curve_reach(lam, dar)
-    last = min(len(s) for s in lam) - 1
-    result = row(key, finding, title, paper, LOWER, test,
-                 values={LAM: summarise(g), DAR: summarise(h)}, runs={LAM: len(lam), DAR: len(dar)},
-                 darwinian_final_best=target, generation_reaching=headline, last_generation=last,
-                 generation_reaching_ci=percentile_interval(bootstrap((lam, dar), mean_curve_reach)))
-    d = cohens_d(g, h)
-    p, _ = welch(g, h)
-
-    def gap(lam_runs, dar_runs):
-        lam_first, dar_first, _ = reach(lam_runs, dar_runs)
-        return lam_first.mean() - dar_first.mean()
-
-    low, high = result["generation_reaching_ci"]
+    result = two_sample(key, finding, title, paper, LOWER, systems, LAM, DAR, reach)
+    result["test"] = test if result["pairs"] and result["pairs"] >= 2 else WELCH + ": first generations"
+    headline, last = mean_curve_reach(lam, dar), min(len(s) for s in lam) - 1
+    low, high = inf.bca_interval((lam, dar), mean_curve_reach)
     reached = "not reached" if headline > last else f"generation {headline} of {last}"
-    interval = ", ".join("not reached" if v > last else f"{v:.0f}" for v in (low, high))
-    result.update(difference=float(g.mean() - h.mean()), effect=d, p=p,
-                  effect_ci=d_interval(d, (g.size, h.size)),
-                  difference_ci=percentile_interval(bootstrap((lam, dar), gap)),
-                  statistic=(f"mean best of {LAM} reaches {target:.4g}: {reached} (95% CI {interval}); "
-                             f"per run, first generation {g.mean():.3g} vs {h.mean():.3g} for {DAR}"),
+    interval = ("95% BCa interval " + ", ".join("not reached" if v > last else f"{v:.0f}" for v in (low, high))
+                if number(low) else "no interval below 20 runs")
+    g, h = result["values"][LAM]["mean"], result["values"][DAR]["mean"]
+    result.update(darwinian_final_best=target, generation_reaching=headline, last_generation=last,
+                  generation_reaching_ci=[low, high],
+                  statistic=(f"mean best of {LAM} reaches {target:.4g}: {reached} ({interval}); "
+                             f"per run, first generation {g:.3g} vs {h:.3g} for {DAR}"),
                   note="a run that never reaches the target counts as one generation past its last")
     return result
 
 
-def hotelling(a: np.ndarray, b: np.ndarray) -> float:
-    """Hotelling's two-sample T^2 of the rows of a and b: (p, Mahalanobis distance D of the
-    means with the pooled covariance); p NaN when there are too few runs for its F test."""
+def hotelling(a: np.ndarray, b: np.ndarray) -> dict:
+    """Hotelling's two-sample T^2 of the rows of a and b: p, the Mahalanobis distance D of the
+    means with the pooled covariance and D^2; `singular` when the pooled covariance cannot be
+    inverted (no pseudo-inverse: it would call perfectly separated groups D = 0)."""
     na, nb, dims = len(a), len(b), a.shape[1]
+    result = {"p": math.nan, "distance": math.nan, "d2": math.nan, "singular": False}
     if na < 2 or nb < 2:
-        return math.nan, math.nan
+        return result
     difference = a.mean(axis=0) - b.mean(axis=0)
     pooled = ((na - 1) * np.cov(a, rowvar=False) + (nb - 1) * np.cov(b, rowvar=False)) / (na + nb - 2)
-    distance2 = float(difference @ np.linalg.pinv(np.atleast_2d(pooled)) @ difference)
-    distance = math.sqrt(max(0.0, distance2))
+    pooled = np.atleast_2d(pooled)
+    if np.linalg.matrix_rank(pooled) < dims:
+        result["singular"] = True
+        return result
+    d2 = float(difference @ np.linalg.solve(pooled, difference))
+    result.update(d2=d2, distance=math.sqrt(max(0.0, d2)))
     df2 = na + nb - dims - 1
-    if df2 < 1:
-        return math.nan, distance
-    t2 = na * nb / (na + nb) * distance2
-    return float(scipy_stats.f.sf(t2 * df2 / (dims * (na + nb - 2)), dims, df2)), distance
+    if df2 >= 1:
+        t2 = na * nb / (na + nb) * d2
+        result["p"] = float(scipy_stats.f.sf(t2 * df2 / (dims * (na + nb - 2)), dims, df2))
+    return result
 
 
 def pca_row(systems: dict[str, System]) -> dict:
@@ -344,22 +305,29 @@ def pca_row(systems: dict[str, System]) -> dict:
         return np.array([(((t[:, keep] - centre) / spread[keep]) @ axes[:2].T).mean(axis=0) for t in runs])
 
     a, b = centroids(per_run[LAM]), centroids(per_run[DAR])
-    p, distance = hotelling(a, b)
-    replicate_distance = bootstrap((a, b), lambda x, y: hotelling(x, y)[1])
-    kept = replicate_distance[~np.isnan(replicate_distance)]
-    # The equivalence test: the bootstrap's share of replicates at or beyond the bound is the p
-    # of "D < bound" (small: the systems' centroids are closer than the bound).
-    p_equivalence = (np.sum(kept >= EQUIVALENCE_BOUND) + 1) / (kept.size + 1) if kept.size else math.nan
-    return row(key, finding, title, paper, SAME, HOTELLING,
-               values={LAM: {"centroid": a.mean(axis=0).tolist(), "runs": len(a)},
-                       DAR: {"centroid": b.mean(axis=0).tolist(), "runs": len(b)}},
-               runs={LAM: len(a), DAR: len(b)}, p=p, p_equivalence=float(p_equivalence),
-               effect=distance, effect_name="Mahalanobis D", effect_ci=percentile_interval(replicate_distance),
-               explained=explained[:2].tolist(),
-               statistic=(f"distance of the run centroids on PC1-PC2 ({explained[0] * 100:.0f}% + "
-                          f"{explained[1] * 100:.0f}% of the variance): D = {fmt(distance)}"),
-               note="D is biased upwards with few runs; the equivalence is the bootstrap share of D >= "
-                    f"{EQUIVALENCE_BOUND}")
+    test = hotelling(a, b)
+    result = row(key, finding, title, paper, SAME, HOTELLING, power_kind=power.HOTELLING,
+                 values={LAM: {"centroid": a.mean(axis=0).tolist(), "runs": len(a)},
+                         DAR: {"centroid": b.mean(axis=0).tolist(), "runs": len(b)}},
+                 runs={LAM: len(a), DAR: len(b)}, p=test["p"], effect=test["distance"], effect_name="Mahalanobis D",
+                 d2_unbiased=power.unbiased_mahalanobis2(test["d2"], len(a), len(b), 2),
+                 explained=explained[:2].tolist(),
+                 statistic=(f"distance of the run centroids on PC1-PC2 ({explained[0] * 100:.0f}% + "
+                            f"{explained[1] * 100:.0f}% of the variance): D = {fmt(test['distance'])}"),
+                 note=f"D is biased upwards with few runs; the equivalence is the bootstrap share of D >= "
+                      f"{inf.EQUIVALENCE_BOUND}, a resample with a singular covariance counted as not equivalent")
+    if min(len(a), len(b)) < 2:
+        result["reason"] = inf.ONE_RUN
+    elif test["singular"]:
+        result["reason"] = inf.SINGULAR
+    else:
+        distances = inf.resample((a, b), lambda x, y: hotelling(x, y)["distance"])
+        # The p of "D < bound": the share of resamples at or beyond the bound, the degenerate ones
+        # (NaN: a singular covariance) among them, since they show no closeness.
+        far = np.sum(~(distances < inf.EQUIVALENCE_BOUND))
+        result.update(p_equivalence=float((far + 1) / (distances.size + 1)),
+                      effect_ci=inf.bca_interval((a, b), lambda x, y: hotelling(x, y)["distance"]))
+    return result
 
 
 def rows_of(systems: dict[str, System]) -> list[dict]:
@@ -378,14 +346,15 @@ def rows_of(systems: dict[str, System]) -> list[dict]:
                    "Lamarckian newborns are fitter before learning: their inherited brains match their bodies "
                    "better (except in a few generations at the start)",
                    HIGHER, systems, LAM, DAR, newborn_before),
+        *gain_rows(systems),
         two_sample("learning_delta_lamarckian_vs_control", "iv",
                    "Learning delta, Lamarckian against its fixed-body control",
                    "evolving bodies learn more than the fixed initial bodies (morphological intelligence)",
-                   HIGHER, systems, LAM, FIXED_LAM, learning_delta),
+                   HIGHER, systems, LAM, FIXED_LAM, learning_delta, relative=True, pair=False),
         two_sample("learning_delta_darwinian_vs_control", "iv",
                    "Learning delta, Darwinian against its fixed-body control",
                    "evolving bodies learn more than the fixed initial bodies (morphological intelligence)",
-                   HIGHER, systems, DAR, FIXED_DAR, learning_delta),
+                   HIGHER, systems, DAR, FIXED_DAR, learning_delta, relative=True, pair=False),
         contrast_row("morphological_intelligence_amplified", "iv",
                      "Learning delta above the control, Lamarckian against Darwinian",
                      "Lamarckism amplifies morphological intelligence: its excess over its control is larger",
@@ -404,242 +373,83 @@ def rows_of(systems: dict[str, System]) -> list[dict]:
     for name in (LAM, DAR):
         rows.append(one_group(f"diversity_{name}", "vi", f"Morphological diversity over the generations, {name}",
                               "diversity falls as bodies converge and children come to resemble their parents",
-                              LOWER, systems, name, diversity_change, change_text))
-
-    def correlation_text(values):
-        return "; ".join(f"{name} r = {v['mean']:+.3g}" for name, v in values.items()) + " (mean over runs)"
-
-    rows.append(one_group("tree_distance_vs_fitness", "vii",
-                          "Tree distance to the fitter parent against fitness, Lamarckian",
-                          "the closer a newborn's body is to its fitter parent's, the fitter it is: the "
-                          "inherited brain suits a similar body",
-                          LOWER, systems, LAM, distance_fitness_correlation, correlation_text, others=(DAR,)))
+                              LOWER, systems, (name,), diversity_change, change_text))
+    rows += correlation_rows(systems)
     rows.append(pca_row(systems))
     return rows
 
 
-def resolve(rows: list[dict]) -> int:
-    """Bonferroni over the rows the bags can test (every row but those "not tested"; with one run
-    per system none has a p yet, but the power calculation is for this same table), then each
-    row's verdict and the runs that would resolve it."""
-    m = max(1, sum(1 for r in rows if r.get("verdict") != NOT_TESTED))
-    for r in rows:
-        r["bonferroni_m"] = m
-        r["p_bonferroni"] = bonferroni(r["p"], m)
-        r["p_equivalence_bonferroni"] = bonferroni(r["p_equivalence"], m)
-        if "verdict" in r:
-            r.setdefault("seeds_to_resolve", None)
-            continue
-        r.update(verdict_of(r, m))
-    return m
+def correlation_rows(systems: dict[str, System]) -> list[dict]:
+    """(vii): the within-generation correlation of tree distance and fitness, one Fisher-z mean per run."""
+    def text(values):
+        return "; ".join(f"{name} r = {v['mean']:+.3g}" for name, v in values.items()) + \
+            " (within generations, Fisher-z mean per run, mean over runs)"
+
+    paper = ("the closer a newborn's body is to its fitter parent's, the fitter it is: the inherited brain suits a "
+             "similar body")
+    rows = [one_group("tree_distance_vs_fitness", "vii", "Tree distance to the fitter parent against fitness, "
+                      "Lamarckian", paper, LOWER, systems, (LAM,), distance_fitness_correlation, text, others=(DAR,)),
+            one_group("tree_distance_vs_fitness_darwinian", "vii", "Tree distance to the fitter parent against "
+                      "fitness, Darwinian", paper, LOWER, systems, (DAR,), distance_fitness_correlation, text)]
+    comparison = two_sample("tree_distance_vs_fitness_lamarckian_vs_darwinian", "vii",
+                            "Tree distance against fitness, Lamarckian against Darwinian",
+                            paper + "; stronger where the learned brain is inherited (the mechanism's "
+                            "prediction, not a number of the paper)", LOWER, systems, LAM, DAR,
+                            distance_fitness_correlation)
+    return rows + [comparison]
 
 
-def verdict_of(r: dict, m: int) -> dict:
-    """The verdict, and when unresolved the runs per system to resolve it (the fewer of those
-    that would show the observed effect and, for claims of (no) difference, its equivalence)."""
-    if not np.isfinite(r["p"]):
-        return {"verdict": NOT_RESOLVED, "seeds_to_resolve": None,
-                "note": (r["note"] + "; " if r["note"] else "") + "needs at least 2 runs per system"}
-    d, claim = r["effect"], r["claim"]
-    significant = r["p_bonferroni"] < ALPHA
-    equivalent = np.isfinite(r["p_equivalence_bonferroni"]) and r["p_equivalence_bonferroni"] < ALPHA
-    sign = np.sign(r["difference"])
-    if claim in (HIGHER, LOWER):
-        wanted = 1 if claim == HIGHER else -1
-        if significant:
-            return {"verdict": AS_IN_PAPER if sign == wanted else OPPOSITE, "seeds_to_resolve": None}
-    elif significant:
-        return {"verdict": AS_IN_PAPER if claim == DIFFERS else OPPOSITE, "seeds_to_resolve": None}
-    elif equivalent:
-        return {"verdict": AS_IN_PAPER if claim == SAME else OPPOSITE, "seeds_to_resolve": None}
-    detect = seeds_to_detect(abs(d), m, r["groups"])
-    options = [("to show the difference", detect)]
-    if claim in (DIFFERS, SAME):
-        options.append(("to show equivalence", seeds_for_equivalence(abs(d), m, r["groups"])))
-    options = [(how, n) for how, n in options if n is not None]
-    if not options:
-        return {"verdict": NOT_RESOLVED, "seeds_to_resolve": None, "resolve_by": "no effect observed"}
-    how, n = min(options, key=lambda option: option[1])
-    return {"verdict": NOT_RESOLVED, "seeds_to_resolve": n, "resolve_by": how}
+def gain_rows(systems: dict[str, System]) -> list[dict]:
+    """(iii) the inheritance gain: per system and for both together against 0, and the two
+    systems seed by seed."""
+    paper = ("the inherited learned change makes the newborn fitter: the inheritance gain (fitness with the "
+             "brain parent's learned change minus without it) is positive")
 
+    def text(values):
+        return "; ".join(f"{name} {v['mean']:+.4g}" for name, v in values.items()) + " (mean gain per run)"
 
-# --------------------------------------------------------------------------------------------
-# Inheritance at birth: the newborn and the parent that gave it its brain
-
-def brain_parent(run: Run, robot: Robot, rule: str) -> Optional[Robot]:
-    """The parent whose brain genotype a newborn inherited: the fitter of its two parents by
-    fitness before or after learning (evolution.brain_parent), ties to the first, as the
-    evolver chooses it. None without two known parents."""
-    parents = [run.robots.get(p) for p in robot.parent_ids]
-    if len(parents) != 2 or None in parents:
-        return None
-    first, second = parents
-    if rule == "after_learning":
-        return second if second.fitness_after > first.fitness_after else first
-    return second if second.fitness_before > first.fitness_before else first
-
-
-def fitter_after(run: Run, robot: Robot) -> Optional[Robot]:
-    first, second = (run.robots[p] for p in robot.parent_ids)
-    return second if second.fitness_after > first.fitness_after else first
-
-
-def tree_distances(run: Run, pairs: list[tuple[Robot, Robot]], notes: Notes) -> list[float]:
-    """Tree edit distances of (child, parent) pairs whose distance the bag does not hold, from
-    the core's code (body_measures); NaN for each when it cannot run."""
-    if not pairs:
-        return []
-    rosrun = shutil.which("rosrun")
-    failure = "no rosrun"
-    if rosrun:
-        ids = {i for pair in pairs for i in pair}
-        request = {"bodies": {str(i): [list(m) for m in run.robots[i].body] for i in ids},
-                   "pairs": [list(pair) for pair in pairs], "populations": []}
-        try:
-            result = subprocess.run([rosrun, "lamarck_evolution", "body_measures"], input=json.dumps(request),
-                                    capture_output=True, text=True, timeout=600)
-            if result.returncode == 0:
-                return [float(d) for d in json.loads(result.stdout)["distances"]]
-            failure = (result.stderr or result.stdout).strip()[-300:]
-        except (OSError, subprocess.TimeoutExpired, ValueError, KeyError) as error:
-            failure = str(error)
-    notes.add(f"{run.bag}: tree distances to the brain parent not computed ({failure})")
-    return [math.nan] * len(pairs)
-
-
-def inheritance_of_run(run: Run, notes: Notes) -> tuple[float, float, int]:
-    """(share of newborns with their brain parent's body, mean tree distance to it) of a run."""
-    evolution = run.config.get("evolution", {}) if isinstance(run.config, dict) else {}
-    rule = evolution.get("brain_parent", "before_learning")
-    same, distances, pending = [], {}, []
-    for robot in later_newborns(run):
-        parent = brain_parent(run, robot, rule)
-        if parent is None:
-            continue
-        same.append(robot.body == parent.body)
-        if robot.body == parent.body:
-            distances[robot.id] = 0.0
-        elif parent is fitter_after(run, robot) and robot.tree_distance is not None:
-            distances[robot.id] = float(robot.tree_distance)   # the bag's, to the same parent
-        else:
-            pending.append((robot.id, parent.id))
-    for (child, _), distance in zip(pending, tree_distances(run, pending, notes)):
-        distances[child] = distance
-    return mean_or_nan([float(s) for s in same]), mean_or_nan(list(distances.values())), len(same)
-
-
-def inheritance(systems: dict[str, System], notes: Notes) -> dict:
-    result = {}
-    for name, system in systems.items():
-        shares, distances, newborns = [], [], 0
-        for run in system.runs:
-            share, distance, count = inheritance_of_run(run, notes)
-            shares.append(share)
-            distances.append(distance)
-            newborns += count
-        share_mean, share_ci, runs = mean_ci(shares)
-        distance_mean, distance_ci, _ = mean_ci(distances)
-        result[name] = {"runs": runs, "newborns": newborns, "same_body_share": share_mean,
-                        "same_body_share_ci": share_ci, "same_body_share_per_run": shares,
-                        "tree_distance": distance_mean, "tree_distance_ci": distance_ci,
-                        "tree_distance_per_run": distances}
-    return result
+    rows = [one_group("inheritance_gain", "iii", "Inheritance gain, both systems", paper, HIGHER, systems,
+                      (LAM, DAR), inheritance_gain, text, absent_note=NO_TWIN)]
+    for name in (LAM, DAR):
+        rows.append(one_group(f"inheritance_gain_{name}", "iii", f"Inheritance gain, {name}", paper, HIGHER,
+                              systems, (name,), inheritance_gain, text, absent_note=NO_TWIN))
+    comparison = two_sample("inheritance_gain_lamarckian_vs_darwinian", "iii",
+                            "Inheritance gain, Lamarckian against Darwinian",
+                            "the same gain in both systems (not a claim of the paper: the gain is a property of "
+                            "the learned change, whichever way it is handed on)", SAME, systems, LAM, DAR,
+                            inheritance_gain)
+    if comparison.get("verdict") == NOT_TESTED and LAM in systems and DAR in systems:
+        comparison["note"] = NO_TWIN
+    return rows + [comparison]
 
 
 # --------------------------------------------------------------------------------------------
 # The section
 
+CONTROL_ROWS = {LAM: ("learning_delta_lamarckian_vs_control", FIXED_LAM),
+                DAR: ("learning_delta_darwinian_vs_control", FIXED_DAR)}
+
+
+def learning_delta_summary(systems: list[System], findings: dict) -> dict:
+    """Each system's learning delta, the mean over runs of one value per run (generations >= 1,
+    learned newborns), and how much higher it is than its fixed-body control's in percent (the
+    paper's morphological intelligence), as the findings rows (iv) have it."""
+    rows = {r["id"]: r for r in findings["rows"]}
+    result = {"mean_learning_delta": {s.name: mean_ci(learning_delta(run) for run in s.runs)[0] for s in systems},
+              "percent_above_own_control": {}, "percent_above_own_control_ci": {}, "control_of": {}}
+    for name, (key, control) in CONTROL_ROWS.items():
+        r = rows.get(key)
+        if r is not None and number(r.get("relative_percent")):
+            result["percent_above_own_control"][name] = r["relative_percent"]
+            result["percent_above_own_control_ci"][name] = r.get("relative_percent_ci")
+            result["control_of"][name] = control
+    return result
+
+
 def findings_summary(systems: list[System], notes: Notes) -> dict:
     """The findings section of summary.json: its rows, the inheritance table and the method."""
     named = {s.name: s for s in systems}
     rows = rows_of(named)
-    m = resolve(rows)
+    families = resolve(rows)
     return {"rows": rows, "inheritance": inheritance(named, notes),
-            "runs": {name: len(s.runs) for name, s in named.items()},
-            "method": {"alpha": ALPHA, "bonferroni_m": m, "power": POWER, "confidence": CONFIDENCE,
-                       "equivalence_bound": EQUIVALENCE_BOUND,
-                       "bootstrap_replicates": BOOTSTRAP_REPLICATES, "bootstrap_seed": BOOTSTRAP_SEED}}
-
-
-FINDINGS_HEADER = ("finding", "the paper", "here", "effect [95% CI]", "test", "p (Bonferroni)", "runs",
-                   "verdict")
-INHERITANCE_HEADER = ("system", "runs", "newborns", "same body as the brain parent",
-                      "tree distance to the brain parent")
-
-
-def number(value: object) -> bool:
-    """True for a finite number (summary.json holds null where the report had NaN)."""
-    return isinstance(value, (int, float)) and math.isfinite(value)
-
-
-def fmt(value: Optional[float], spec: str = ".3g") -> str:
-    return format(value, spec) if number(value) else "–"
-
-
-def verdict_text(r: dict) -> str:
-    text = r["verdict"]
-    if r["verdict"] == NOT_RESOLVED:
-        if r.get("seeds_to_resolve"):
-            text += f" (about {r['seeds_to_resolve']} runs per system {r['resolve_by']})"
-        elif r.get("resolve_by"):
-            text += f" ({r['resolve_by']})"
-    if r.get("note") and r["verdict"] in (NOT_TESTED, NOT_RESOLVED) and not r.get("seeds_to_resolve"):
-        text += f": {r['note']}"
-    return text
-
-
-def finding_cells(r: dict) -> tuple[str, ...]:
-    low, high = r["effect_ci"]
-    effect = f"{r['effect_name']} {fmt(r['effect'])} [{fmt(low)}, {fmt(high)}]"
-    if number(r["difference"]) and r["id"] != "pca":
-        dlow, dhigh = r["difference_ci"]
-        effect += f"; difference {fmt(r['difference'], '+.3g')} [{fmt(dlow, '+.3g')}, {fmt(dhigh, '+.3g')}]"
-    p = fmt(r["p_bonferroni"])
-    if number(r["p_equivalence_bonferroni"]):
-        p += f"; equivalence {fmt(r['p_equivalence_bonferroni'])}"
-    runs = " / ".join(str(n) for n in r["runs"].values()) or "–"
-    return (f"({r['finding']}) {r['title']}", r["paper"], r["statistic"] or "–", effect, r["test"], p, runs,
-            verdict_text(r))
-
-
-def finding_rows(summary: dict) -> list[tuple[str, ...]]:
-    return [finding_cells(r) for r in summary["findings"]["rows"]]
-
-
-def inheritance_rows(summary: dict) -> list[tuple[str, ...]]:
-    rows = []
-    for name, s in summary["findings"]["inheritance"].items():
-        share = fmt(s["same_body_share"] * 100 if number(s["same_body_share"]) else None, ".1f")
-        if number(s["same_body_share_ci"]):
-            share += f"% ± {fmt(s['same_body_share_ci'] * 100, '.1f')}"
-        elif share != "–":
-            share += "%"
-        distance = fmt(s["tree_distance"])
-        if number(s["tree_distance_ci"]):
-            distance += f" ± {fmt(s['tree_distance_ci'], '.2g')}"
-        rows.append((name, str(s["runs"]), str(s["newborns"]), share, distance))
-    return rows
-
-
-def method_text(summary: dict) -> str:
-    method = summary["findings"]["method"]
-    return (f"One value per run (seed) and system; tests and intervals are over runs, never over "
-            f"individuals pooled across runs. p: Bonferroni-corrected over the {method['bonferroni_m']} rows of "
-            f"the table that these bags can test (significance at {method['alpha']}); a claim of no difference "
-            f"is tested by two one-sided Welch tests that |d| < {method['equivalence_bound']} (equivalence). "
-            f"Effect: Cohen's d (pooled standard deviation) with the normal-approximation interval; difference: a "
-            f"{method['confidence'] * 100:.0f}% percentile bootstrap over runs ({method['bootstrap_replicates']} "
-            f"replicates, seed {method['bootstrap_seed']}). Not resolved: the runs per system with which a "
-            f"true effect of the observed size would be resolved with power {method['power']} at the corrected "
-            "alpha (the t-test's power from the noncentral t; equivalence by the normal approximation). "
-            "Runs: per system compared. Newborns: those of every generation after "
-            "the initial one (which all systems of a seed share); the learning delta counts learned newborns "
-            "only.")
-
-
-INHERITANCE_NOTE = ("Newborns of every generation after the initial one. Brain parent: the parent whose brain "
-                    "genotype the newborn inherited (the fitter of its two parents by evolution.brain_parent, "
-                    "ties to the first). Same body: its developed body is module for module its brain parent's. "
-                    "Tree distance: the tree edit distance of the two bodies (type and rotation labels). Mean "
-                    "± 95% CI over runs. In the fixed-body controls a newborn's body is a dropped individual's, "
-                    "not a parent's.")
+            "runs": {name: len(s.runs) for name, s in named.items()}, "method": method(families)}

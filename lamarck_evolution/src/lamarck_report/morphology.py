@@ -1,7 +1,7 @@
 """Morphology in the report: the eight traits over generations, the tree edit distance of each
 newborn to its fitter parent (against fitness, and over generations), the population's
-morphological diversity, a PCA biplot of the traits, and the Lamarckian-vs-Darwinian tests of
-the final traits.
+morphological diversity and a PCA biplot of the traits. It makes no test: the figures cite the
+findings rows, whose tests are over runs.
 
 The evolver records each individual's traits and tree distance, and each generation's
 diversity; for bags recorded before it did, they are computed from the recorded bodies by the
@@ -20,7 +20,6 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.text import Text
 from matplotlib.ticker import MaxNLocator
-from scipy import stats
 
 from .captions import band_text, coincidence_text, join, run_counts, runs_text
 from .figures import Figure, draw_band, save, whole_generations
@@ -133,45 +132,10 @@ def trait_mean(k: int) -> Callable[[Run, GenerationRecord], Optional[float]]:
     return value
 
 
-def final_traits(system: System) -> np.ndarray:
-    """Traits of every member of each run's final population, all runs pooled."""
-    rows = [population_traits(run, run.final) for run in system.runs if run.final]
-    rows = [r for r in rows if r.size]
-    return np.vstack(rows) if rows else np.zeros((0, len(TRAITS)))
-
-
-def trait_tests(systems: list[System]) -> list[dict]:
-    """Lamarckian vs Darwinian on each trait of the final populations: Welch's t-test (as the
-    paper) and the two-sided Mann-Whitney U test, both Bonferroni-corrected over the 8 traits."""
-    named = {s.name: s for s in systems}
-    if not all(name in named and has_traits(named[name]) for name in COMPARED):
-        return []
-    a, b = (final_traits(named[name]) for name in COMPARED)
-    if len(a) < 2 or len(b) < 2:
-        return []
-    tests = []
-    for k, trait in enumerate(TRAITS):
-        x, y = a[:, k], b[:, k]
-        if np.ptp(np.concatenate([x, y])) == 0:
-            welch_p, u, mw_p = 1.0, math.nan, 1.0
-        else:
-            welch_p = float(stats.ttest_ind(x, y, equal_var=False).pvalue)
-            result = stats.mannwhitneyu(x, y, alternative="two-sided")
-            u, mw_p = float(result.statistic), float(result.pvalue)
-        welch_p = 1.0 if not np.isfinite(welch_p) else welch_p
-        tests.append({"trait": trait, "n_a": int(len(x)), "n_b": int(len(y)),
-                      "mean_a": float(x.mean()), "mean_b": float(y.mean()),
-                      "welch_p": welch_p, "welch_p_bonferroni": min(1.0, welch_p * len(TRAITS)),
-                      "u": u, "mann_whitney_p": mw_p,
-                      "mann_whitney_p_bonferroni": min(1.0, mw_p * len(TRAITS))})
-    return tests
-
-
-def plot_traits(systems: list[System], out: Path, tests: list[dict]) -> Optional[Figure]:
+def plot_traits(systems: list[System], out: Path, rows: dict) -> Optional[Figure]:
     drawn = [s for s in systems if has_traits(s)]
     if not drawn:
         return None
-    by_trait = {t["trait"]: t for t in tests}
     fig, axes = plt.subplots(2, 4, figsize=(16, 7.5), squeeze=False)
     coinciding = []
     for k, trait in enumerate(TRAITS):
@@ -185,9 +149,10 @@ def plot_traits(systems: list[System], out: Path, tests: list[dict]) -> Optional
         said = coincidence_text(curves, f"{TRAIT_TITLES[trait]} curves")
         if said:
             coinciding.append(said)
+        row = rows.get(f"trait_{trait}", {})
         title = TRAIT_TITLES[trait]
-        if trait in by_trait:
-            title += f"\nWelch p = {by_trait[trait]['welch_p_bonferroni']:.3g} (Bonferroni)"
+        if isinstance(row.get("p_holm"), float) and math.isfinite(row["p_holm"]):
+            title += f"\np = {row['p_holm']:.3g} (finding v, Holm)"
         ax.set_title(title, fontsize=10)
         ax.set_xlabel("generation")
         whole_generations(ax)
@@ -195,9 +160,9 @@ def plot_traits(systems: list[System], out: Path, tests: list[dict]) -> Optional
     axes[0][0].legend(fontsize=8)
     bands = save(fig, out, "traits.png")
     caption = "Mean of each trait over the population after selection, per generation, averaged over runs."
-    if tests:
-        caption += (" p: Lamarckian vs Darwinian on the final populations' traits, Welch's t-test, "
-                    "Bonferroni-corrected over the 8 traits (the Mann-Whitney test is in the table).")
+    if any(f"trait_{t}" in rows for t in TRAITS):
+        caption += (" p: finding (v) of the findings table, Lamarckian against Darwinian on each run's final "
+                    "population mean of the trait, seed by seed, Holm-adjusted in its family.")
     return Figure("traits.png", "Morphological traits over generations",
                   join(caption, band_text(bands, drawn), runs_text(drawn), *coinciding), bands, run_counts(drawn))
 
@@ -215,14 +180,17 @@ def distance_fitness_summary(systems: list[System]) -> dict:
         pairs = offspring_distances(system)
         if len(pairs) < 3 or np.ptp(pairs[:, 0]) == 0 or np.ptp(pairs[:, 1]) == 0:
             continue
-        r, p = stats.pearsonr(pairs[:, 0], pairs[:, 1])
+        # The drawn line only: the test of (vii) is within generations, one value per run (findings).
         slope, intercept = np.polyfit(pairs[:, 0], pairs[:, 1], 1)
-        result[system.name] = {"n": int(len(pairs)), "pearson_r": float(r), "p": float(p),
-                               "slope": float(slope), "intercept": float(intercept)}
+        result[system.name] = {"n": int(len(pairs)), "slope": float(slope), "intercept": float(intercept)}
     return result
 
 
-def plot_distance_vs_fitness(systems: list[System], out: Path, summary: dict) -> Optional[Figure]:
+# The findings rows of (vii) per system, whose run-level r a panel's title gives.
+CORRELATION_ROWS = {"lamarckian": "tree_distance_vs_fitness", "darwinian": "tree_distance_vs_fitness_darwinian"}
+
+
+def plot_distance_vs_fitness(systems: list[System], out: Path, summary: dict, rows: dict) -> Optional[Figure]:
     drawn = [s for s in systems if len(offspring_distances(s))]
     if not drawn:
         return None
@@ -238,7 +206,9 @@ def plot_distance_vs_fitness(systems: list[System], out: Path, summary: dict) ->
         if fit:
             xs = np.array([0.0, float(top)])
             ax.plot(xs, fit["slope"] * xs + fit["intercept"], color="red", lw=1.5)
-            title += f"\nr = {fit['pearson_r']:.3f} (p = {fit['p']:.3g}, n = {fit['n']})"
+        row = rows.get(CORRELATION_ROWS.get(system.name, ""))
+        if row and isinstance(row.get("difference"), float) and math.isfinite(row["difference"]):
+            title += f"\nr within generations, mean over runs = {row['difference']:.3f} (finding vii)"
         ax.set_title(title, fontsize=10)
         ax.set_xlabel("tree edit distance to the fitter parent")
         ax.set_ylabel("fitness after learning")
@@ -247,7 +217,8 @@ def plot_distance_vs_fitness(systems: list[System], out: Path, summary: dict) ->
     caption = ("The newborns (all generations after the first, all runs pooled) by the tree edit distance "
                "of their body to the body of their fitter parent and by their fitness after learning: the "
                "colour of a cell is the number of newborns in it (colour bar; white: none); red: "
-               "least-squares line, r: Pearson correlation over the pooled newborns.")
+               "least-squares line over the pooled newborns (drawn only, not tested); r: finding (vii), the "
+               "correlation within each generation of a run, averaged by Fisher z per run, then over runs.")
     return Figure("tree_distance_vs_fitness.png", "Tree edit distance to the parent vs fitness",
                   join(caption, runs_text(drawn)), bands, run_counts(drawn))
 
@@ -379,19 +350,5 @@ def spread_labels(ax: Axes, texts: list[Text], rounds: int = 200) -> bool:
 
 
 def morphology_summary(systems: list[System]) -> dict:
-    return {"trait_tests": trait_tests(systems), "distance_vs_fitness": distance_fitness_summary(systems),
+    return {"distance_vs_fitness": distance_fitness_summary(systems),
             "recorded": {s.name: has_traits(s) for s in systems}}
-
-
-TRAIT_TEST_HEADER = ("trait", "n", "mean lamarckian / darwinian", "Welch p", "Welch p Bonferroni",
-                     "Mann-Whitney p", "Mann-Whitney p Bonferroni")
-
-
-def trait_test_rows(summary: dict) -> list[tuple[str, ...]]:
-    rows = []
-    for t in summary["morphology"]["trait_tests"]:
-        rows.append((TRAIT_TITLES[t["trait"]], f"{t['n_a']} / {t['n_b']}",
-                     f"{t['mean_a']:.4g} / {t['mean_b']:.4g}", f"{t['welch_p']:.3g}",
-                     f"{t['welch_p_bonferroni']:.3g}", f"{t['mann_whitney_p']:.3g}",
-                     f"{t['mann_whitney_p_bonferroni']:.3g}"))
-    return rows

@@ -4,9 +4,8 @@ it (the rows on the fixed-body controls only when their runs are there)."""
 
 from __future__ import annotations
 
-import math
-
-from .findings import AS_IN_PAPER, NOT_RESOLVED, NOT_TESTED, OPPOSITE, fmt, number
+from .findings import CONTROL_ROWS as CONTROL_ROWS_OF
+from .findings import AS_IN_PAPER, NOT_RESOLVED, NOT_TESTED, OPPOSITE, fmt, number, verdict_text
 from .scale import scale_text
 from .stats import COMPARED
 
@@ -67,7 +66,7 @@ def strength_sentence(summary: dict) -> str:
 def finding_sentence(r: dict) -> str:
     low, high = r["effect_ci"]
     effect = f"{r['effect_name']} {fmt(r['effect'])} [{fmt(low)}, {fmt(high)}]" if number(r["effect"]) else ""
-    p = f"p = {fmt(r['p_bonferroni'])} after Bonferroni" if number(r["p_bonferroni"]) else ""
+    p = f"p = {fmt(r.get('p_holm'))} after Holm ({r.get('family')})" if number(r.get("p_holm")) else ""
     strength = ", ".join(x for x in (p, effect) if x)
     return f"({r['finding']}) {r['title']}: {r['verdict']}" + (f" ({strength})" if strength else "") + "."
 
@@ -118,14 +117,16 @@ def fitness_sentence(summary: dict) -> str:
 
 
 def learning_sentence(summary: dict) -> str:
-    """Morphological intelligence, said only when the controls were run."""
+    """Morphological intelligence, said only when the controls were run: the findings rows (iv),
+    one value per run (generations after the first, learned newborns), with their verdicts."""
     if not has_controls(summary):
         return ""
     parts = []
-    for name, percent in summary["learning_delta"]["percent_above_own_control"].items():
-        if percent is not None and math.isfinite(percent):
-            control = summary["learning_delta"]["control_of"][name]
-            parts.append(f"{name} {percent:+.0f}% against {control}")
+    rows = {r["id"]: r for r in (summary.get("findings") or {}).get("rows", [])}
+    for name, (key, control) in CONTROL_ROWS_OF.items():
+        r = rows.get(key)
+        if r is not None and number(r.get("relative_percent")):
+            parts.append(f"{name} {r['relative_percent']:+.0f}% against {control} ({verdict_text(r)})")
     if not parts:
         return ""
     return ("Morphological intelligence (the learning delta of evolving bodies above that of their fixed-body "

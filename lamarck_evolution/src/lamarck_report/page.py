@@ -10,9 +10,8 @@ from typing import Any, Optional, Sequence
 
 from . import best_robots as report_best
 from . import findings as paper_findings
-from . import morphology as report_morphology
 from . import overview
-from .stats import COMPARED, TEST_METHOD
+from .stats import COMPARED
 
 MISSING = "–"
 
@@ -71,24 +70,22 @@ def markdown_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
     return "\n".join(lines)
 
 
-TEST_HEADER = ("test", "compared", "n", "median", "U", "p", "p Bonferroni")
-
-
-def test_rows(summary: dict) -> list[tuple[str, ...]]:
-    return [(t["name"], f"{t['a']} vs {t['b']}", f"{t['n_a']} / {t['n_b']}",
-             f"{t['median_a']:.4g} / {t['median_b']:.4g}", f"{t['u']:.1f}", f"{t['p']:.3g}",
-             f"{t['p_bonferroni']:.3g}") for t in summary["tests"]]
-
-
 def findings(summary: dict) -> list[str]:
-    """Sentences for the paper's headline numbers, computed from the data."""
+    """Sentences for the paper's headline numbers, computed from the data, each with the verdict of
+    its findings row (the tests are those of the table, over runs)."""
     lines = []
     systems = summary["systems"]
+    rows = {r["id"]: r for r in (summary.get("findings") or {}).get("rows", [])}
+
+    def verdict(key: str) -> str:
+        r = rows.get(key)
+        return f" (finding ({r['finding']}): {paper_findings.verdict_text(r)})" if r else ""
+
     if all(n in systems for n in COMPARED):
         a, b = (systems[n]["final_mean_fitness"] for n in COMPARED)
         if a is not None and b is not None and b != 0:
             lines.append(f"Final mean fitness of {COMPARED[0]} is {(a - b) / abs(b) * 100:+.1f}% "
-                         f"relative to {COMPARED[1]} ({a:.4g} vs {b:.4g}).")
+                         f"relative to {COMPARED[1]} ({a:.4g} vs {b:.4g}){verdict('final_mean_fitness')}.")
     eff = summary["efficiency"]
     if eff:
         gen = eff["lamarckian_generation_reaching_it"]
@@ -105,17 +102,10 @@ def findings(summary: dict) -> list[str]:
     for name, percent in summary["learning_delta"]["percent_above_own_control"].items():
         if percent is not None and math.isfinite(percent):
             control = summary["learning_delta"]["control_of"][name]
-            lines.append(f"Mean learning delta of {name} is {percent:.0f}% higher than that of "
-                         f"its fixed-body control ({control}).")
+            key = paper_findings.CONTROL_ROWS[name][0]
+            lines.append(f"Mean learning delta of {name} (mean over runs) is {percent:.0f}% higher than that of "
+                         f"its fixed-body control ({control}){verdict(key)}.")
     return lines
-
-
-def method_text(summary: dict) -> str:
-    m = len(summary["tests"])
-    return (f"Tests: {TEST_METHOD}; p-values Bonferroni-corrected over the {m} tests reported "
-            f"(p × {m}, capped at 1; significance at 0.05 means p < {0.05 / max(m, 1):.3g} "
-            "uncorrected). Confidence intervals: sample mean ± t(0.975, n-1) × standard error "
-            "over runs.")
 
 
 BEST_ROBOTS_NOTE = ("The fittest members of each system's last generations (all runs pooled), with the bag "
@@ -155,9 +145,6 @@ def write_markdown(summary: dict, out: Path) -> None:
               "mean over runs (± the 95% CI where a system has two or more runs). Evaluations and wall "
               "seconds: of the last generation record, mean over runs; evaluations/s: their ratio, mean "
               "over runs.", ""]
-    if summary["tests"]:
-        parts += ["## Lamarckian vs Darwinian", "", markdown_table(TEST_HEADER, test_rows(summary)),
-                  "", method_text(summary), ""]
     parts += [f"- {line}" for line in findings(summary)]
     if summary.get("findings"):
         parts += ["", "## The paper's findings, one by one", "",
@@ -166,10 +153,6 @@ def write_markdown(summary: dict, out: Path) -> None:
                   "### Bodies at birth: the newborn and its brain parent", "",
                   markdown_table(paper_findings.INHERITANCE_HEADER, paper_findings.inheritance_rows(summary)), "",
                   paper_findings.INHERITANCE_NOTE]
-    if summary["morphology"]["trait_tests"]:
-        parts += ["", "## Traits of the final populations, Lamarckian vs Darwinian", "",
-                  markdown_table(report_morphology.TRAIT_TEST_HEADER,
-                                 report_morphology.trait_test_rows(summary))]
     if summary.get("best_robots"):
         before, commands, best = best_robots_how(summary)
         parts += ["", "## Best robots", "", report_best.markdown(summary["best_robots"]), "",
@@ -203,12 +186,8 @@ def contents(summary: dict) -> str:
     """The page's contents list: its sections and every figure."""
     esc = html.escape
     items = ["<li><a href='#what-this-shows'>What this shows</a></li>", "<li><a href='#systems'>Systems</a></li>"]
-    if summary["tests"]:
-        items.append("<li><a href='#tests'>Lamarckian vs Darwinian</a></li>")
     if summary.get("findings"):
         items.append("<li><a href='#findings'>The paper's findings, one by one</a></li>")
-    if summary["morphology"]["trait_tests"]:
-        items.append("<li><a href='#traits'>Traits of the final populations</a></li>")
     if summary.get("best_robots"):
         items.append("<li><a href='#best'>Best robots</a></li>")
     items += [f"<li><a href='#{esc(figure_id(f))}'>{esc(f['title'])}</a></li>" for f in summary["figures"]]
@@ -257,9 +236,6 @@ def write_html(summary: dict, out: Path) -> None:
              "<p>Final best / mean: of the last generation's population, mean over runs (± the 95% confidence "
              "interval where a system has two or more runs). Evaluations and wall seconds: of the last "
              "generation record, mean over runs.</p>"]
-    if summary["tests"]:
-        parts += ["<h2 id='tests'>Lamarckian vs Darwinian</h2>", html_table(TEST_HEADER, test_rows(summary)),
-                  f"<p>{esc(method_text(summary))}</p>"]
     if findings(summary):
         parts += ["<ul>"] + [f"<li>{esc(line)}</li>" for line in findings(summary)] + ["</ul>"]
     if summary.get("findings"):
@@ -271,13 +247,6 @@ def write_html(summary: dict, out: Path) -> None:
                   "<h3 id='inheritance'>Bodies at birth: the newborn and its brain parent</h3>",
                   html_table(paper_findings.INHERITANCE_HEADER, paper_findings.inheritance_rows(summary)),
                   f"<p>{esc(paper_findings.INHERITANCE_NOTE)}</p>"]
-    if summary["morphology"]["trait_tests"]:
-        parts += ["<h2 id='traits'>Traits of the final populations, Lamarckian vs Darwinian</h2>",
-                  html_table(report_morphology.TRAIT_TEST_HEADER,
-                             report_morphology.trait_test_rows(summary)),
-                  "<p>Welch's t-test (as the paper) and the two-sided Mann-Whitney U test on the "
-                  "traits of every member of the final populations, all runs pooled; Bonferroni "
-                  "over the 8 traits.</p>"]
     if summary.get("best_robots"):
         before, commands, best = best_robots_how(summary)
         parts += ["<h2 id='best'>Best robots</h2>", report_best.html_table(summary["best_robots"]),
