@@ -183,9 +183,10 @@ class Hotelling(unittest.TestCase):
         self.assertGreater(apart["distance"], together["distance"])
 
     def test_singular_covariance_is_not_distance_zero(self):
-        """Perfectly separated groups on a line: the pseudo-inverse gave D = 0."""
+        """Two groups on parallel lines, perfectly separated across them: the pseudo-inverse gave
+        D = 0 (the difference lies where the pooled covariance has no variance)."""
         a = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]])
-        result = findings.hotelling(a, a + 5.0)
+        result = findings.hotelling(a, a + np.array([1.0, -1.0]))
         self.assertTrue(result["singular"])
         self.assertTrue(math.isnan(result["distance"]))
 
