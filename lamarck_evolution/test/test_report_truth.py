@@ -36,6 +36,7 @@ from report_test_helpers import SCRIPTS, load_script, chromium  # noqa: E402
 CONFIG = Path(__file__).resolve().parents[2] / "config"
 # The figures drawn per generation with a band per system where it has two or more runs.
 BANDED = ("fitness_mean_max", "parents_vs_offspring", "learning_delta", "traits", "tree_distance_generations",
+          "inheritance_gain",
           "diversity")
 
 
