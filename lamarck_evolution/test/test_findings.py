@@ -288,6 +288,24 @@ class NoSpreadAndNoTwins(unittest.TestCase):
         self.assertEqual(findings.verdict_text(row), "not resolved: no spread between runs")
         self.assertTrue(math.isnan(row["p"]))
 
+    def test_seeds_of_one_system_only_are_counted_not_paired(self):
+        lam = {1: 0.50, 2: 0.61, 3: 0.42, 4: 0.58, 5: 0.9}
+        dar = {1: 0.31, 2: 0.40, 3: 0.30, 4: 0.45, 8: 0.2, 9: 0.25}
+        system = {"lamarckian": FakeSystem("lamarckian", [FakeRun(k, v) for k, v in lam.items()]),
+                  "darwinian": FakeSystem("darwinian", [FakeRun(k, v) for k, v in dar.items()])}
+        row = findings.two_sample("final_mean_fitness", "i", "Final mean fitness", "higher", findings.HIGHER,
+                                  system, "lamarckian", "darwinian", lambda run: run.value)
+        self.assertEqual(row["pairs"], 4)
+        self.assertEqual(row["unpaired"], {"lamarckian": 1, "darwinian": 2})
+        shared = [1, 2, 3, 4]
+        self.assertAlmostEqual(row["p"], scipy_stats.ttest_rel([lam[k] for k in shared],
+                                                               [dar[k] for k in shared]).pvalue, places=12)
+        self.assertAlmostEqual(row["p_independent"], scipy_stats.ttest_ind(list(lam.values()), list(dar.values()),
+                                                                           equal_var=False).pvalue, places=12)
+        self.assertEqual(row["runs"], {"lamarckian": 5, "darwinian": 6})
+        verdicts.resolve([row])
+        self.assertIn("3 unpaired left out", findings.finding_cells(row)[7])
+
     def test_one_run_per_system_gives_no_interval_and_no_test(self):
         system = {"lamarckian": FakeSystem("lamarckian", [FakeRun(1, 0.3)]),
                   "darwinian": FakeSystem("darwinian", [FakeRun(1, 0.2)])}

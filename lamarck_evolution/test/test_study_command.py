@@ -61,7 +61,7 @@ class StudyCommand(unittest.TestCase):
             self.assertIn(f"finished {mode} seed 1", self.first.stdout)
         summary = json.loads((self.out / "report" / "summary.json").read_text())
         self.assertEqual(sorted(summary["systems"]), ["darwinian", "lamarckian"])
-        self.assertEqual(len(summary["findings"]["rows"]), 19)
+        self.assertEqual(len(summary["findings"]["rows"]), 25)   # (iii) gain: 4 rows, (vii): 3
         self.assertTrue((self.out / "report" / "index.html").is_file())
         self.assertIn("report: ", self.first.stdout)
 
