@@ -10,7 +10,7 @@ import unittest
 from types import SimpleNamespace
 
 import numpy as np
-from lamarck_report import endpoints, findings, inference, power, verdicts
+from lamarck_report import endpoints, findings, inference, pca, power, verdicts
 from scipy import stats
 from statsmodels.stats.power import TTestIndPower, TTestPower
 
@@ -170,6 +170,9 @@ class Power(unittest.TestCase):
         raw = [findings.hotelling(rng.normal(0, 1, (8, 2)), rng.normal([1, 0], 1, (8, 2)))["d2"] for _ in range(2000)]
         self.assertAlmostEqual(np.mean(values), 1.0, delta=0.12)   # the true D^2; clipped at 0 only rarely
         self.assertGreater(np.mean(raw), 1.5)
+        paired = [power.unbiased_mahalanobis2_paired(
+            pca.hotelling_paired(rng.normal([1, 0], 1, (10, 2)))["d2"], 10, 2) for _ in range(2000)]
+        self.assertAlmostEqual(np.mean(paired), 1.0, delta=0.1)
 
 
 class Hotelling(unittest.TestCase):
@@ -181,6 +184,23 @@ class Hotelling(unittest.TestCase):
         self.assertLess(apart["p"], 1e-4)
         self.assertGreater(together["p"], 0.01)
         self.assertGreater(apart["distance"], together["distance"])
+
+    def test_statsmodels_two_sample_t2_is_the_formula(self):
+        rng = np.random.default_rng(8)
+        a, b = rng.normal(0, 1, (7, 2)), rng.normal(0.8, 1, (9, 2))
+        result = findings.hotelling(a, b)
+        t2 = 7 * 9 / 16 * result["d2"]
+        self.assertAlmostEqual(result["p"], stats.f.sf(t2 * 13 / (2 * 14), 2, 13), places=10)
+
+    def test_paired_t2_is_the_one_sample_formula(self):
+        # T^2 = n D_z^2 and (n - p) / (p (n - 1)) T^2 ~ F(p, n - p) (Hotelling 1931).
+        rng = np.random.default_rng(9)
+        differences = rng.normal([0.5, 0.2], 1, (8, 2))
+        result = pca.hotelling_paired(differences)
+        self.assertAlmostEqual(result["p"], stats.f.sf(6 / (2 * 7) * 8 * result["d2"], 2, 6), places=10)
+        self.assertAlmostEqual(power.hotelling_power(0.49, 12, 1, 0.05, paired=True),
+                               TTestPower().power(0.7, 12, 0.05), places=6)
+        self.assertTrue(pca.hotelling_paired(np.array([[1.0, 1.0], [2.0, 2.0], [3.0, 3.0], [4.0, 4.0]]))["singular"])
 
     def test_singular_covariance_is_not_distance_zero(self):
         """Two groups on parallel lines, perfectly separated across them: the pseudo-inverse gave

@@ -28,7 +28,8 @@ from .endpoints import (best_series, distance_fitness_correlation, diversity_cha
 from .findings_text import (FINDINGS_HEADER, INHERITANCE_HEADER, INHERITANCE_NOTE, finding_cells,  # noqa: F401
                             finding_rows, fmt, inheritance_rows, method_text, number, verdict_text)
 from .inheritance import inheritance
-from .morphology import TRAIT_TITLES, TRAITS, population_traits
+from .morphology import TRAIT_TITLES, TRAITS
+from .pca import hotelling, pca_row  # noqa: F401
 from .stats import final_best, final_mean, mean_ci
 from .verdicts import (AS_IN_PAPER, DIFFERS, HIGHER, LOWER, NOT_RESOLVED, NOT_TESTED, OPPOSITE,  # noqa: F401
                        PRIMARY, PRIMARY_ROWS, SAME, SECONDARY, method, resolve)
@@ -51,7 +52,6 @@ PAIRED = ("paired t-test of the per-seed differences (Wilcoxon signed-rank besid
 WELCH = "Welch's t-test, one value per run"
 ONE_SAMPLE = "one-sample t-test of mean = 0, one value per run"
 CONTRAST = "Welch-Satterthwaite t-test of the contrast of four system means, one value per run"
-HOTELLING = "Hotelling's T^2 of the runs' centroids on PC1 and PC2"
 NO_TWIN = "no inheritance twin in these bags"
 
 
@@ -253,80 +253,6 @@ def efficiency_row(systems: dict[str, System]) -> dict:
                   statistic=(f"mean best of {LAM} reaches {target:.4g}: {reached} ({interval}); "
                              f"per run, first generation {g:.3g} vs {h:.3g} for {DAR}"),
                   note="a run that never reaches the target counts as one generation past its last")
-    return result
-
-
-def hotelling(a: np.ndarray, b: np.ndarray) -> dict:
-    """Hotelling's two-sample T^2 of the rows of a and b: p, the Mahalanobis distance D of the
-    means with the pooled covariance and D^2; `singular` when the pooled covariance cannot be
-    inverted (no pseudo-inverse: it would call perfectly separated groups D = 0)."""
-    na, nb, dims = len(a), len(b), a.shape[1]
-    result = {"p": math.nan, "distance": math.nan, "d2": math.nan, "singular": False}
-    if na < 2 or nb < 2:
-        return result
-    difference = a.mean(axis=0) - b.mean(axis=0)
-    pooled = ((na - 1) * np.cov(a, rowvar=False) + (nb - 1) * np.cov(b, rowvar=False)) / (na + nb - 2)
-    pooled = np.atleast_2d(pooled)
-    if np.linalg.matrix_rank(pooled) < dims:
-        result["singular"] = True
-        return result
-    d2 = float(difference @ np.linalg.solve(pooled, difference))
-    result.update(d2=d2, distance=math.sqrt(max(0.0, d2)))
-    df2 = na + nb - dims - 1
-    if df2 >= 1:
-        t2 = na * nb / (na + nb) * d2
-        result["p"] = float(scipy_stats.f.sf(t2 * df2 / (dims * (na + nb - 2)), dims, df2))
-    return result
-
-
-def pca_row(systems: dict[str, System]) -> dict:
-    key, finding = "pca", "viii"
-    title = "PCA of the traits of the final populations"
-    paper = "the principal components of the eight traits do not separate the two systems"
-    if LAM not in systems or DAR not in systems:
-        return missing(key, finding, title, paper, SAME, HOTELLING, (LAM, DAR), systems)
-    per_run = {n: [population_traits(run, run.final) for run in systems[n].runs if run.final]
-               for n in (LAM, DAR)}
-    per_run = {n: [t for t in runs if t.size] for n, runs in per_run.items()}
-    if min(len(v) for v in per_run.values()) == 0:
-        return row(key, finding, title, paper, SAME, HOTELLING, verdict=NOT_TESTED,
-                   note="no traits recorded in one system's final populations")
-    data = np.vstack([t for runs in per_run.values() for t in runs])
-    spread = data.std(axis=0)
-    keep = spread > 0
-    if keep.sum() < 2:
-        return row(key, finding, title, paper, SAME, HOTELLING, verdict=NOT_TESTED,
-                   note="fewer than two traits vary")
-    centre = data[:, keep].mean(axis=0)
-    _, singular, axes = np.linalg.svd((data[:, keep] - centre) / spread[keep], full_matrices=False)
-    explained = singular ** 2 / np.sum(singular ** 2)
-
-    def centroids(runs):
-        return np.array([(((t[:, keep] - centre) / spread[keep]) @ axes[:2].T).mean(axis=0) for t in runs])
-
-    a, b = centroids(per_run[LAM]), centroids(per_run[DAR])
-    test = hotelling(a, b)
-    result = row(key, finding, title, paper, SAME, HOTELLING, power_kind=power.HOTELLING,
-                 values={LAM: {"centroid": a.mean(axis=0).tolist(), "runs": len(a)},
-                         DAR: {"centroid": b.mean(axis=0).tolist(), "runs": len(b)}},
-                 runs={LAM: len(a), DAR: len(b)}, p=test["p"], effect=test["distance"], effect_name="Mahalanobis D",
-                 d2_unbiased=power.unbiased_mahalanobis2(test["d2"], len(a), len(b), 2),
-                 explained=explained[:2].tolist(),
-                 statistic=(f"distance of the run centroids on PC1-PC2 ({explained[0] * 100:.0f}% + "
-                            f"{explained[1] * 100:.0f}% of the variance): D = {fmt(test['distance'])}"),
-                 note=f"D is biased upwards with few runs; the equivalence is the bootstrap share of D >= "
-                      f"{inf.EQUIVALENCE_BOUND}, a resample with a singular covariance counted as not equivalent")
-    if min(len(a), len(b)) < 2:
-        result["reason"] = inf.ONE_RUN
-    elif test["singular"]:
-        result["reason"] = inf.SINGULAR
-    else:
-        distances = inf.resample((a, b), lambda x, y: hotelling(x, y)["distance"])
-        # The p of "D < bound": the share of resamples at or beyond the bound, the degenerate ones
-        # (NaN: a singular covariance) among them, since they show no closeness.
-        far = np.sum(~(distances < inf.EQUIVALENCE_BOUND))
-        result.update(p_equivalence=float((far + 1) / (distances.size + 1)),
-                      effect_ci=inf.bca_interval((a, b), lambda x, y: hotelling(x, y)["distance"]))
     return result
 
 

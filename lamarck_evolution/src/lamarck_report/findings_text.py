@@ -41,7 +41,7 @@ def p_cell(r: dict) -> str:
     p = fmt(r.get("p_holm"))
     if number(r.get("p_equivalence_holm")):
         p += f"; equivalence {fmt(r['p_equivalence_holm'])}"
-    extra = [f"{name} {fmt(r.get(key))}" for key, name in (("p_wilcoxon", "Wilcoxon"), ("p_independent", "Welch"))
+    extra = [f"{name} {fmt(r.get(key))}" for key, name in (("p_wilcoxon", "Wilcoxon"), ("p_independent", "independent"))
              if number(r.get(key)) and r.get("pairs")]
     if extra:
         p += " (unadjusted: " + ", ".join(extra) + ")"

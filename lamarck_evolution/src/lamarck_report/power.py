@@ -20,7 +20,8 @@ POWER = 0.8
 MAX_RUNS = 1000
 MIN_RUNS = 2
 
-ONE_SAMPLE, PAIRED, TWO_SAMPLE, CONTRAST, HOTELLING = "one-sample", "paired", "two-sample", "contrast", "hotelling"
+ONE_SAMPLE, PAIRED, TWO_SAMPLE, CONTRAST = "one-sample", "paired", "two-sample", "contrast"
+HOTELLING, HOTELLING_PAIRED = "hotelling", "hotelling-paired"
 
 
 def smallest(power_at: Callable[[int], float], power: float) -> Optional[int]:
@@ -87,17 +88,27 @@ def unbiased_mahalanobis2(d2: float, na: int, nb: int, dims: int) -> float:
     return max(0.0, d2 * (total - dims - 3) / (total - 2) - dims * (1 / na + 1 / nb))
 
 
-def hotelling_power(d2: float, n: int, dims: int, alpha: float) -> float:
-    """Power of Hotelling's two-sample T^2 at alpha, n runs per system, true Mahalanobis D^2:
-    the noncentral F(dims, 2n - dims - 1) with noncentrality n / 2 x D^2."""
-    df2 = 2 * n - dims - 1
+def unbiased_mahalanobis2_paired(d2: float, n: int, dims: int) -> float:
+    """The same for one sample (seed-paired differences): T^2 = n D^2 and E[T^2] = (n - 1) /
+    (n - p - 2) x (p + n D^2) (the mean of the noncentral F), so this is unbiased (0 at least)."""
+    if n - dims - 2 <= 0 or not np.isfinite(d2):
+        return math.nan
+    return max(0.0, d2 * (n - dims - 2) / (n - 1) - dims / n)
+
+
+def hotelling_power(d2: float, n: int, dims: int, alpha: float, paired: bool = False) -> float:
+    """Power of Hotelling's T^2 at alpha, n runs per system, true Mahalanobis D^2: two samples,
+    the noncentral F(dims, 2n - dims - 1) with noncentrality n / 2 x D^2; paired (one sample of n
+    differences), F(dims, n - dims) with noncentrality n D^2."""
+    df2, noncentrality = (n - dims, n * d2) if paired else (2 * n - dims - 1, n / 2 * d2)
     if df2 < 1:
         return 0.0
     critical = stats.f.ppf(1 - alpha, dims, df2)
-    return float(stats.ncf.sf(critical, dims, df2, n / 2 * d2))
+    return float(stats.ncf.sf(critical, dims, df2, noncentrality))
 
 
-def runs_for_hotelling(d2: float, dims: int, alpha: float = ALPHA, power: float = POWER) -> Optional[int]:
+def runs_for_hotelling(d2: float, dims: int, alpha: float = ALPHA, power: float = POWER,
+                       paired: bool = False) -> Optional[int]:
     if not np.isfinite(d2) or d2 <= 0:
         return None
-    return smallest(lambda n: hotelling_power(d2, n, dims, alpha), power)
+    return smallest(lambda n: hotelling_power(d2, n, dims, alpha, paired), power)

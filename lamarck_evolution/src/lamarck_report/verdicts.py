@@ -90,10 +90,12 @@ def verdict_of(r: dict, alpha_power: float) -> dict:
         wanted = 1 if claim == HIGHER else -1
         return {"verdict": AS_IN_PAPER if np.sign(r["difference"]) == wanted else OPPOSITE,
                 "seeds_to_resolve": None}
-    if r["power_kind"] != power.HOTELLING and not (np.isfinite(r["effect"]) or np.isinf(r["effect"])):
+    multivariate = r["power_kind"] in (power.HOTELLING, power.HOTELLING_PAIRED)
+    size = r.get("d2_unbiased", math.nan) if multivariate else r["effect"]
+    if not (np.isfinite(size) or np.isinf(size)):
         return {**unresolved, "resolve_by": NO_EFFECT_SIZE}
     options = [("to show the difference", runs_to_detect(r, alpha_power))]
-    if claim in (DIFFERS, SAME) and r["power_kind"] != power.HOTELLING:
+    if claim in (DIFFERS, SAME) and not multivariate:
         options.append(("to show equivalence", power.runs_for_equivalence(r["effect"], r["power_kind"], alpha_power)))
     options = [(how, n) for how, n in options if n is not None]
     if not options:
@@ -103,8 +105,9 @@ def verdict_of(r: dict, alpha_power: float) -> dict:
 
 
 def runs_to_detect(r: dict, alpha: float):
-    if r["power_kind"] == power.HOTELLING:
-        return power.runs_for_hotelling(r.get("d2_unbiased", math.nan), 2, alpha)
+    if r["power_kind"] in (power.HOTELLING, power.HOTELLING_PAIRED):
+        return power.runs_for_hotelling(r.get("d2_unbiased", math.nan), r.get("dims", 2), alpha,
+                                        paired=r["power_kind"] == power.HOTELLING_PAIRED)
     return power.runs_to_detect(r["effect"], r["power_kind"], alpha)
 
 
