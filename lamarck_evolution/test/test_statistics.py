@@ -75,6 +75,12 @@ class Tests(unittest.TestCase):
                        inference.one_sample([0.05, 0.05])):
             self.assertEqual(result["reason"], inference.NO_SPREAD)
             self.assertTrue(math.isnan(result["p"]))
+        # Rounding is not spread: means at a module cap summed in another order.
+        rounded = [10.000000000000002, 10.0, 10.0]
+        self.assertEqual(inference.welch(rounded, [10.0, 10.0, 10.0])["reason"], inference.NO_SPREAD)
+        self.assertEqual(inference.paired(dict(enumerate(rounded)), {0: 10.0, 1: 10.0, 2: 10.0})["reason"],
+                         inference.NO_SPREAD)
+        self.assertTrue(math.isnan(inference.equivalence_independent(rounded, [10.0, 10.0, 10.0])))
         self.assertTrue(math.isnan(inference.equivalence_independent([10, 10, 10], [10, 10, 10])))
         self.assertTrue(math.isnan(inference.equivalence_paired({1: 10, 2: 10}, {1: 10, 2: 10})))
 

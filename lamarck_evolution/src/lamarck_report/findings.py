@@ -203,7 +203,7 @@ def contrast_row(key: str, finding: str, title: str, paper: str, systems: dict[s
 def contrast_test(groups: list[np.ndarray], difference: float) -> dict:
     variances = [g.var(ddof=1) / g.size for g in groups]
     se = math.sqrt(sum(variances))
-    if se == 0:
+    if inf.no_spread(math.sqrt(sum(g.var(ddof=1) for g in groups)), *groups):
         return {"reason": inf.NO_SPREAD}
     df = sum(variances) ** 2 / sum(v * v / (g.size - 1) for v, g in zip(variances, groups) if v > 0)
     sd, scale = inf.pooled_sd(*groups), math.sqrt(sum(1.0 / g.size for g in groups))

@@ -39,6 +39,15 @@ SINGULAR = "singular covariance"
 NO_PAIRS = "fewer than 2 seeds run by both systems"
 
 NAN_PAIR = [math.nan, math.nan]
+# A spread this small against the values' own size is rounding, not spread: means of one trait at
+# its module cap summed in different orders differ in the 16th digit, and a t-test of them would
+# call that difference certain.
+SPREAD_TOLERANCE = 1e-9
+
+
+def no_spread(sd: float, *groups: np.ndarray) -> bool:
+    scale = max([1.0] + [float(np.abs(g).max()) for g in groups if g.size])
+    return not sd > SPREAD_TOLERANCE * scale
 
 
 def finite(values: Iterable[Optional[float]]) -> np.ndarray:
@@ -120,7 +129,7 @@ def one_sample(a: Iterable[float]) -> dict:
     if n < 2:
         return empty(ONE_RUN, n=n, mean=mean, df=math.nan)
     sd = float(a.std(ddof=1))
-    if sd == 0:
+    if no_spread(sd, a):
         return empty(NO_SPREAD, n=n, mean=mean, df=n - 1)
     test = stats.ttest_1samp(a, 0.0)
     df, se = n - 1, sd / math.sqrt(n)
@@ -139,9 +148,13 @@ def welch(a: Iterable[float], b: Iterable[float]) -> dict:
     if a.size < 2 or b.size < 2:
         return empty(ONE_RUN, df=math.nan, **fields)
     va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
-    if va + vb == 0:
+    if no_spread(math.sqrt(a.var(ddof=1) + b.var(ddof=1)), a, b):
         return empty(NO_SPREAD, df=math.nan, **fields)
-    test = stats.ttest_ind(a, b, equal_var=False)
+    with warnings.catch_warnings():
+        # One system's runs may all agree (every run reached the target in generation 1): scipy
+        # warns of precision loss for that constant group, whose variance 0 is exact.
+        warnings.simplefilter("ignore", RuntimeWarning)
+        test = stats.ttest_ind(a, b, equal_var=False)
     df = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1))
     sd, scale = pooled_sd(a, b), math.sqrt(1 / a.size + 1 / b.size)
     pooled_df = a.size + b.size - 2
@@ -168,6 +181,8 @@ def paired(a: dict, b: dict) -> dict:
               "p_wilcoxon": math.nan}
     if len(seeds) < 2:
         return empty(NO_PAIRS, difference=float((x - y).mean()) if seeds else math.nan, **fields)
+    if no_spread(float((x - y).std(ddof=1)), x, y):    # the differences' spread against the values' size
+        return empty(NO_SPREAD, difference=float((x - y).mean()), df=len(seeds) - 1, **fields)
     test = one_sample(x - y)
     result = {**fields, **test, "difference": test["mean"]}
     if not test["reason"]:
@@ -190,7 +205,7 @@ def equivalence_independent(a: Iterable[float], b: Iterable[float], bound: float
     evidence that the systems are the same: a module cap gives it too)."""
     a, b = finite(a), finite(b)
     width = margin(a, b, bound)
-    if not np.isfinite(width) or width == 0:
+    if not np.isfinite(width) or no_spread(width / bound, a, b):
         return math.nan
     return float(ttost_ind(a, b, -width, width, usevar="unequal")[0])
 
@@ -200,7 +215,7 @@ def equivalence_paired(a: dict, b: dict, bound: float = EQUIVALENCE_BOUND) -> fl
     the pooled sd of the paired values; NaN when it cannot be made."""
     x, y, seeds = by_seed(a, b)
     width = margin(x, y, bound)
-    if len(seeds) < 2 or not np.isfinite(width) or width == 0 or np.std(x - y) == 0:
+    if len(seeds) < 2 or not np.isfinite(width) or no_spread(width / bound, x, y) or no_spread(np.std(x - y), x, y):
         return math.nan
     return float(ttost_paired(x, y, -width, width)[0])
 

@@ -91,14 +91,14 @@ def findings(summary: dict) -> list[str]:
         gen = eff["lamarckian_generation_reaching_it"]
         if gen is None:
             lines.append(f"The Lamarckian mean max fitness never reaches the Darwinian final "
-                         f"one ({eff['darwinian_final_mean_max_fitness']:.4g}).")
+                         f"one ({eff['darwinian_final_mean_max_fitness']:.4g}){verdict('efficiency')}.")
         else:
             lines.append(
                 f"The Lamarckian mean max fitness reaches the Darwinian final one "
                 f"({eff['darwinian_final_mean_max_fitness']:.4g}, generation "
                 f"{eff['darwinian_final_generation']}) at generation {gen}, after "
                 f"{eff['lamarckian_evaluations_by_then']:,.0f} evaluations per run against "
-                f"{eff['darwinian_final_evaluations']:,.0f}.")
+                f"{eff['darwinian_final_evaluations']:,.0f}{verdict('efficiency')}.")
     for name, percent in summary["learning_delta"]["percent_above_own_control"].items():
         if percent is not None and math.isfinite(percent):
             control = summary["learning_delta"]["control_of"][name]
