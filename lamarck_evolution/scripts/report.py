@@ -14,6 +14,7 @@ and the fitness scale. Writes into DIR:
     newborn_fitness_before.png     newborn fitness before learning per generation (box plots)
     parents_vs_offspring.png       newborns after learning vs their parents, per generation
     learning_delta.png             fitness after - before of the newborns (and vs fixed bodies)
+    inheritance_gain.png           the newborns' inheritance gain per generation (bags with twins)
     trajectories.png               paths of the best 20 robots of the last generation
     traits.png                     the eight morphological traits of the population per generation
     tree_distance_vs_fitness.png   newborns by tree edit distance to their fitter parent and fitness
@@ -23,7 +24,8 @@ and the fitness scale. Writes into DIR:
     best_robots.png                the best robots of each system, rendered by MuJoCo
     best_<system>.mp4              with --video: the best robot walking its recorded motion, with its
                                    path, the clock and its fitness
-    summary.md, summary.json       the table, the tests and everything the figures show
+    summary.md, summary.json       the table, the findings (every test of the report, over runs)
+                                   and everything the figures show
     index.html                     one page with all of it
 
 A figure the data cannot support (e.g. no trajectories recorded) is skipped with a note.

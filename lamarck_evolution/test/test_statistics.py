@@ -84,6 +84,15 @@ class Tests(unittest.TestCase):
         self.assertTrue(math.isnan(inference.equivalence_independent([10, 10, 10], [10, 10, 10])))
         self.assertTrue(math.isnan(inference.equivalence_paired({1: 10, 2: 10}, {1: 10, 2: 10})))
 
+    def test_contrast_reduces_to_welch(self):
+        """The contrast of four means (no library has it): with the two controls constant at 0 it
+        is Welch's test of the other two, so scipy's p and Welch's interval."""
+        a, c = np.array([0.5, 0.7, 0.65, 0.9]), np.array([0.3, 0.45, 0.2])
+        zero = np.zeros(3)
+        result = findings.contrast_test([a, zero, c, zero], float(a.mean() - c.mean()))
+        self.assertAlmostEqual(result["p"], stats.ttest_ind(a, c, equal_var=False).pvalue, places=12)
+        self.assertEqual(result["difference_ci"], inference.welch(a, c)["ci"])
+
     def test_paired_by_seed(self):
         a = {1: 0.5, 2: 0.9, 3: 0.4, 4: 0.8, 7: 2.0}
         b = {1: 0.3, 2: 0.6, 3: 0.35, 4: 0.5, 9: 0.1}
@@ -136,6 +145,14 @@ class Coverage(unittest.TestCase):
         self.assertAlmostEqual(hits / simulations, inference.BCA_COVERAGE, delta=0.04)
         self.assertEqual(inference.bca_interval((np.arange(3.0), np.arange(3.0)), lambda x, y: 0.0),
                          inference.NAN_PAIR)
+        # The report's interval is that BCa: scipy's, seeded, on the runs' indices.
+        a, b = rng.normal(0, 1, inference.BCA_MIN_RUNS), rng.normal(1, 1, inference.BCA_MIN_RUNS)
+        ours = inference.bca_interval((a, b), lambda x, y: x.mean() - y.mean())
+        direct = stats.bootstrap((a, b), lambda x, y: x.mean() - y.mean(), vectorized=False, method="BCa",
+                                 n_resamples=inference.BOOTSTRAP_REPLICATES,
+                                 random_state=np.random.default_rng(inference.BOOTSTRAP_SEED)).confidence_interval
+        self.assertAlmostEqual(ours[0], direct.low, delta=0.05)
+        self.assertAlmostEqual(ours[1], direct.high, delta=0.05)
 
 
 class Power(unittest.TestCase):

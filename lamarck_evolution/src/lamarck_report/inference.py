@@ -230,39 +230,38 @@ def holm(p_values: Sequence[float], alpha: float = ALPHA) -> list[float]:
     return adjusted.tolist()
 
 
+def on_indices(groups: Sequence[Sequence], statistic: Callable[..., float]) -> Callable[..., float]:
+    """statistic of the groups' members at resampled indices (scipy resamples the indices, so a
+    group may be a list of per-run records)."""
+    def value(*picked):
+        return statistic(*(g[p.astype(int)] if isinstance(g, np.ndarray) else [g[int(i)] for i in p]
+                           for g, p in zip(groups, picked)))
+    return value
+
+
+def scipy_bootstrap(groups: Sequence[Sequence], statistic: Callable[..., float], method: str):
+    """scipy.stats.bootstrap of statistic(*groups), each group's runs resampled on its own, seeded."""
+    indices = [np.arange(len(g)) for g in groups]
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)   # NaN replicates are counted by the caller
+        return stats.bootstrap(indices, on_indices(groups, statistic), vectorized=False, paired=False,
+                               method=method, n_resamples=BOOTSTRAP_REPLICATES, confidence_level=CONFIDENCE,
+                               random_state=np.random.default_rng(BOOTSTRAP_SEED))
+
+
 def bca_interval(groups: Sequence[Sequence], statistic: Callable[..., float]) -> list[float]:
-    """The seeded BCa bootstrap interval of statistic(*groups), each group resampled on its own;
-    a group is a sequence of per-run values or records (resampled by index). NaN with fewer than
-    BCA_MIN_RUNS runs in a group (its coverage is not known there) or when the statistic is
-    degenerate."""
+    """The seeded BCa bootstrap interval of statistic(*groups); NaN with fewer than BCA_MIN_RUNS
+    runs in a group (its coverage is not known there) or when the statistic is degenerate."""
     if any(len(g) < BCA_MIN_RUNS for g in groups):
         return NAN_PAIR
-    indices = [np.arange(len(g)) for g in groups]
-
-    def on_indices(*picked):
-        return statistic(*([g[int(i)] for i in p] if not isinstance(g, np.ndarray) else g[p.astype(int)]
-                           for g, p in zip(groups, picked)))
-
-    with np.errstate(all="ignore"):
-        try:
-            result = stats.bootstrap(indices, on_indices, vectorized=False, paired=False, method="BCa",
-                                     n_resamples=BOOTSTRAP_REPLICATES, confidence_level=CONFIDENCE,
-                                     random_state=np.random.default_rng(BOOTSTRAP_SEED))
-        except ValueError:
-            return NAN_PAIR
-    low, high = result.confidence_interval
+    try:
+        low, high = scipy_bootstrap(groups, statistic, "BCa").confidence_interval
+    except ValueError:
+        return NAN_PAIR
     return [float(low), float(high)] if np.isfinite(low) and np.isfinite(high) else NAN_PAIR
 
 
-def resample(groups: Sequence[Sequence], statistic: Callable[..., float],
-             replicates: int = BOOTSTRAP_REPLICATES, seed: int = BOOTSTRAP_SEED) -> np.ndarray:
-    """statistic(*resampled groups) over seeded resamplings of each group's runs with replacement."""
-    rng = np.random.default_rng(seed)
-    values = np.empty(replicates)
-    for k in range(replicates):
-        picked = []
-        for g in groups:
-            index = rng.integers(0, len(g), len(g))
-            picked.append(g[index] if isinstance(g, np.ndarray) else [g[i] for i in index])
-        values[k] = statistic(*picked)
-    return values
+def resample(groups: Sequence[Sequence], statistic: Callable[..., float]) -> np.ndarray:
+    """statistic(*resampled groups) over the seeded resamplings of each group's runs with
+    replacement (scipy's bootstrap distribution); NaN where the statistic is degenerate."""
+    return np.asarray(scipy_bootstrap(groups, statistic, "percentile").bootstrap_distribution, dtype=float)
