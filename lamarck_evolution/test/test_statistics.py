@@ -120,6 +120,31 @@ class Tests(unittest.TestCase):
         self.assertAlmostEqual(adjusted[3], 0.06)
 
 
+class RunIsTheUnit(unittest.TestCase):
+
+    def test_run_level_test_keeps_its_false_positives(self):
+        """Runs of 10 individuals with a within-run correlation of 0.2, 3 runs per system and no
+        difference: a test of the pooled individuals rejected in about 26% of the studies, the
+        test of the run means at most about 5%."""
+        rng = np.random.default_rng(12)
+        run_sd, individual_sd, runs, size, studies = math.sqrt(0.2), math.sqrt(0.8), 3, 10, 2000
+        pooled = run_level = 0
+        for _ in range(studies):
+            systems = [rng.normal(0, run_sd, (runs, 1)) + rng.normal(0, individual_sd, (runs, size)) for _ in "ab"]
+            pooled += stats.ttest_ind(systems[0].ravel(), systems[1].ravel()).pvalue < 0.05
+            run_level += inference.welch(systems[0].mean(axis=1), systems[1].mean(axis=1))["p"] < 0.05
+        self.assertGreater(pooled / studies, 0.2)
+        self.assertLess(run_level / studies, inference.ALPHA + 0.01)
+
+    def test_paired_equivalence_margin_is_in_units_of_g_z(self):
+        a = {1: 1.0, 2: 2.0, 3: 3.0, 4: 4.0}
+        b = {1: 1.1, 2: 1.9, 3: 3.05, 4: 4.1}
+        result = inference.paired(a, b)
+        x, y = np.array(list(a.values())), np.array(list(b.values()))
+        self.assertAlmostEqual(result["equivalence_bound_z"],
+                               0.5 * inference.pooled_sd(x, y) / np.std(x - y, ddof=1), places=12)
+
+
 class Coverage(unittest.TestCase):
     """What the intervals promise: 95%."""
 

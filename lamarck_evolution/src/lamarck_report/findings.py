@@ -107,7 +107,8 @@ def fill_comparison(result: dict, a: np.ndarray, b: np.ndarray, by_a: dict, by_b
                       effect_ci=matched["g_ci"], effect_name="Hedges' g_z (paired)",
                       difference=matched["difference"], difference_ci=matched["ci"], pairs=matched["pairs"],
                       unpaired={"a": matched["unpaired_a"], "b": matched["unpaired_b"]}, groups=1,
-                      power_kind=power.PAIRED, reason=matched["reason"])
+                      power_kind=power.PAIRED, reason=matched["reason"],
+                      equivalence_bound_z=matched.get("equivalence_bound_z", math.nan))
         if result["claim"] in (DIFFERS, SAME):
             result["p_equivalence"] = inf.equivalence_paired(by_a, by_b)
         return

@@ -184,7 +184,10 @@ def paired(a: dict, b: dict) -> dict:
     if no_spread(float((x - y).std(ddof=1)), x, y):    # the differences' spread against the values' size
         return empty(NO_SPREAD, difference=float((x - y).mean()), df=len(seeds) - 1, **fields)
     test = one_sample(x - y)
-    result = {**fields, **test, "difference": test["mean"]}
+    # The equivalence margin (bound x the pooled sd of the values) in units of the differences'
+    # sd, the unit of g_z: what the equivalence's power calculation needs.
+    bound_z = margin(x, y, EQUIVALENCE_BOUND) / float((x - y).std(ddof=1))
+    result = {**fields, **test, "difference": test["mean"], "equivalence_bound_z": bound_z}
     if not test["reason"]:
         # The signed-rank test's exact p (scipy picks it at these sizes); with zero differences
         # scipy drops them and warns that it falls back to the normal approximation, which it says.

@@ -71,7 +71,7 @@ def runs_for_equivalence(g: float, kind: str, alpha: float = ALPHA, power: float
     true effect is g: n = k (z(1 - alpha) + z(1 - beta / 2))^2 / (bound - |g|)^2 (k = 2 for two
     systems, 1 for one sample or pairs; Chow, Shao and Wang 2008, sec. 3.2). None when |g| is
     not below the bound or n > MAX_RUNS."""
-    if not np.isfinite(g) or abs(g) >= bound:
+    if not np.isfinite(g) or not np.isfinite(bound) or abs(g) >= bound:
         return None
     k = 2 if kind == TWO_SAMPLE else 1
     z = stats.norm.ppf(1 - alpha) + stats.norm.ppf(1 - (1 - power) / 2)

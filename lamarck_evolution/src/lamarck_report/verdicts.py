@@ -96,7 +96,12 @@ def verdict_of(r: dict, alpha_power: float) -> dict:
         return {**unresolved, "resolve_by": NO_EFFECT_SIZE}
     options = [("to show the difference", runs_to_detect(r, alpha_power))]
     if claim in (DIFFERS, SAME) and not multivariate:
-        options.append(("to show equivalence", power.runs_for_equivalence(r["effect"], r["power_kind"], alpha_power)))
+        # A paired row's margin in units of its g_z; otherwise the bound in pooled sd, the unit of g.
+        bound = inf.EQUIVALENCE_BOUND
+        if r["power_kind"] == power.PAIRED:
+            bound = r.get("equivalence_bound_z", bound)
+        equivalence = power.runs_for_equivalence(r["effect"], r["power_kind"], alpha_power, bound=bound)
+        options.append(("to show equivalence", equivalence))
     options = [(how, n) for how, n in options if n is not None]
     if not options:
         return {**unresolved, "resolve_by": NO_STUDY}
