@@ -289,5 +289,22 @@ class WithinGenerations(unittest.TestCase):
         self.assertAlmostEqual(endpoints.distance_fitness_correlation(run), expected, places=12)
 
 
+class SeveralSystemsTogether(unittest.TestCase):
+
+    def test_one_value_per_seed_the_mean_of_its_systems(self):
+        # Two systems of three seeds: tested together, the three seeds' means, not six runs as if
+        # independent (the systems of one seed share generation 0).
+        values = {"lamarckian": [0.1, 0.3, 0.2], "darwinian": [0.3, 0.1, 0.6]}
+        systems = {name: SimpleNamespace(runs=[SimpleNamespace(seed=s + 1, value=v) for s, v in enumerate(vs)])
+                   for name, vs in values.items()}
+        row = findings.one_group("gain", "iii", "together", "", verdicts.HIGHER, systems,
+                                 ("lamarckian", "darwinian"), lambda run: run.value, lambda values: "")
+        seeds = np.array([0.2, 0.2, 0.4])
+        self.assertEqual(row["seeds"], 3)
+        self.assertAlmostEqual(row["p"], stats.ttest_1samp(seeds, 0.0).pvalue, places=12)
+        self.assertAlmostEqual(row["p_wilcoxon"], stats.wilcoxon(seeds).pvalue, places=12)
+        self.assertAlmostEqual(row["difference"], seeds.mean(), places=12)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -154,16 +154,25 @@ def one_group(key: str, finding: str, title: str, paper: str, claim: str, system
               names: Sequence[str], value: Callable[[Run], float], describe: Callable[..., str],
               others: Sequence[str] = (), absent_note: str = "no value in these runs") -> dict:
     """A row on one value per run of the runs of `names` (one system, or several together)
-    against 0 (e.g. a change, a correlation or a gain); `others` are shown beside it, untested."""
+    against 0 (e.g. a change, a correlation or a gain); `others` are shown beside it, untested.
+    Several systems together are tested one value per seed, the mean of that seed's runs of
+    them: the systems of one seed share generation 0, so their runs are not independent."""
     if any(n not in systems for n in names):
         return missing(key, finding, title, paper, claim, ONE_SAMPLE, names, systems)
     per_system = {n: inf.finite(value(run) for run in systems[n].runs) for n in names}
-    a = np.concatenate(list(per_system.values()))
+    by_seed: dict[int, list[float]] = {}
+    for n in names:
+        for run in systems[n].runs:
+            v = value(run)
+            if math.isfinite(v):
+                by_seed.setdefault(run.seed, []).append(v)
+    a = np.array([float(np.mean(by_seed[seed])) for seed in sorted(by_seed)], dtype=float)
     result = row(key, finding, title, paper, claim, ONE_SAMPLE, groups=1, power_kind=power.ONE_SAMPLE,
                  values={n: summarise(v) for n, v in per_system.items()},
                  runs={n: int(v.size) for n, v in per_system.items()})
     if len(names) > 1:
         result["values"]["together"] = summarise(a)
+        result["seeds"] = int(a.size)
     for other in others:
         if other in systems:
             result["values"][other] = summarise(inf.finite(value(run) for run in systems[other].runs))
@@ -171,8 +180,9 @@ def one_group(key: str, finding: str, title: str, paper: str, claim: str, system
         result.update(verdict=NOT_TESTED, note=absent_note)
         return result
     test = inf.one_sample(a)
-    result.update(p=test["p"], effect=test["g"], effect_ci=test["g_ci"], difference=test["mean"],
-                  difference_ci=test["ci"], reason=test["reason"], statistic=describe(result["values"]))
+    result.update(p=test["p"], p_wilcoxon=test.get("p_wilcoxon", math.nan), effect=test["g"], effect_ci=test["g_ci"],
+                  difference=test["mean"], difference_ci=test["ci"], reason=test["reason"],
+                  statistic=describe(result["values"]))
     return result
 
 

@@ -122,7 +122,8 @@ def empty(reason: str, **fields) -> dict:
 
 def one_sample(a: Iterable[float]) -> dict:
     """Two-sided one-sample t-test of mean = 0: the mean with its t interval, Hedges' g
-    (mean / sd, times J(n - 1)) with its noncentral-t interval."""
+    (mean / sd, times J(n - 1)) with its noncentral-t interval, and the Wilcoxon signed-rank
+    test's p beside it."""
     a = finite(a)
     n = int(a.size)
     mean = float(a.mean()) if n else math.nan
@@ -133,9 +134,11 @@ def one_sample(a: Iterable[float]) -> dict:
         return empty(NO_SPREAD, n=n, mean=mean, df=n - 1)
     test = stats.ttest_1samp(a, 0.0)
     df, se = n - 1, sd / math.sqrt(n)
+    signed_rank = float(stats.wilcoxon(a).pvalue) if np.any(a != 0) else math.nan
     return {"n": n, "mean": mean, "df": df, "p": float(test.pvalue), "t": float(test.statistic),
             "ci": t_interval(mean, se, df), "g": mean / sd * hedges_j(df),
-            "g_ci": g_interval(float(test.statistic), df, 1 / math.sqrt(n)), "reason": ""}
+            "g_ci": g_interval(float(test.statistic), df, 1 / math.sqrt(n)), "p_wilcoxon": signed_rank,
+            "reason": ""}
 
 
 def welch(a: Iterable[float], b: Iterable[float]) -> dict:
