@@ -31,7 +31,7 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 add_library(lamarck_evolution_ros src/run_record.cpp src/bag_repair.cpp src/evolver.cpp src/evolver_learning.cpp
-  src/replay_source.cpp src/replay_scene.cpp)
+  src/learner_reports.cpp src/replay_source.cpp src/replay_scene.cpp)
 target_link_libraries(lamarck_evolution_ros ${catkin_LIBRARIES} BZip2::BZip2 mujoco::mujoco)
 add_dependencies(lamarck_evolution_ros ${catkin_EXPORTED_TARGETS})
 
@@ -70,6 +70,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_progress_display.py)
   catkin_add_nosetests(test/test_findings.py)
   catkin_add_nosetests(test/test_summaries.py)
+  catkin_add_nosetests(test/test_statistics.py)
   # Starts real runs through scripts/run_study.sh (the repository's, beside the package).
   catkin_add_nosetests(test/test_study_command.py)
   catkin_add_nosetests(test/test_body_variation.py)

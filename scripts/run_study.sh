@@ -29,12 +29,10 @@
 # breed their initial population from the seed alone), so runs are independent and their order
 # is free.
 #
-# The evolver's deadline for a Learn call is at least S seconds (--learn-deadline-floor, default
-# 14400; the evolver's own floor is 60 s): while the first calls timed are learnings of bodies
-# without hinges, which end at once, the deadline is that floor, a real learning waiting behind
-# others in a learner of one or two threads outlasts it, and it is sent again and done twice. On
-# one machine a crashed learner fails its calls at once and is restarted, so a long deadline only
-# delays noticing a learner that hangs.
+# A Learn call's deadline runs from when its learner starts it (the learner names the requests it
+# serves), so a wait in a learner's queue is no fault and nothing is learned twice; a learner that
+# hangs falls silent and is noticed within the evolver's ~learn_silence_limit (60 s).
+# --learn-deadline-floor S sets the evolver's ~learn_deadline_floor (its own default: 60 s).
 #
 # Resumable: a bag whose run finished (all its generations recorded, the same mode, seed and
 # configuration) is skipped; an unfinished one is resumed by the evolver; so after a crash or
@@ -83,7 +81,7 @@ expand_seeds() {
 config="$(realpath "$1")" || usage
 out="$(realpath -m "$2")"
 shift 2
-seeds="" systems="$ALL_SYSTEMS" summaries="" parallel=1 threads=0 max_in_flight=2 deadline_floor=14400 report_args=()
+seeds="" systems="$ALL_SYSTEMS" summaries="" parallel=1 threads=0 max_in_flight=2 deadline_floor="" report_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds="${2:-}"; shift 2 ;;
@@ -103,7 +101,7 @@ mapfile -t seed_list < <(expand_seeds "$seeds")
 [[ "$parallel" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --parallel must be a positive number" >&2; exit 2; }
 [[ "$threads" =~ ^[0-9]+$ ]] || { echo "run_study.sh: --threads must be a number (0: all cores)" >&2; exit 2; }
 [[ "$max_in_flight" =~ ^[0-9]+$ ]] || { echo "run_study.sh: --max-in-flight must be a number (0: a generation)" >&2; exit 2; }
-[[ "$deadline_floor" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --learn-deadline-floor must be a positive number of seconds" >&2; exit 2; }
+[ -z "$deadline_floor" ] || [[ "$deadline_floor" =~ ^[1-9][0-9]*$ ]] || { echo "run_study.sh: --learn-deadline-floor must be a positive number of seconds" >&2; exit 2; }
 for system in $systems; do
   [[ " $ALL_SYSTEMS " == *" $system "* ]] || { echo "run_study.sh: unknown system '$system' (one of $ALL_SYSTEMS)" >&2; exit 2; }
 done
@@ -303,7 +301,7 @@ free_port() {
 }
 
 # run_one MODE SEED PORT (in the background): one run under a master of its own on PORT, with the
-# evolver's Learn deadline floor raised to --learn-deadline-floor before the launch starts it.
+# evolver's Learn deadline floor set to --learn-deadline-floor, when given, before the launch.
 # Its exit status is roslaunch's. SIGTERM stops the launch (its bag stays resumable), then the
 # master.
 run_one() {
@@ -314,7 +312,11 @@ run_one() {
   trap 'if [ -n "$launch" ]; then kill -TERM "$launch" 2>/dev/null; wait "$launch" 2>/dev/null; fi
         kill -TERM "$core" 2>/dev/null; wait "$core" 2>/dev/null; exit 143' TERM
   for tries in $(seq 1 150); do
-    rosparam set "/${mode}_${seed}/evolver/learn_deadline_floor" "$deadline_floor" 2> /dev/null && break
+    if [ -n "$deadline_floor" ]; then
+      rosparam set "/${mode}_${seed}/evolver/learn_deadline_floor" "$deadline_floor" 2> /dev/null && break
+    else
+      rosparam get /rosdistro > /dev/null 2>&1 && break  # the master is up
+    fi
     [ "$tries" -lt 150 ] || { echo "run_study.sh: the master on port $port did not come up"; kill -TERM "$core"; exit 1; }
     sleep 0.2
   done

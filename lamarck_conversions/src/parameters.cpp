@@ -44,11 +44,12 @@ lamarck::DispatchSettings readDeadlines(const ros::NodeHandle& nh, const std::st
   nh.param(prefix + "deadline_factor", s.deadline_factor, s.deadline_factor);
   nh.param(prefix + "deadline_floor", s.deadline_floor, s.deadline_floor);
   nh.param(prefix + "first_deadline", s.first_deadline, s.first_deadline);
+  nh.param(prefix + "silence_limit", s.silence_limit, s.silence_limit);
   nh.param("probe_period", s.probe_period, s.probe_period);
   if (!(s.deadline_factor >= 1.0) || !(s.deadline_floor > 0.0) || !(s.first_deadline > 0.0) ||
-      !(s.probe_period > 0.0)) {
+      !(s.silence_limit > 0.0) || !(s.probe_period > 0.0)) {
     throw std::runtime_error("~" + prefix + "deadline_factor must be at least 1, ~" + prefix + "deadline_floor, ~" +
-                             prefix + "first_deadline and ~probe_period positive");
+                             prefix + "first_deadline, ~" + prefix + "silence_limit and ~probe_period positive");
   }
   return s;
 }

@@ -224,7 +224,20 @@ LearnDispatcher& Evolver::learners() {
       }
       return responses;
     };
-    server.probe = [name]() { return ros::service::exists(name, false); };
+    // A frozen learner still accepts connections (the kernel does): one that has a heartbeat
+    // answers again only once it beats again.
+    const std::shared_ptr<const LearnerReports> reports = learner_reports_;
+    const double silence = dispatch_.silence_limit;
+    server.probe = [name, reports, silence]() {
+      const std::optional<LearnerReports::TimePoint> heard = reports->lastHeard(name);
+      const bool beats =
+          !heard || std::chrono::duration<double>(lamarck::DispatchClock::now() - *heard).count() < silence;
+      return beats && ros::service::exists(name, false);
+    };
+    server.started = [name, reports](const std::vector<LearnJob>& jobs) {
+      return reports->started(name, jobs.front()->request_key);
+    };
+    server.last_heard = [name, reports]() { return reports->lastHeard(name); };
     servers.push_back(std::move(server));
   }
   learners_dispatcher_ = std::make_unique<LearnDispatcher>(
@@ -238,6 +251,9 @@ bool Evolver::waitForOpenCalls(double timeout) const {
 
 void Evolver::countEvaluations(const std::string& learner, const lamarck_msgs::EvaluationCount& msg) {
   const std::lock_guard<std::mutex> lock(counts_mutex_);
+  // The learner's heartbeat, and the requests it has started (a Learn call's deadline runs from
+  // then: a wait in the learner's queue is not a fault).
+  learner_reports_->heard(learner, msg.started, lamarck::DispatchClock::now());
   const auto [last, first] = last_counts_.try_emplace(learner, msg.evaluations);
   if (first) {
     return;

@@ -13,7 +13,7 @@
 namespace lamarck_evolution {
 
 LearnJob Evolver::learnRequest(std::uint32_t id, const std::vector<double>& weights, double motion_rate,
-                               bool evaluate_only) const {
+                               bool evaluate_only, const std::string& purpose) const {
   auto job = std::make_shared<lamarck_msgs::Learn::Request>();
   job->settings = settings_;
   job->settings_digest = settings_digest_;
@@ -23,6 +23,8 @@ LearnJob Evolver::learnRequest(std::uint32_t id, const std::vector<double>& weig
   job->task = lamarck_conversions::taskToMsg(config_.task);
   job->motion_rate = motion_rate;
   job->evaluate_only = evaluate_only;
+  // Unique among this evolver's open requests: the learner names it while it serves it.
+  job->request_key = ros::this_node::getName() + "/" + std::to_string(id) + "/" + purpose;
   return job;
 }
 
@@ -50,7 +52,8 @@ bool Evolver::reevaluateSurvivors() {
   std::vector<LearnJob> jobs;
   for (std::uint32_t id : todo) {
     // The brain it lives with: the learned one (the inherited one when it was not learned).
-    jobs.push_back(learnRequest(id, evolution_->individual(id).result.weights, 0.0, true));
+    jobs.push_back(learnRequest(id, evolution_->individual(id).result.weights, 0.0, true,
+                                "reevaluated_in_generation_" + std::to_string(generation)));
   }
   bool failed = false;
   LearnDispatcher::Hooks hooks;
@@ -118,10 +121,10 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
   jobs.reserve(2 * todo.size());
   for (std::uint32_t id : todo) {
     const lamarck::Individual& born = evolution_->individual(id);
-    jobs.push_back(learnRequest(id, born.inherited, config_.recording.motion_rate, false));
+    jobs.push_back(learnRequest(id, born.inherited, config_.recording.motion_rate, false, "learning"));
     what.push_back({id, false});
     if (born.hasTwin()) {
-      jobs.push_back(learnRequest(id, born.twin, 0.0, true));
+      jobs.push_back(learnRequest(id, born.twin, 0.0, true, "twin"));
       what.push_back({id, true});
     }
   }

@@ -3,6 +3,8 @@
 // are taken from the node's own working directory (roslaunch's: ~/.ros).
 #include <ros/ros.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -16,7 +18,8 @@ constexpr const char* kUsage =
     "usage: rosrun lamarck_evolution evolver _config:=FILE _mode:=MODE _seed:=N _bag:=RUN.bag _learners:=[NS/learn]\n"
     "Runs one evolution (mode lamarckian, darwinian, fixed_body_lamarckian or fixed_body_darwinian) on the\n"
     "given learners and records it in the bag. Other parameters: ~working_dir (relative paths are taken from\n"
-    "it), ~max_in_flight, ~learn_deadline_factor, ~learn_deadline_floor, ~learn_first_deadline, ~probe_period,\n"
+    "it), ~max_in_flight, ~learn_deadline_factor, ~learn_deadline_floor, ~learn_first_deadline,\n"
+    "~learn_silence_limit, ~probe_period,\n"
     "~progress_min_interval, ~progress_max_interval, ~master_probe_period, ~open_call_wait. See\n"
     "lamarck_evolution/evolver.hpp.\n";
 
@@ -50,13 +53,20 @@ int main(int argc, char** argv) {
     // Wind down before roscpp does: no master probe, spinner callback or Learn call may still be
     // inside roscpp while ros::shutdown() tears its connections down.
     master.reset();
-    if (!evolver->waitForOpenCalls(open_call_wait)) {
+    const bool calls_closed = evolver->waitForOpenCalls(open_call_wait);
+    if (!calls_closed) {
       ROS_WARN("evolver: Learn calls still open after %g s (~open_call_wait); their results are not needed",
                open_call_wait);
     }
     evolver.reset();  // its bag closed, its publisher unadvertised
     spinner.stop();
     ros::shutdown();
+    if (!calls_closed) {
+      // A call to a frozen learner may still be inside roscpp: ending without the static
+      // destructors keeps it from meeting a roscpp torn down under it. The bag is closed.
+      std::fflush(nullptr);
+      std::_Exit(complete ? 0 : 1);
+    }
     return complete ? 0 : 1;
   } catch (const std::exception& e) {
     ROS_FATAL("evolver: %s", e.what());

@@ -89,6 +89,8 @@ class Summaries(unittest.TestCase):
         self.assertEqual(doc["evaluations"], run.final.evaluations)
         self.assertEqual(doc["wall_seconds"], run.final.wall_seconds)
         self.assertEqual(len(doc["config_digest"]), 64)
+        self.assertAlmostEqual(doc["values"]["final_mean_fitness"], run.final.mean_fitness, places=12)
+        self.assertIn("inheritance_gain", doc["values"])
         self.assertLess((self.dir / (bag.stem + ".json")).stat().st_size, 64 * 1024)
 
     def test_timing_aside_two_summaries_of_one_run_are_equal(self):

@@ -80,6 +80,15 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   }
   counts_ = nh.advertise<lamarck_msgs::EvaluationCount>("evaluations_done", 1, true);
   publishCount(true);
+  heartbeat_ = std::thread([this]() {
+    std::unique_lock<std::mutex> lock(heartbeat_mutex_);
+    while (
+        !heartbeat_stop_.wait_for(lock, std::chrono::duration<double>(count_period_), [this]() { return stopping_; })) {
+      if (ros::ok()) {
+        publishCount(false);
+      }
+    }
+  });
   service_ = nh.advertiseService("learn", &Learner::learn, this);
   std::string list;
   for (const auto& s : servers_) {
@@ -198,6 +207,15 @@ void fail(lamarck_msgs::Learn::Response& res, std::uint8_t failure, const std::s
 
 }  // namespace
 
+Learner::~Learner() {
+  {
+    const std::lock_guard<std::mutex> lock(heartbeat_mutex_);
+    stopping_ = true;
+  }
+  heartbeat_stop_.notify_all();
+  heartbeat_.join();
+}
+
 void Learner::publishCount(bool now) {
   const std::lock_guard<std::mutex> lock(count_mutex_);
   const ros::WallTime time = ros::WallTime::now();
@@ -208,13 +226,25 @@ void Learner::publishCount(bool now) {
   lamarck_msgs::EvaluationCount msg;
   msg.evaluations = evaluations_done_;
   msg.open_requests = open_requests_;
+  msg.started.assign(started_.begin(), started_.end());
   counts_.publish(msg);
 }
 
 bool Learner::learn(lamarck_msgs::Learn::Request& req, lamarck_msgs::Learn::Response& res) {
   ++open_requests_;
+  if (!req.request_key.empty()) {
+    {
+      const std::lock_guard<std::mutex> lock(count_mutex_);
+      started_.insert(req.request_key);
+    }
+    publishCount(true);  // its caller's deadline runs from now
+  }
   learnRequest(req, res);
   --open_requests_;
+  if (!req.request_key.empty()) {
+    const std::lock_guard<std::mutex> lock(count_mutex_);
+    started_.erase(started_.find(req.request_key));
+  }
   publishCount(true);  // the request's last pieces, and one request fewer
   return true;
 }

@@ -413,3 +413,138 @@ TEST(CallTimes, ADeadlineIsNeverBelowTheFloorAndOnlyRecentCallsCount) {
   times.record(90.0, 3, 1);
   EXPECT_DOUBLE_EQ(times.deadlineFor(5, 1), 4.0 * 30.0 * 5.0);
 }
+
+namespace {
+
+/// A server with a queue of its own, as a learner serving one request at a time: calls are
+/// accepted at once and wait for its one worker. Jobs below kQuickJobs end at once, as the
+/// learnings of bodies without hinges do, the others take `work`. It reports when each job's work began and that
+/// it is alive, unless it is frozen (then neither its work nor its heartbeat goes on).
+constexpr int kQuickJobs = 4;
+
+struct QueueingServer {
+  std::chrono::milliseconds work{80};
+  std::mutex worker;  // one job at a time
+  std::mutex mutex;   // the fields below
+  std::map<int, lamarck::DispatchClock::time_point> began;
+  std::map<int, int> computed;  // job -> how often its work was done
+  std::atomic<bool> frozen{false};
+  std::optional<lamarck::DispatchClock::time_point> silent_since;
+
+  std::vector<long> call(const std::vector<int>& work_of_call) {
+    const std::lock_guard<std::mutex> one_at_a_time(worker);
+    while (frozen) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      began[work_of_call.front()] = lamarck::DispatchClock::now();
+      ++computed[work_of_call.front()];
+    }
+    if (work_of_call.front() >= kQuickJobs) {
+      std::this_thread::sleep_for(work);
+    }
+    return {square(work_of_call.front())};
+  }
+
+  Dispatcher::Server server(bool reports) {
+    Dispatcher::Server s;
+    s.name = "queueing";
+    s.concurrent_calls = 8;  // sent more than it serves at once
+    s.call = [this](const std::vector<int>& w) { return call(w); };
+    s.probe = []() { return true; };
+    if (reports) {
+      s.started = [this](const std::vector<int>& w) -> std::optional<lamarck::DispatchClock::time_point> {
+        const std::lock_guard<std::mutex> lock(mutex);
+        const auto found = began.find(w.front());
+        if (found == began.end()) {
+          return std::nullopt;
+        }
+        return found->second;
+      };
+      s.last_heard = [this]() -> std::optional<lamarck::DispatchClock::time_point> {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (frozen) {
+          if (!silent_since) {
+            silent_since = lamarck::DispatchClock::now();
+          }
+          return silent_since;
+        }
+        return lamarck::DispatchClock::now();
+      };
+    }
+    return s;
+  }
+
+  int mostComputed() {
+    const std::lock_guard<std::mutex> lock(mutex);
+    int most = 0;
+    for (const auto& [job, count] : computed) {
+      most = std::max(most, count);
+    }
+    return most;
+  }
+};
+
+DispatchSettings queueSettings() {
+  DispatchSettings s = quickSettings();
+  // Longer than a slow job's work (80 ms), shorter than the wait of the last of the four slow
+  // jobs in the queue (at least 3 x 80 ms). Timed from when a call is sent, a queued job takes
+  // longer than the one before it, so a deadline of 1 times the slowest time measured is missed
+  // by the next queued one.
+  s.first_deadline = 0.2;
+  s.deadline_floor = 0.2;
+  s.deadline_factor = 1.0;
+  s.silence_limit = 0.3;
+  return s;
+}
+
+}  // namespace
+
+TEST(WorkDispatcher, WithoutReportsAWaitInTheServersQueueIsTakenForAFault) {
+  // What the reports below prevent: the queued calls miss deadlines meant for the work alone,
+  // and their jobs are sent and done again.
+  QueueingServer queueing;
+  Dispatcher d({queueing.server(false)}, queueSettings());
+  EXPECT_EQ(d.run(jobs(8)).results, expected(8));
+  EXPECT_GT(reportOf(d, "queueing").failures, 0);
+  EXPECT_TRUE(d.waitForCalls(10.0));
+  EXPECT_GT(queueing.mostComputed(), 1);
+}
+
+TEST(WorkDispatcher, AQueuedCallHasNoDeadlineWhileItsServerIsHeardFrom) {
+  QueueingServer queueing;
+  Dispatcher d({queueing.server(true)}, queueSettings());
+  EXPECT_EQ(d.run(jobs(8)).results, expected(8));
+  EXPECT_EQ(reportOf(d, "queueing").failures, 0);
+  EXPECT_EQ(queueing.mostComputed(), 1);  // no job sent twice
+  // Timed from the start of each job's work, not from when it was sent: about one job's time.
+  EXPECT_LT(d.secondsPerJob(), 0.3);
+}
+
+TEST(WorkDispatcher, ASilentServerMissesTheDeadlinesOfAllItsCalls) {
+  QueueingServer queueing;
+  queueing.frozen = true;  // as a learner stopped with SIGSTOP: no work, no heartbeat
+  FakeServer other{"other"};
+  DispatchSettings settings = queueSettings();
+  settings.first_deadline = 600.0;  // only its silence can end its calls
+  Dispatcher d({queueing.server(true), other.server(1)}, settings);
+  EXPECT_EQ(d.run(jobs(6)).results, expected(6));
+  EXPECT_TRUE(reportOf(d, "queueing").aside);
+  EXPECT_EQ(jobsDoneBy(d, "other"), 6);
+  queueing.frozen = false;
+  EXPECT_TRUE(d.waitForCalls(10.0));
+}
+
+TEST(WorkDispatcher, CallsGoToTheServersInTurn) {
+  FakeServer a{"a"};
+  FakeServer b{"b"};
+  a.delay = b.delay = std::chrono::milliseconds(50);
+  Dispatcher::Server sa = a.server(1);
+  Dispatcher::Server sb = b.server(1);
+  sa.concurrent_calls = sb.concurrent_calls = 4;
+  Dispatcher d({sa, sb}, quickSettings());
+  EXPECT_EQ(d.run(jobs(4)).results, expected(4));
+  EXPECT_EQ(a.calls, 2);
+  EXPECT_EQ(b.calls, 2);
+}

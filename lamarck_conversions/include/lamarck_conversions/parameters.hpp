@@ -26,7 +26,8 @@ std::vector<std::string> splitNameList(const std::string& text);
 std::string siblingName(const std::string& name, const std::string& sibling);
 
 /// The deadlines of a dispatcher: parameters <prefix>deadline_factor, <prefix>deadline_floor,
-/// <prefix>first_deadline and probe_period, each keeping its value in `defaults` when not set.
+/// <prefix>first_deadline, <prefix>silence_limit and probe_period, each keeping its value in
+/// `defaults` when not set.
 /// Throws std::runtime_error naming them when the factor is below 1 or a period not positive.
 lamarck::DispatchSettings readDeadlines(const ros::NodeHandle& nh, const std::string& prefix,
                                         lamarck::DispatchSettings defaults);

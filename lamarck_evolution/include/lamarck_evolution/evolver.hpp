@@ -13,12 +13,14 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lamarck_core/config.hpp"
 #include "lamarck_core/evolution.hpp"
 #include "lamarck_core/work_dispatcher.hpp"
+#include "lamarck_evolution/learner_reports.hpp"
 #include "lamarck_evolution/run_record.hpp"
 
 namespace lamarck_evolution {
@@ -35,7 +37,10 @@ using LearnDispatcher = lamarck::WorkDispatcher<LearnJob, lamarck_msgs::Learn::R
 class Evolver {
  public:
   /// ~learn_deadline_factor (4), ~learn_deadline_floor (s, 60), ~learn_first_deadline (s, before any learning
-  /// was timed, 3600) and ~probe_period (s, 1) set how a frozen or dead learner is noticed and probed.
+  /// was timed, 3600), ~learn_silence_limit (s, 60) and ~probe_period (s, 1) set how a frozen or dead learner is
+  /// noticed and probed. A Learn call's deadline runs from when its learner names it started on its
+  /// evaluations_done topic (a wait in the learner's queue is no fault); a learner whose heartbeat there stops
+  /// for ~learn_silence_limit misses the deadlines of all its calls.
   /// Reads ~config, ~mode (lamarckian | darwinian | fixed_body_lamarckian | fixed_body_darwinian), ~seed, ~bag,
   /// ~learners (Learn service names, default ["learn"]) and ~max_in_flight (Learn requests in flight at once; 0, the
   /// default: evolution.offspring, a generation). An existing bag is resumed: it must hold a run of the same mode, seed
@@ -53,9 +58,10 @@ class Evolver {
 
  private:
   /// The Learn request of individual `id` in this generation's settings: its body and `weights`,
-  /// learned from (or, with `evaluate_only`, evaluated once as they are).
-  LearnJob learnRequest(std::uint32_t id, const std::vector<double>& weights, double motion_rate,
-                        bool evaluate_only) const;
+  /// learned from (or, with `evaluate_only`, evaluated once as they are). `purpose` tells it from
+  /// the individual's other requests in its request_key.
+  LearnJob learnRequest(std::uint32_t id, const std::vector<double>& weights, double motion_rate, bool evaluate_only,
+                        const std::string& purpose) const;
   /// Learns the newborns that the bag does not hold yet, writing each to the bag when done.
   bool learnNewborns(const std::vector<std::uint32_t>& ids);
   /// The settings (and digest) of generation `generation`'s requests: its environment's.
@@ -102,6 +108,8 @@ class Evolver {
   std::atomic<std::uint64_t> evaluations_simulated_{0};
   std::mutex counts_mutex_;
   std::map<std::string, std::uint64_t> last_counts_;  // by learner
+  // What the learners' evaluations_done say of them (shared with the dispatcher's hooks).
+  std::shared_ptr<LearnerReports> learner_reports_ = std::make_shared<LearnerReports>();
   std::vector<ros::Subscriber> count_subscribers_;
   std::size_t learned_here_ = 0;
   double best_so_far_ = 0.0;

@@ -6,7 +6,9 @@ commit that ran it, the bag's checksum), its cost (evaluations, wall time) and t
 what the report's statistics read: every individual without its trajectory and brain weights
 (fitness before and after learning, its learning curve, the inheritance twin, traits, tree
 distance, the body), and every generation record. `summary_to_run` turns it back into the Run the report reads from a
-bag, so the findings from summaries are those from the bags, number for number.
+bag, so the findings from summaries are those from the bags, number for number. Beside them, for
+a reader, `values`: the run's own value of each finding (derived from the rest; the report
+computes them again).
 
 Floats are written with Python's repr (the shortest text that reads back the same double), so
 nothing is rounded on the way.
@@ -28,7 +30,7 @@ from .runs import GenerationRecord, ReportError, Robot, Run
 
 SUMMARY_FORMAT = 1
 # Fields that differ between two runs of one seed: when and how fast it ran, not what it found.
-TIMING_FIELDS = ("started", "wall_seconds", "bag", "commit", "cpu_seconds")
+TIMING_FIELDS = ("started", "wall_seconds", "bag", "commit")
 GENERATION_TIMING_FIELDS = ("wall_seconds",)
 
 
@@ -101,6 +103,35 @@ def generation_of(entry: dict) -> GenerationRecord:
                             reevaluated={int(i): float(f) for i, f in entry["reevaluated"]})
 
 
+def run_values(run: Run) -> dict:
+    """The run's one value of each finding and of the bodies-at-birth table, for a reader."""
+    from . import endpoints
+    from .inheritance import inheritance_of_run
+    from .morphology import TRAITS
+    from .runs import Notes
+    from .stats import final_best, final_mean
+
+    final = run.final
+    values = {
+        "final_mean_fitness": final_mean(run, final) if final else math.nan,
+        "final_best_fitness": final_best(run, final) if final else math.nan,
+        "best_fitness_by_generation": [float(v) for v in endpoints.best_series(run)],
+        "newborn_fitness_before": endpoints.newborn_before(run),
+        "learning_delta": endpoints.learning_delta(run),
+        "inheritance_gain": endpoints.inheritance_gain(run),
+        "inheritance_gain_by_generation": [endpoints.gain_in_generation(run, g.index) for g in run.generations],
+        "diversity_change": endpoints.diversity_change(run),
+        "tree_distance_fitness_correlation": endpoints.distance_fitness_correlation(run),
+    }
+    values.update({f"final_trait_{name}": endpoints.final_trait(k)(run) for k, name in enumerate(TRAITS)})
+    at_birth = inheritance_of_run(run, Notes())
+    values.update({"same_body_as_brain_parent": at_birth["share"],
+                   "tree_distance_to_brain_parent": at_birth["distance"],
+                   "inheritance_gain_same_body": at_birth["gain_same"],
+                   "inheritance_gain_other_body": at_birth["gain_other"]})
+    return values
+
+
 def run_summary(run: Run, config_yaml: str, bag: Optional[str | Path], commit: str) -> dict:
     """The summary of a run read from its bag (before its system is named)."""
     final = run.final
@@ -119,6 +150,7 @@ def run_summary(run: Run, config_yaml: str, bag: Optional[str | Path], commit: s
         "generations_completed": len(run.generations),
         "evaluations": final.evaluations if final else 0,
         "wall_seconds": final.wall_seconds if final else 0.0,
+        "values": run_values(run),
         "robots": [robot_entry(run.robots[i]) for i in sorted(run.robots)],
         "generation_records": [generation_entry(g) for g in run.generations],
     }

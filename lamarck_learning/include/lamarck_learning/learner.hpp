@@ -11,9 +11,12 @@
 #include <ros/ros.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "lamarck_core/learning.hpp"
@@ -58,8 +61,11 @@ class Learner {
   /// timed, 600), ~probe_period (s, 1), ~wait_log_period (s, 30), ~max_learning_steps (the
   /// physics steps one Learn request may cost: RevDE's evaluations times the task's steps;
   /// default 1e8, about 4 times paper.yaml's 2.25e7), ~count_period (s between two messages
-  /// of its evaluations_done topic while it learns, default 1).
+  /// of its evaluations_done topic, its heartbeat, default 1).
   Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
+  ~Learner();
+  Learner(const Learner&) = delete;
+  Learner& operator=(const Learner&) = delete;
   /// The resolved name of its Learn service.
   std::string serviceName() const { return service_.getService(); }
 
@@ -103,6 +109,12 @@ class Learner {
   std::atomic<std::uint32_t> open_requests_{0};
   std::mutex count_mutex_;
   ros::WallTime last_count_;
+  std::multiset<std::string> started_;  // request_key of the requests being served (count_mutex_)
+  // The heartbeat: a thread of its own, so that it beats while every spinner thread learns.
+  std::mutex heartbeat_mutex_;
+  std::condition_variable heartbeat_stop_;
+  bool stopping_ = false;
+  std::thread heartbeat_;
 };
 
 }  // namespace lamarck_learning

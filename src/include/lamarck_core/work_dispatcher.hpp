@@ -8,7 +8,11 @@
 // its expected duration from the measured time per job (never below `deadline_floor`). A piece
 // whose server fails or misses its deadline goes back to the front of the queue at once, for
 // the next free server; the server is set aside and probed in the background until it answers
-// again. With no server left, the batch waits (and says so through the log callback). Results
+// again. Calls go to the servers in turn, one each while they have free slots, so that work
+// spreads over them. A server that queues calls of its own (a learner serving fewer requests at
+// once than it is sent) can say when it starts a call's work and that it is alive: the deadline
+// then runs from the start, and a call waiting in its queue is given up only when the server falls
+// silent. With no server left, the batch waits (and says so through the log callback). Results
 // are stored by job, so they never depend on which server answered, and the first answer for a
 // job wins (a late answer from a server that missed its deadline is just as good).
 #pragma once
@@ -31,6 +35,9 @@
 
 namespace lamarck {
 
+/// The clock of the dispatcher's deadlines, and of what servers report of their calls.
+using DispatchClock = std::chrono::steady_clock;
+
 /// Thrown by a server call for a request that is bad in itself: every server would refuse it,
 /// so the batch fails with this message instead of trying elsewhere.
 class RejectedWork : public std::runtime_error {
@@ -52,6 +59,9 @@ struct DispatchSettings {
   double probe_period = 1.0;      ///< s between two probes of a server set aside
   double log_period = 30.0;       ///< s between two "waiting for a server" lines
   int max_in_flight = 0;          ///< calls open at once over all servers; 0: only the servers' own limits
+  /// s: a server that reports it is alive (Server::last_heard) and is not heard from for this
+  /// long misses the deadlines of all its calls, started or waiting in its queue.
+  double silence_limit = 60.0;
 };
 
 /// How a server call ended.
@@ -112,6 +122,14 @@ class WorkDispatcher {
     std::function<std::vector<Result>(const std::vector<Job>&)> call;
     /// True when the server answers again. May block (then it stays aside).
     std::function<bool()> probe;
+    /// Optional, for a server that queues calls it cannot start yet: when it began the work of
+    /// a call's jobs, none while they wait in its queue. The call's deadline then runs from that
+    /// moment. Asked under the dispatcher's lock: it must return at once.
+    std::function<std::optional<DispatchClock::time_point>(const std::vector<Job>&)> started;
+    /// Optional: when the server last showed it is alive, none before it ever did. Once heard
+    /// from, a call waiting in its queue has no deadline but the server's silence. Asked under
+    /// the dispatcher's lock: it must return at once.
+    std::function<std::optional<DispatchClock::time_point>()> last_heard;
   };
   using Log = std::function<void(const std::string&)>;
 
@@ -239,7 +257,7 @@ class WorkDispatcher {
   }
 
  private:
-  using Clock = std::chrono::steady_clock;
+  using Clock = DispatchClock;
 
   struct ServerState {
     Server server;
@@ -251,6 +269,7 @@ class WorkDispatcher {
     Clock::time_point next_probe{};
     long jobs_done = 0;
     int failures = 0;
+    std::optional<Clock::time_point> last_heard;  // from Server::last_heard
   };
 
   struct Batch;
@@ -259,7 +278,8 @@ class WorkDispatcher {
     std::shared_ptr<Batch> batch;
     std::size_t server = 0;
     std::vector<std::size_t> jobs;
-    Clock::time_point started;
+    Clock::time_point started;                    // sent
+    std::optional<Clock::time_point> work_began;  // from Server::started
     bool expired = false;
   };
 
@@ -293,11 +313,56 @@ class WorkDispatcher {
     std::size_t threads = 0;  // call and probe threads still running
   };
 
-  /// A call's deadline, from what is measured now: calls already open get the benefit of later
-  /// measurements too.
-  static Clock::time_point deadlineOf(const State& state, const Call& call) {
-    return call.started +
-           seconds(state.times.deadlineFor(call.jobs.size(), state.servers[call.server].server.jobs_per_call));
+  /// When a call misses its deadline, and in what words; none while it waits in the queue of a
+  /// server that is heard from. From what is measured now: calls already open get the benefit of
+  /// later measurements too.
+  struct Deadline {
+    Clock::time_point at;
+    std::string why;
+  };
+  static std::optional<Deadline> deadlineOf(const State& state, const Call& call) {
+    const ServerState& s = state.servers[call.server];
+    const double allowed = state.times.deadlineFor(call.jobs.size(), s.server.jobs_per_call);
+    const auto within = [allowed](Clock::time_point from) {
+      return Deadline{from + seconds(allowed), "no answer within its deadline of " + std::to_string(allowed) + " s"};
+    };
+    if (!s.server.started || !s.last_heard) {
+      return within(call.work_began.value_or(call.started));  // what the server says of its queue is unknown
+    }
+    const Deadline silent{std::max(*s.last_heard, call.started) + seconds(state.settings.silence_limit),
+                          "not heard from for " + std::to_string(state.settings.silence_limit) + " s"};
+    if (!call.work_began) {
+      return silent;
+    }
+    const Deadline work = within(*call.work_began);
+    return work.at < silent.at ? work : silent;
+  }
+
+  /// Asks the servers that can say it whether they have started the work of their open calls,
+  /// and when they were last heard from.
+  static void observe(State& state) {
+    for (ServerState& s : state.servers) {
+      if (s.server.last_heard) {
+        s.last_heard = s.server.last_heard();
+      }
+    }
+    for (const auto& call : state.calls) {
+      observeCall(state, *call);
+    }
+  }
+
+  static void observeCall(const State& state, Call& call) {
+    const Server& server = state.servers[call.server].server;
+    if (call.work_began || call.expired || !server.started) {
+      return;
+    }
+    std::vector<Job> work;
+    for (std::size_t job : call.jobs) {
+      work.push_back(call.batch->jobs[job]);
+    }
+    if (const std::optional<Clock::time_point> began = server.started(work)) {
+      call.work_began = std::max(*began, call.started);
+    }
   }
 
   static double secondsBetween(Clock::time_point a, Clock::time_point b) {
@@ -345,9 +410,13 @@ class WorkDispatcher {
   }
 
   static void expireCalls(State& state, Clock::time_point now) {
+    observe(state);
     for (const auto& call : state.calls) {
-      const Clock::time_point deadline = deadlineOf(state, *call);
-      if (call->expired || now < deadline) {
+      if (call->expired) {
+        continue;
+      }
+      const std::optional<Deadline> deadline = deadlineOf(state, *call);
+      if (!deadline || now < deadline->at) {
         continue;
       }
       call->expired = true;
@@ -355,8 +424,7 @@ class WorkDispatcher {
         --call->batch->live[job];
         requeue(*call->batch, job);
       }
-      setAside(state, call->server,
-               "no answer within its deadline of " + std::to_string(secondsBetween(call->started, deadline)) + " s");
+      setAside(state, call->server, deadline->why);
     }
   }
 
@@ -394,57 +462,71 @@ class WorkDispatcher {
     }
   }
 
+  static bool takesACall(const State& state, const ServerState& s) {
+    return !s.aside && !s.incompatible && s.busy < s.server.concurrent_calls &&
+           (state.settings.max_in_flight <= 0 || static_cast<int>(state.calls.size()) < state.settings.max_in_flight);
+  }
+
+  /// Hands out the pending jobs, a call to each server with a free slot in turn.
   static void dispatch(const std::shared_ptr<State>& state, const std::shared_ptr<Batch>& batch,
                        Clock::time_point now) {
-    for (std::size_t i = 0; i < state->servers.size() && !batch->pending.empty(); ++i) {
-      ServerState& s = state->servers[i];
-      while (!s.aside && !s.incompatible && s.busy < s.server.concurrent_calls && !batch->pending.empty() &&
-             (state->settings.max_in_flight <= 0 ||
-              static_cast<int>(state->calls.size()) < state->settings.max_in_flight)) {
-        auto call = std::make_shared<Call>();
-        call->batch = batch;
-        call->server = i;
-        while (!batch->pending.empty() && static_cast<int>(call->jobs.size()) < s.server.jobs_per_call) {
-          const std::size_t job = batch->pending.front();
-          batch->pending.pop_front();
-          batch->queued[job] = false;
-          ++batch->live[job];
-          call->jobs.push_back(job);
+    bool handed = true;
+    while (handed && !batch->pending.empty()) {
+      handed = false;
+      for (std::size_t i = 0; i < state->servers.size() && !batch->pending.empty(); ++i) {
+        if (takesACall(*state, state->servers[i])) {
+          startCall(state, batch, i, now);
+          handed = true;
         }
-        call->started = now;
-        ++s.busy;
-        state->calls.push_back(call);
-        std::vector<Job> work;
-        work.reserve(call->jobs.size());
-        for (std::size_t job : call->jobs) {
-          work.push_back(batch->jobs[job]);
-        }
-        ++state->threads;
-        std::thread([state, call, work = std::move(work), fn = s.server.call]() {
-          std::vector<Result> results;
-          CallOutcome outcome = CallOutcome::kDone;
-          std::string failure;
-          try {
-            results = fn(work);
-            if (results.size() != work.size()) {
-              outcome = CallOutcome::kFailed;
-              failure = "answered " + std::to_string(results.size()) + " results for " + std::to_string(work.size()) +
-                        " jobs";
-            }
-          } catch (const RejectedWork& e) {
-            outcome = CallOutcome::kRejected;
-            failure = e.what();
-          } catch (const IncompatibleServer& e) {
-            outcome = CallOutcome::kIncompatible;
-            failure = e.what();
-          } catch (const std::exception& e) {
-            outcome = CallOutcome::kFailed;
-            failure = e.what();
-          }
-          finishCall(*state, call, std::move(results), outcome, failure);
-        }).detach();
       }
     }
+  }
+
+  static void startCall(const std::shared_ptr<State>& state, const std::shared_ptr<Batch>& batch, std::size_t i,
+                        Clock::time_point now) {
+    ServerState& s = state->servers[i];
+    auto call = std::make_shared<Call>();
+    call->batch = batch;
+    call->server = i;
+    while (!batch->pending.empty() && static_cast<int>(call->jobs.size()) < s.server.jobs_per_call) {
+      const std::size_t job = batch->pending.front();
+      batch->pending.pop_front();
+      batch->queued[job] = false;
+      ++batch->live[job];
+      call->jobs.push_back(job);
+    }
+    call->started = now;
+    ++s.busy;
+    state->calls.push_back(call);
+    std::vector<Job> work;
+    work.reserve(call->jobs.size());
+    for (std::size_t job : call->jobs) {
+      work.push_back(batch->jobs[job]);
+    }
+    ++state->threads;
+    std::thread([state, call, work = std::move(work), fn = s.server.call]() {
+      std::vector<Result> results;
+      CallOutcome outcome = CallOutcome::kDone;
+      std::string failure;
+      try {
+        results = fn(work);
+        if (results.size() != work.size()) {
+          outcome = CallOutcome::kFailed;
+          failure =
+              "answered " + std::to_string(results.size()) + " results for " + std::to_string(work.size()) + " jobs";
+        }
+      } catch (const RejectedWork& e) {
+        outcome = CallOutcome::kRejected;
+        failure = e.what();
+      } catch (const IncompatibleServer& e) {
+        outcome = CallOutcome::kIncompatible;
+        failure = e.what();
+      } catch (const std::exception& e) {
+        outcome = CallOutcome::kFailed;
+        failure = e.what();
+      }
+      finishCall(*state, call, std::move(results), outcome, failure);
+    }).detach();
   }
 
   static void finishCall(State& state, const std::shared_ptr<Call>& call, std::vector<Result> results,
@@ -463,7 +545,11 @@ class WorkDispatcher {
     switch (outcome) {
       case CallOutcome::kDone:
         if (!call->expired) {
-          state.times.record(secondsBetween(call->started, now), call->jobs.size(), s.server.jobs_per_call);
+          // Timed from the start of its work where the server says it (a wait in its queue is
+          // not the work's time).
+          observeCall(state, *call);
+          state.times.record(secondsBetween(call->work_began.value_or(call->started), now), call->jobs.size(),
+                             s.server.jobs_per_call);
         }
         for (std::size_t k = 0; k < call->jobs.size(); ++k) {
           const std::size_t job = call->jobs[k];
@@ -502,7 +588,9 @@ class WorkDispatcher {
     Clock::time_point wake = now + std::chrono::seconds(1);
     for (const auto& call : state.calls) {
       if (!call->expired) {
-        wake = std::min(wake, deadlineOf(state, *call));
+        if (const std::optional<Deadline> deadline = deadlineOf(state, *call)) {
+          wake = std::min(wake, deadline->at);
+        }
       }
     }
     for (const ServerState& s : state.servers) {
