@@ -140,11 +140,16 @@ summary_state() {
   [ -n "$summaries" ] || { echo missing; return; }
   lamarck_evolution/scripts/run_summary state "$summaries/$1_$2.json" --mode "$1" --seed "$2" --plan "$state/plan.json"
 }
-# write_summary MODE SEED: the run summary of a finished bag, beside it and in --summaries DIR.
+# write_summary MODE SEED [WALL_SECONDS]: the run summary of a finished bag, beside it and in
+# --summaries DIR; with the wall time of the launch that finished it, also the CPU time its
+# processes used (recorded by run_one), over that wall time times the cores.
 write_summary() {
-  local bag="$out/$1_$2.bag" file
+  local bag="$out/$1_$2.bag" file cpu=() times_file="$state/cpu_$1_$2"
+  if [ -n "${3:-}" ] && [ -f "$times_file" ]; then
+    cpu=(--cpu-times "$(cat "$times_file")" --launch-seconds "$3" --cores "$(nproc)")
+  fi
   for file in "$out/$1_$2.json" ${summaries:+"$summaries/$1_$2.json"}; do
-    lamarck_evolution/scripts/run_summary write "$bag" --out "$file" ||
+    lamarck_evolution/scripts/run_summary write "$bag" --out "$file" "${cpu[@]}" ||
       fail "$1 seed $2: its run summary $file could not be written"
   done
 }
@@ -327,6 +332,11 @@ run_one() {
   local status=$?
   kill -TERM "$core" 2>/dev/null
   wait "$core" 2>/dev/null
+  # The CPU time of every process of the run (roslaunch waits for its nodes, the master is
+  # waited for here): the second line of `times`, user and system.
+  # (`times` in this shell itself: in a pipeline it would run in a subshell with no children.)
+  times > "$state/cpu_${mode}_${seed}.times"
+  tail -n 1 "$state/cpu_${mode}_${seed}.times" > "$state/cpu_${mode}_${seed}"
   exit "$status"
 }
 
@@ -369,7 +379,7 @@ finish_run() {
     grep -E "ERROR|FATAL|died|refused" "$log" | tail -n 3 | sed "s/^/    /" >&2
   else
     echo "${clear_line}finished $mode seed $seed in $seconds s"
-    write_summary "$mode" "$seed"
+    write_summary "$mode" "$seed" "$seconds"
   fi
 }
 

@@ -166,6 +166,12 @@ class StudySeedsAndSummaries(unittest.TestCase):
                              ["darwinian_4.json", "darwinian_5.json"])
         doc = summaries.read_summary(self.shared / "darwinian_4.json")
         self.assertEqual((doc["mode"], doc["seed"], doc["generations_completed"]), ("darwinian", 4, 2))
+        # Its CPU use: the run's processes' CPU seconds over the launch's wall time and the cores.
+        cpu = doc["cpu"]
+        self.assertEqual(cpu["cores"], os.cpu_count())
+        self.assertGreater(cpu["cpu_seconds"], 0.0)
+        self.assertAlmostEqual(cpu["share"], cpu["cpu_seconds"] / (cpu["launch_seconds"] * cpu["cores"]))
+        self.assertLess(cpu["share"], 1.5)
 
     def test_runs_whose_summaries_are_there_are_not_run_again(self):
         self.assertEqual(self.second.returncode, 0, self.second.stdout + self.second.stderr)

@@ -122,6 +122,13 @@ class Summaries(unittest.TestCase):
         missing = run_summary("state", self.tmp / "none.json", "--mode", run.mode, "--seed", 1, "--plan", plan)
         self.assertEqual(missing.stdout.strip(), "missing")
 
+    def test_cpu_use_from_the_times_of_bash(self):
+        use = summaries.cpu_use("1m30.5s 0m9.5s", 50.0, 2)
+        self.assertEqual(use["cpu_seconds"], 100.0)
+        self.assertEqual(use["share"], 1.0)
+        with self.assertRaises(ReportError):
+            summaries.cpu_use("90 seconds", 50.0, 2)
+
     def test_bad_summaries_are_refused_in_one_line(self):
         bad = self.tmp / "bad"
         bad.mkdir(exist_ok=True)

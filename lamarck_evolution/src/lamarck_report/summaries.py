@@ -19,6 +19,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import re
 import subprocess
 from pathlib import Path
 from typing import Any, Iterable, Optional
@@ -30,8 +31,21 @@ from .runs import GenerationRecord, ReportError, Robot, Run
 
 SUMMARY_FORMAT = 1
 # Fields that differ between two runs of one seed: when and how fast it ran, not what it found.
-TIMING_FIELDS = ("started", "wall_seconds", "bag", "commit")
+TIMING_FIELDS = ("started", "wall_seconds", "bag", "commit", "cpu")
 GENERATION_TIMING_FIELDS = ("wall_seconds",)
+
+
+def cpu_use(times: str, launch_seconds: float, cores: int) -> dict:
+    """The CPU use of a run from bash's `times` line of its processes ("3m2.5s 0m4.1s": user and
+    system): its CPU seconds, and their share of the launch's wall time times the cores."""
+    seconds = 0.0
+    for part in times.split():
+        match = re.fullmatch(r"(\d+)m([\d.]+)s", part)
+        if not match:
+            raise ReportError(f"not a time as bash's `times` prints it: {part!r}")
+        seconds += 60 * int(match.group(1)) + float(match.group(2))
+    return {"cpu_seconds": seconds, "launch_seconds": launch_seconds, "cores": cores,
+            "share": seconds / (launch_seconds * cores) if launch_seconds > 0 and cores > 0 else math.nan}
 
 
 def file_digest(path: str | Path) -> str:
