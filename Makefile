@@ -11,7 +11,7 @@ export CCACHE_NOHASHDIR := true
 CATKIN := catkin_make --source . -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
 	-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache
 
-.PHONY: deps build run test bench clean
+.PHONY: deps build run test bench soak clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -29,6 +29,11 @@ bench: build
 	@bash lamarck_sim/scripts/bench.sh
 	@bash lamarck_learning/scripts/bench_learning.sh
 	@bash -c 'set +u; source devel/setup.bash; /usr/bin/python3 lamarck_evolution/scripts/bench_cluster.py'
+
+# Not part of `make test` (minutes more): the reliability rostest with 20 master outages at random
+# moments of its runs, every run to end as the unbroken one with no command typed.
+soak: build
+	@bash -c 'set +u; source devel/setup.bash; LAMARCK_MASTER_OUTAGES=20 rostest --text lamarck_tests reliability.test'
 
 clean:
 	rm -rf build devel

@@ -37,6 +37,8 @@ add_dependencies(lamarck_evolution_ros ${catkin_EXPORTED_TARGETS})
 
 add_executable(evolver src/evolver_node.cpp)
 target_link_libraries(evolver lamarck_evolution_ros ${catkin_LIBRARIES})
+# What the launch files run as the evolver: it starts the evolver again when it crashes.
+add_executable(supervised_evolver src/supervised_evolver_main.cpp)
 
 # Replay from a run's bag without simulation: live in rviz, or as a standard replay bag.
 add_executable(replay src/replay_main.cpp)
@@ -76,7 +78,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_body_variation.py)
 endif()
 
-install(TARGETS lamarck_evolution_ros evolver replay export_replay export_urdf ted body_measures body_variation
+install(TARGETS lamarck_evolution_ros evolver supervised_evolver replay export_replay export_urdf ted body_measures body_variation
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -61,7 +61,9 @@
       </node>
     </group>
     <!-- The only reader of the experiment file: it sends the settings with every request. -->
-    <node pkg="lamarck_evolution" type="evolver" name="evolver" output="screen" required="true">
+    <!-- supervised_evolver: the evolver, started again to resume from its bag if it crashes;
+         the launch ends when it ends (its run complete, or an error it would repeat). -->
+    <node pkg="lamarck_evolution" type="supervised_evolver" name="evolver" output="screen" required="true">
       <param name="max_in_flight" value="$(arg max_in_flight)"/>
       <param name="config" value="$(arg config)"/>
       <param name="mode" value="$(arg mode)"/>

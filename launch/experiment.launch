@@ -22,7 +22,9 @@
     <node pkg="lamarck_learning" type="learner" name="learner" output="log" respawn="true" respawn_delay="1">
       <rosparam param="sim_servers" subst_value="true">[/$(arg ns)/evaluate]</rosparam>
     </node>
-    <node pkg="lamarck_evolution" type="evolver" name="evolver" output="screen" required="true">
+    <!-- supervised_evolver: the evolver, started again to resume from its bag if it crashes;
+         the launch ends when it ends (its run complete, or an error it would repeat). -->
+    <node pkg="lamarck_evolution" type="supervised_evolver" name="evolver" output="screen" required="true">
       <param name="config" value="$(arg config)"/>
       <param name="mode" value="$(arg mode)"/>
       <param name="seed" value="$(arg seed)"/>

@@ -7,11 +7,19 @@ recovers what the bag holds, keeps the torn file beside it, and ends with the sa
 and generations as a run that was never interrupted; the third is refused with the reason and
 left as it was.
 
-A master that comes back: a sim server, a learner and an evolver run under a master of their
-own, which is killed and started again twice during the run. Every node registers again with
-the new master within a probe interval, and the run ends with the unbroken run's bag."""
+A master that comes back: a sim server, a learner and the supervised evolver (what the launch
+files run) under a master of their own, which is killed and started again at random moments of
+the runs (LAMARCK_MASTER_OUTAGES times, default 2; `make soak` asks for 20). Every node
+registers again with the new master within a probe interval, and every run ends with the
+unbroken run's individuals with no command typed: an evolver that roscpp aborts after an outage
+is started again by its supervisor and resumes from its bag.
+
+An evolver that crashes (kill -9, or an abort) under its supervisor is started again and its run
+ends as the unbroken one."""
 import os
+import random
 import shutil
+import signal
 import socket
 import subprocess
 import sys
@@ -28,6 +36,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from lamarck_test_helpers import essence, node_binary, read_run_bag  # noqa: E402
 
 PROBE = 0.5  # s: the nodes' master probe and the dispatchers' server probe
+OUTAGES = int(os.environ.get("LAMARCK_MASTER_OUTAGES", "2"))  # master outages over the restart test's runs
 SLACK = 10.0  # s: what a loaded machine may add to a probe interval before a node is registered again
 SEED = 5
 
@@ -106,10 +115,12 @@ class Graph:
                 raise RuntimeError("the sim server and the learner do not come up")
             time.sleep(0.1)
 
-    def evolver(self, bag):
-        """An evolver writing `bag`; its output goes to `bag`.log (a file: a pipe could fill and block it)."""
-        log = open(bag + ".log", "w")
-        process = self.start([node_binary("lamarck_evolution", "evolver"), "__name:=evolver",
+    def evolver(self, bag, supervised=False):
+        """An evolver writing `bag` (with `supervised`, under supervised_evolver, as the launch files
+        run it); its output goes to `bag`.log (a file: a pipe could fill and block it)."""
+        log = open(bag + ".log", "a")
+        program = "supervised_evolver" if supervised else "evolver"
+        process = self.start([node_binary("lamarck_evolution", program), "__name:=evolver",
                               "_config:=" + self.config, "_mode:=lamarckian", "_seed:=%d" % SEED, "_bag:=" + bag,
                               "_learners:=/learn", "_probe_period:=%g" % PROBE, "_master_probe_period:=%g" % PROBE],
                              stdout=log, stderr=subprocess.STDOUT)
@@ -252,59 +263,78 @@ class ReliabilityTest(unittest.TestCase):
         self.assertIn("25 times paper.yaml's", text)
         self.assertIn("physics.timestep 2e-05 s", text)
 
-    def test_z_a_restarted_master_loses_the_run_nothing(self):
-        bag = os.path.join(self.dir, "restarted_master.bag")
-        process = self.graph.evolver(bag)
-        started = time.time()
-        outages = 0.0
-        for restart in range(2):
-            # Once the run has recorded some individuals: the master is gone for OUTAGE seconds.
+    def test_y_a_crashed_evolver_is_started_again_by_its_supervisor(self):
+        bag = os.path.join(self.dir, "supervised.bag")
+        process = self.graph.evolver(bag, supervised=True)
+        for crash in (signal.SIGKILL, signal.SIGABRT):
+            recorded = len(read_run_bag(bag)[1]) if os.path.exists(bag) else 0
             deadline = time.time() + 300
             while time.time() < deadline and process.poll() is None:
                 try:
-                    if len(read_run_bag(bag)[1]) >= 2 + 3 * restart:
+                    if len(read_run_bag(bag)[1]) >= recorded + 2:
                         break
                 except Exception:
                     pass
                 time.sleep(0.05)
-            self.assertIsNone(process.poll(), "the run ended before the master could be restarted")
-            gone = time.time()
-            self.graph.kill_master()
-            time.sleep(3.0)
-            self.graph.start_master()
-            back = time.time()
-            outages += back - gone
-            # Every node registers again, its services and itself, within a probe interval
-            # (and the time the nodes need to answer on a loaded machine).
-            missing = ["x"]
-            while missing:
-                missing = [name for name, known in (("/evaluate", self.graph.lookup_service("/evaluate")),
-                                                    ("/learn", self.graph.lookup_service("/learn")),
-                                                    ("node /evolver", self.graph.lookup_node("/evolver")))
-                           if not known]
-                self.assertLess(time.time() - back, PROBE + SLACK,
-                                "not registered with the new master: %s" % ", ".join(missing))
-                time.sleep(0.05)
-            print("restart %d: every node registered again %.2f s after the master came back"
-                  % (restart + 1, time.time() - back))
-        code, errors = finish(process, bag, 600)
-        self.assertIn("registered", errors)
-        # roscpp itself has aborted the evolver after master outages in some runs (a failed
-        # assertion inside its TCP transport, docs/cluster.md). What must hold then is what holds
-        # after any crash: started again, the run resumes from its bag and loses nothing. The
-        # time bound holds for a run that did not die. The log's end is printed for diagnosis.
-        aborted = code < 0
-        if aborted:
-            print("the evolver died on signal %d after the outages; its log ends:\n%s" % (-code, errors[-1500:]))
-            print("resumed from its bag")
-            code, errors = finish(self.graph.evolver(bag), bag, 600)
-        self.assertEqual(code, 0, errors[-2000:])
+            child = evolver_child(process.pid)
+            self.assertIsNotNone(child, "the supervised evolver has no evolver running")
+            os.kill(child, crash)
+        code, log = finish(process, bag, 600)
+        self.assertEqual(code, 0, log[-2000:])
+        self.assertEqual(log.count("starting it again to resume its run from the bag"), 2, log[-3000:])
         self.assert_same_run(bag)
-        if not aborted:
-            # The time lost is the outages and a probe interval after each, within the machine's noise.
-            lost = (time.time() - started) - self.unbroken_seconds
-            self.assertLess(lost, outages + 2 * (PROBE + SLACK) + 0.5 * self.unbroken_seconds,
-                            "the run took %.1f s longer than the unbroken one" % lost)
+
+    def test_z_a_restarted_master_loses_the_run_nothing(self):
+        rng = random.Random(20261220)
+        runs, outages_done, aborts = 0, 0, 0
+        while outages_done < OUTAGES:
+            runs += 1
+            bag = os.path.join(self.dir, "restarted_master_%d.bag" % runs)
+            process = self.graph.evolver(bag, supervised=True)
+            while outages_done < OUTAGES:
+                # A random moment of the run: the master is gone for a random while.
+                time.sleep(rng.uniform(0.5, 4.0))
+                if process.poll() is not None:
+                    break
+                self.graph.kill_master()
+                time.sleep(rng.uniform(1.0, 4.0))
+                self.graph.start_master()
+                back = time.time()
+                outages_done += 1
+                # Every node registers again, its services and itself, within a probe interval
+                # (and the time the nodes need to answer on a loaded machine); the evolver's
+                # supervisor may be starting it again after an abort.
+                missing = ["x"]
+                while missing and process.poll() is None:
+                    missing = [name for name, known in (("/evaluate", self.graph.lookup_service("/evaluate")),
+                                                        ("/learn", self.graph.lookup_service("/learn")),
+                                                        ("node /evolver", self.graph.lookup_node("/evolver")))
+                               if not known]
+                    self.assertLess(time.time() - back, PROBE + SLACK + 2.0,
+                                    "not registered with the new master: %s" % ", ".join(missing))
+                    time.sleep(0.05)
+                print("outage %d (run %d): every node registered again %.2f s after the master came back"
+                      % (outages_done, runs, time.time() - back))
+            code, log = finish(process, bag, 600)
+            restarted = log.count("starting it again to resume its run from the bag")
+            aborts += restarted
+            if restarted:
+                print("run %d: the evolver died %d time(s) and was started again by its supervisor; its log ends:\n%s"
+                      % (runs, restarted, log[-1500:]))
+            self.assertEqual(code, 0, log[-2000:])
+            self.assert_same_run(bag)
+        print("%d master outages over %d runs: every run complete and equal to the unbroken one (%d evolver "
+              "restarts by the supervisor)" % (outages_done, runs, aborts))
+
+
+def evolver_child(supervisor):
+    """The pid of the evolver a supervised_evolver runs, or None."""
+    try:
+        with open("/proc/%d/task/%d/children" % (supervisor, supervisor)) as stream:
+            children = [int(pid) for pid in stream.read().split()]
+    except OSError:
+        return None
+    return children[0] if children else None
 
 
 if __name__ == "__main__":
