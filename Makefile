@@ -11,7 +11,7 @@ export CCACHE_NOHASHDIR := true
 CATKIN := catkin_make --source . -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
 	-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache
 
-.PHONY: deps build run test bench soak clean
+.PHONY: deps build run test bench soak fault-study clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -34,6 +34,12 @@ bench: build
 # moments of its runs, every run to end as the unbroken one with no command typed.
 soak: build
 	@bash -c 'set +u; source devel/setup.bash; LAMARCK_MASTER_OUTAGES=20 rostest --text lamarck_tests reliability.test'
+
+# Not part of `make test` (several minutes): a tiny study of both systems over 3 seeds while
+# sim servers, learners and evolvers are killed and the master frozen at random moments; its run
+# summaries must equal those of the same study undisturbed.
+fault-study: build
+	@bash -c 'set +u; source devel/setup.bash; /usr/bin/python3 test/scripts/fault_study.py'
 
 clean:
 	rm -rf build devel
