@@ -51,6 +51,8 @@ PAIRED = ("paired t-test of the per-seed differences (Wilcoxon signed-rank besid
           "runs as the independent view), one value per run")
 WELCH = "Welch's t-test, one value per run"
 ONE_SAMPLE = "one-sample t-test of mean = 0, one value per run"
+ONE_SAMPLE_SEEDS = ("one-sample t-test of mean = 0, one value per seed: the mean of its systems' runs (Wilcoxon "
+                    "signed-rank beside it)")
 CONTRAST = "Welch-Satterthwaite t-test of the contrast of four system means, one value per run"
 NO_TWIN = "no inheritance twin in these bags"
 
@@ -167,7 +169,8 @@ def one_group(key: str, finding: str, title: str, paper: str, claim: str, system
             if math.isfinite(v):
                 by_seed.setdefault(run.seed, []).append(v)
     a = np.array([float(np.mean(by_seed[seed])) for seed in sorted(by_seed)], dtype=float)
-    result = row(key, finding, title, paper, claim, ONE_SAMPLE, groups=1, power_kind=power.ONE_SAMPLE,
+    result = row(key, finding, title, paper, claim, ONE_SAMPLE if len(names) == 1 else ONE_SAMPLE_SEEDS, groups=1,
+                 power_kind=power.ONE_SAMPLE,
                  values={n: summarise(v) for n, v in per_system.items()},
                  runs={n: int(v.size) for n, v in per_system.items()})
     if len(names) > 1:

@@ -41,8 +41,10 @@ def p_cell(r: dict) -> str:
     p = fmt(r.get("p_holm"))
     if number(r.get("p_equivalence_holm")):
         p += f"; equivalence {fmt(r['p_equivalence_holm'])}"
+    # Beside a paired test, or the one-sample test of several systems' seeds.
+    beside = r.get("pairs") or r.get("seeds")
     extra = [f"{name} {fmt(r.get(key))}" for key, name in (("p_wilcoxon", "Wilcoxon"), ("p_independent", "independent"))
-             if number(r.get(key)) and r.get("pairs")]
+             if number(r.get(key)) and beside]
     if extra:
         p += " (unadjusted: " + ", ".join(extra) + ")"
     return p
