@@ -68,15 +68,8 @@ bool Evolver::reevaluateSurvivors() {
     }
     evaluations_total_ += response.evaluations;
   };
-  try {
-    learners().run(jobs, hooks);
-  } catch (const std::exception& e) {
-    if (ros::ok() && !failed) {
-      ROS_ERROR("evolver: the survivors of generation %u could not be evaluated again: %s", generation, e.what());
-    }
-    return false;
-  }
-  return !failed && ros::ok();
+  return runJobs(jobs, hooks, failed,
+                 "the survivors of generation " + std::to_string(generation) + " could not be evaluated again");
 }
 
 bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
@@ -195,11 +188,16 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
       clock.logged(now);
     }
   };
+  return runJobs(jobs, hooks, failed, "generation " + std::to_string(generation) + " could not be learned");
+}
+
+bool Evolver::runJobs(const std::vector<LearnJob>& jobs, const LearnDispatcher::Hooks& hooks, const bool& failed,
+                      const std::string& what) {
   try {
     learners().run(jobs, hooks);
   } catch (const std::exception& e) {
     if (ros::ok() && !failed) {
-      ROS_ERROR("evolver: generation %u could not be learned: %s", generation, e.what());
+      ROS_ERROR("evolver: %s: %s", what.c_str(), e.what());
     }
     return false;
   }

@@ -102,8 +102,8 @@ int main(int argc, char** argv) {
       return 128 + signal_number;
     }
     if (restarts >= max_restarts) {
-      std::cerr << "supervised_evolver: the evolver died on signal " << signal_number << " (" << strsignal(signal_number)
-                << ") after " << restarts << " restarts (~max_restarts); giving up\n";
+      std::cerr << "supervised_evolver: the evolver died on signal " << signal_number << " ("
+                << strsignal(signal_number) << ") after " << restarts << " restarts (~max_restarts); giving up\n";
       return 128 + signal_number;
     }
     std::cerr << "supervised_evolver: the evolver died on signal " << signal_number << " (" << strsignal(signal_number)

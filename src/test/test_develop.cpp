@@ -29,19 +29,6 @@ constexpr int kCore = 0;
 constexpr int kBrick = 1;
 constexpr int kHinge = 2;
 
-bool sameSpecs(const std::vector<ModuleSpec>& a, const std::vector<ModuleSpec>& b) {
-  if (a.size() != b.size()) {
-    return false;
-  }
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].type != b[i].type || a[i].rotation != b[i].rotation || a[i].parent != b[i].parent ||
-        a[i].slot != b[i].slot) {
-      return false;
-    }
-  }
-  return true;
-}
-
 std::uint32_t outputNode(int output) { return static_cast<std::uint32_t>(cppn::kNumInputs + output); }
 
 /// A genome with only the fixed nodes and the given links (from input, to output, weight).
@@ -99,9 +86,9 @@ TEST(Develop, AllBricksFillTheGridBreadthFirstAndStopAtTheLimit) {
       {kCore, 0, -1, 0}, {kBrick, 0, 0, 0}, {kBrick, 0, 0, 1}, {kBrick, 0, 0, 2}, {kBrick, 0, 0, 3},
       {kBrick, 0, 1, 0}, {kBrick, 0, 1, 1}, {kBrick, 0, 1, 2}, {kBrick, 0, 2, 0}, {kBrick, 0, 2, 2},
   };
-  EXPECT_TRUE(sameSpecs(specs, expected));
+  EXPECT_TRUE(specs == expected);
   const Body body = lamarck::developBody(g, RobotConfig{}, indexOrder());
-  EXPECT_TRUE(sameSpecs(body.specs(), specs));
+  EXPECT_TRUE(body.specs() == specs);
   EXPECT_EQ(body.module(9).grid, (GridPosition{-1, -1, 0}));
   EXPECT_EQ(body.module(7).grid, (GridPosition{1, -1, 0}));
 }
@@ -117,7 +104,7 @@ TEST(Develop, TheOriginalCoreSlotOrderGrowsTheLeftBranchFirst) {
       {kCore, 0, -1, 0}, {kBrick, 0, 0, 0}, {kBrick, 0, 0, 1}, {kBrick, 0, 0, 2}, {kBrick, 0, 0, 3},
       {kBrick, 0, 1, 0}, {kBrick, 0, 1, 1}, {kBrick, 0, 1, 2}, {kBrick, 0, 4, 0}, {kBrick, 0, 4, 1},
   };
-  EXPECT_TRUE(sameSpecs(specs, expected));
+  EXPECT_TRUE(specs == expected);
   const Body body = lamarck::developBody(g, RobotConfig{}, CppnConfig{});
   EXPECT_NE(moduleAt(body, GridPosition{0, 2, 0}), nullptr);
   EXPECT_NE(moduleAt(body, GridPosition{-1, 1, 0}), nullptr);
@@ -211,7 +198,7 @@ TEST(Develop, RandomGenomesGiveValidVariedBodies) {
     const CppnGenome g = CppnGenome::random(db, rng, config);
     const std::vector<ModuleSpec> specs = lamarck::developSpecs(g, robot, CppnConfig{});
     Body body = Body::fromSpecs(specs, robot.max_modules);  // throws if invalid
-    ASSERT_TRUE(sameSpecs(body.specs(), specs)) << "development order is not breadth-first by slot";
+    ASSERT_TRUE(body.specs() == specs) << "development order is not breadth-first by slot";
     ASSERT_GE(body.size(), 1U);
     ASSERT_LE(static_cast<int>(body.size()), robot.max_modules);
     std::set<GridPosition> cells;
@@ -246,10 +233,10 @@ TEST(Develop, IsDeterministicForAGenome) {
       g.mutate(db, rng, config);
     }
     const std::vector<ModuleSpec> first = lamarck::developSpecs(g, robot, CppnConfig{});
-    EXPECT_TRUE(sameSpecs(lamarck::developSpecs(g, robot, CppnConfig{}), first));
+    EXPECT_TRUE(lamarck::developSpecs(g, robot, CppnConfig{}) == first);
     // The same genome after a trip through its record develops the same body.
     const CppnGenome copy = CppnGenome::fromRecord(g.toRecord());
-    EXPECT_TRUE(sameSpecs(lamarck::developBody(copy, robot, CppnConfig{}).specs(), first));
+    EXPECT_TRUE(lamarck::developBody(copy, robot, CppnConfig{}).specs() == first);
   }
 }
 

@@ -45,20 +45,7 @@ LearningResult shiftingLearning(const Individual& born) {
   return r;
 }
 
-bool sameBody(const lamarck::Body& a, const lamarck::Body& b) {
-  const std::vector<lamarck::ModuleSpec> x = a.specs();
-  const std::vector<lamarck::ModuleSpec> y = b.specs();
-  if (x.size() != y.size()) {
-    return false;
-  }
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    if (x[k].type != y[k].type || x[k].rotation != y[k].rotation || x[k].parent != y[k].parent ||
-        x[k].slot != y[k].slot) {
-      return false;
-    }
-  }
-  return true;
-}
+bool sameBody(const lamarck::Body& a, const lamarck::Body& b) { return a.specs() == b.specs(); }
 
 Evolution runWith(const Config& config, EvolutionMode mode, std::uint64_t seed) {
   Evolution evolution(config, mode, seed);

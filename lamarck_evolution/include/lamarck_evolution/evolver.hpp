@@ -62,6 +62,10 @@ class Evolver {
   /// the individual's other requests in its request_key.
   LearnJob learnRequest(std::uint32_t id, const std::vector<double>& weights, double motion_rate, bool evaluate_only,
                         const std::string& purpose) const;
+  /// Runs Learn jobs over the learners with `hooks`; false (logging "evolver: `what`: why" unless
+  /// a hook already `failed` or ROS is shutting down) when they could not all be done.
+  bool runJobs(const std::vector<LearnJob>& jobs, const LearnDispatcher::Hooks& hooks, const bool& failed,
+               const std::string& what);
   /// Learns the newborns that the bag does not hold yet, writing each to the bag when done.
   bool learnNewborns(const std::vector<std::uint32_t>& ids);
   /// The settings (and digest) of generation `generation`'s requests: its environment's.

@@ -40,6 +40,11 @@ struct ModuleSpec {
   int rotation = 0;  ///< 0 or 1, in quarter turns (90 degrees) about the attachment axis.
   int parent = -1;   ///< Index of the parent module; -1 for the core.
   int slot = 0;      ///< Slot of the parent this module is attached to.
+
+  bool operator==(const ModuleSpec& o) const {
+    return type == o.type && rotation == o.rotation && parent == o.parent && slot == o.slot;
+  }
+  bool operator!=(const ModuleSpec& o) const { return !(*this == o); }
 };
 
 using GridPosition = std::array<int, 3>;
