@@ -16,7 +16,10 @@
   <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
   <arg name="seed" default="1"/>
   <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag"/>
-  <arg name="ns" default="$(arg mode)_$(arg seed)"/>
+  <!-- A seed that is not a non-negative integer makes no namespace of its own (a name such as
+       lamarckian_-3 is not a valid one, and every node would abort on it): the evolver, started
+       in the namespace <mode>_invalid_seed, refuses it by name. -->
+  <arg name="ns" default="$(eval mode + '_' + (str(seed) if str(seed).isdigit() else 'invalid_seed'))"/>
   <arg name="threads" default="0"/>  <!-- sim threads per host; 0: all of its cores -->
   <arg name="max_in_flight" default="0"/>  <!-- Learn requests in flight at once; 0: a generation -->
   <arg name="host_a" default="localhost"/>

@@ -7,7 +7,10 @@
   <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag"/>
   <arg name="threads" default="0"/>        <!-- sim threads; 0: the machine's cores -->
   <arg name="max_in_flight" default="0"/>  <!-- Learn requests in flight at once; 0: a generation -->
-  <arg name="ns" default="$(arg mode)_$(arg seed)"/>
+  <!-- A seed that is not a non-negative integer makes no namespace of its own (a name such as
+       lamarckian_-3 is not a valid one, and every node would abort on it): the evolver, started
+       in the namespace <mode>_invalid_seed, refuses it by name. -->
+  <arg name="ns" default="$(eval mode + '_' + (str(seed) if str(seed).isdigit() else 'invalid_seed'))"/>
   <!-- seconds between the evolver's progress lines: at most one per min, at least one per max -->
   <arg name="progress_min_interval" default="30.0"/>
   <arg name="progress_max_interval" default="60.0"/>

@@ -26,4 +26,6 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test_help.py)
   # watch.launch with relative paths, and staying up after its walk.
   catkin_add_nosetests(test_watch_launch.py)
+  # Every node refusing a parameter of the wrong type or out of range, also through the launch files.
+  catkin_add_nosetests(test_node_parameters.py)
 endif()

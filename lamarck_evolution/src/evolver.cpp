@@ -85,39 +85,42 @@ void warnAboutCost(const lamarck::Config& config) {
 }  // namespace
 
 Evolver::Evolver(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : started_(ros::WallTime::now()) {
-  std::string config_path;
-  std::string mode;
-  std::string bag;
-  int seed = 1;
-  if (!private_nh.getParam("config", config_path)) config_path = lamarck_conversions::defaultConfigPath();
-  private_nh.param<std::string>("mode", mode, "lamarckian");
-  private_nh.param("seed", seed, 1);
-  private_nh.param<std::string>("bag", bag, "");
+  using lamarck_conversions::above;
+  using lamarck_conversions::atLeast;
+  // Every parameter is read and checked before the experiment file or the bag is.
+  const std::string config_path =
+      lamarck_conversions::readString(private_nh, "config", lamarck_conversions::defaultConfigPath());
+  const std::string mode = lamarck_conversions::readString(private_nh, "mode", "lamarckian");
+  const int seed = lamarck_conversions::readInt(private_nh, "seed", 1, 0);
+  const std::string bag = lamarck_conversions::readString(private_nh, "bag", "");
   learners_ = lamarck_conversions::readNameList(private_nh, "learners", {"learn"});
-  config_ = lamarck::loadConfig(config_path);
-  private_nh.param("max_in_flight", max_in_flight_, 0);
+  max_in_flight_ = lamarck_conversions::readInt(private_nh, "max_in_flight", 0, 0);
   // A Learn request's deadline: the measured time of one learning times a factor, so that a
   // frozen learner is noticed; a dead one fails at once.
   dispatch_.first_deadline = 3600.0;
   dispatch_.deadline_floor = 60.0;
   dispatch_ = lamarck_conversions::readDeadlines(private_nh, "learn_", dispatch_);
-  private_nh.param("progress_min_interval", progress_min_interval_, kDefaultProgressMinInterval);
-  private_nh.param("progress_max_interval", progress_max_interval_, kDefaultProgressMaxInterval);
-  lamarck::ProgressClock(progress_min_interval_, progress_max_interval_, 0.0);  // throws on bad intervals
+  progress_min_interval_ =
+      lamarck_conversions::readDouble(private_nh, "progress_min_interval", kDefaultProgressMinInterval, atLeast(0.0));
+  progress_max_interval_ =
+      lamarck_conversions::readDouble(private_nh, "progress_max_interval", kDefaultProgressMaxInterval, above(0.0));
+  lamarck::ProgressClock(progress_min_interval_, progress_max_interval_, 0.0);  // throws on min > max
   if (bag.empty()) {
     throw std::runtime_error("~bag (the run's bag file) must be given");
   }
   if (learners_.empty()) {
     throw std::runtime_error("~learners lists no Learn service");
   }
-  if (seed < 0) {
-    throw std::runtime_error("~seed must be non-negative");
+  try {
+    mode_ = lamarck::parseEvolutionMode(mode);
+  } catch (const std::invalid_argument& e) {
+    throw lamarck_conversions::ParameterError(std::string("~mode: ") + e.what());
   }
-  if (max_in_flight_ <= 0) {
+  config_ = lamarck::loadConfig(config_path);
+  if (max_in_flight_ == 0) {
     max_in_flight_ = config_.evolution.offspring;  // a whole generation
   }
   dispatch_.max_in_flight = max_in_flight_;
-  mode_ = lamarck::parseEvolutionMode(mode);
   seed_ = static_cast<std::uint64_t>(seed);
   config_yaml_ = lamarck::configToYaml(config_);
   evolution_ = std::make_unique<lamarck::Evolution>(config_, mode_, seed_);

@@ -8,6 +8,7 @@
 
 #include "lamarck_conversions/command_help.hpp"
 #include "lamarck_conversions/master_watch.hpp"
+#include "lamarck_conversions/parameters.hpp"
 #include "lamarck_evolution/evolver.hpp"
 
 namespace {
@@ -30,8 +31,12 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
   try {
-    std::string working_dir;
-    if (private_nh.getParam("working_dir", working_dir) && !working_dir.empty()) {
+    const std::string working_dir = lamarck_conversions::readString(private_nh, "working_dir", "");
+    const double master_probe_period =
+        lamarck_conversions::readDouble(private_nh, "master_probe_period", 1.0, lamarck_conversions::above(0.0));
+    const double open_call_wait =
+        lamarck_conversions::readDouble(private_nh, "open_call_wait", 10.0, lamarck_conversions::atLeast(0.0));
+    if (!working_dir.empty()) {
       std::error_code error;
       std::filesystem::current_path(working_dir, error);
       if (error) {
@@ -41,10 +46,6 @@ int main(int argc, char** argv) {
     auto evolver = std::make_unique<lamarck_evolution::Evolver>(nh, private_nh);
     ros::AsyncSpinner spinner(1);
     spinner.start();
-    double master_probe_period = 1.0;
-    private_nh.param("master_probe_period", master_probe_period, master_probe_period);
-    double open_call_wait = 10.0;
-    private_nh.param("open_call_wait", open_call_wait, open_call_wait);
     auto master = std::make_unique<lamarck_conversions::MasterWatch>(std::vector<std::string>{}, master_probe_period);
     const bool complete = evolver->run();
     // Wind down before roscpp does: no master probe, spinner callback or Learn call may still be

@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "lamarck_conversions/master_watch.hpp"
+#include "lamarck_conversions/parameters.hpp"
 #include "lamarck_conversions/scene_publisher.hpp"
 #include "lamarck_core/evolution.hpp"
 #include "lamarck_evolution/replay_scene.hpp"
@@ -111,11 +112,12 @@ int main(int argc, char** argv) {
     ros::NodeHandle nh;
     ros::NodeHandle private_nh("~");
     lamarck_conversions::SceneFrames frames;
-    private_nh.param<std::string>("fixed_frame", frames.fixed_frame, frames.fixed_frame);
-    private_nh.param<std::string>("frame_prefix", frames.prefix, lamarck_conversions::framePrefixOf(nh.getNamespace()));
+    frames.fixed_frame = lamarck_conversions::readString(private_nh, "fixed_frame", frames.fixed_frame);
+    frames.prefix = lamarck_conversions::readString(private_nh, "frame_prefix",
+                                                    lamarck_conversions::framePrefixOf(nh.getNamespace()));
+    const double master_probe_period =
+        lamarck_conversions::readDouble(private_nh, "master_probe_period", 1.0, lamarck_conversions::above(0.0));
     lamarck_conversions::ScenePublisher publisher(nh, frames);
-    double master_probe_period = 1.0;
-    private_nh.param("master_probe_period", master_probe_period, master_probe_period);
     const lamarck_conversions::MasterWatch master({}, master_probe_period);
     publisher.describe(scene.urdf(frames.prefix));
     publisher.publishEnvironment(lamarck_conversions::environmentMarkers(config.environment, config.physics.ground_size,

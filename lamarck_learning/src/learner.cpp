@@ -60,24 +60,16 @@ Learner::Learner(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   if (servers_.empty()) {
     throw std::runtime_error("~sim_servers lists no server");
   }
-  private_nh.param("startup_timeout", startup_timeout_, startup_timeout_);
-  private_nh.param("calls_per_server", calls_per_server_, calls_per_server_);
-  if (calls_per_server_ < 1) {
-    throw std::runtime_error("~calls_per_server must be at least 1");
-  }
+  using lamarck_conversions::above;
+  using lamarck_conversions::atLeast;
+  startup_timeout_ = lamarck_conversions::readDouble(private_nh, "startup_timeout", startup_timeout_, atLeast(0.0));
+  calls_per_server_ = lamarck_conversions::readInt(private_nh, "calls_per_server", calls_per_server_, 1);
   dispatch_ = lamarck_conversions::readDeadlines(private_nh, "", dispatch_);
-  private_nh.param("wait_log_period", dispatch_.log_period, dispatch_.log_period);
-  private_nh.param("max_learning_steps", max_learning_steps_, max_learning_steps_);
-  if (!(max_learning_steps_ > 0.0)) {
-    throw std::runtime_error("~max_learning_steps must be positive");
-  }
-  if (!(dispatch_.log_period > 0.0)) {
-    throw std::runtime_error("~wait_log_period must be positive");
-  }
-  private_nh.param("count_period", count_period_, count_period_);
-  if (!(count_period_ > 0.0)) {
-    throw std::runtime_error("~count_period must be positive");
-  }
+  dispatch_.log_period =
+      lamarck_conversions::readDouble(private_nh, "wait_log_period", dispatch_.log_period, above(0.0));
+  max_learning_steps_ =
+      lamarck_conversions::readDouble(private_nh, "max_learning_steps", max_learning_steps_, above(0.0));
+  count_period_ = lamarck_conversions::readDouble(private_nh, "count_period", count_period_, above(0.0));
   counts_ = nh.advertise<lamarck_msgs::EvaluationCount>("evaluations_done", 1, true);
   publishCount(true);
   service_ = nh.advertiseService("learn", &Learner::learn, this);

@@ -3,6 +3,7 @@
 
 #include "lamarck_conversions/command_help.hpp"
 #include "lamarck_conversions/master_watch.hpp"
+#include "lamarck_conversions/parameters.hpp"
 #include "lamarck_learning/learner.hpp"
 
 namespace {
@@ -24,13 +25,12 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
   try {
+    const int parallel = lamarck_conversions::readInt(private_nh, "parallel_requests", 4, 1);
+    const double master_probe_period =
+        lamarck_conversions::readDouble(private_nh, "master_probe_period", 1.0, lamarck_conversions::above(0.0));
     lamarck_learning::Learner learner(nh, private_nh);
-    int parallel = 4;
-    private_nh.param("parallel_requests", parallel, 4);
-    ros::AsyncSpinner spinner(static_cast<std::uint32_t>(std::max(1, parallel)));
+    ros::AsyncSpinner spinner(static_cast<std::uint32_t>(parallel));
     spinner.start();
-    double master_probe_period = 1.0;
-    private_nh.param("master_probe_period", master_probe_period, master_probe_period);
     const lamarck_conversions::MasterWatch master({learner.serviceName()}, master_probe_period);
     ros::waitForShutdown();
   } catch (const std::exception& e) {

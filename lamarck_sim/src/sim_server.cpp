@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lamarck_conversions/conversions.hpp"
+#include "lamarck_conversions/parameters.hpp"
 #include "lamarck_core/point_navigation.hpp"
 #include "lamarck_core/request_cost.hpp"
 #include "lamarck_core/simulator.hpp"
@@ -67,18 +68,21 @@ void evaluateRequest(const lamarck::Config& config, const std::string& settings_
 }
 
 SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
-  if (private_nh.getParam("config", pinned_path_) && !pinned_path_.empty()) {
+  using lamarck_conversions::above;
+  pinned_path_ = lamarck_conversions::readString(private_nh, "config", "");
+  const int threads = lamarck_conversions::readInt(private_nh, "threads", 0, 0);
+  frame_rate_ = lamarck_conversions::readDouble(private_nh, "frame_rate", 30.0, above(0.0));
+  limits_.max_vectors = lamarck_conversions::readInt(private_nh, "max_vectors", limits_.max_vectors, 1);
+  limits_.max_simulated_seconds =
+      lamarck_conversions::readDouble(private_nh, "max_simulated_seconds", limits_.max_simulated_seconds, above(0.0));
+  limits_.max_steps = lamarck_conversions::readDouble(private_nh, "max_steps", limits_.max_steps, above(0.0));
+  lamarck_conversions::SceneFrames frames;
+  frames.fixed_frame = lamarck_conversions::readString(private_nh, "fixed_frame", frames.fixed_frame);
+  frames.prefix = lamarck_conversions::readString(private_nh, "frame_prefix",
+                                                  lamarck_conversions::framePrefixOf(nh.getNamespace()));
+  if (!pinned_path_.empty()) {
     pinned_ = std::make_shared<const lamarck::Config>(lamarck::loadConfig(pinned_path_));
     pinned_digest_ = lamarck::settingsDigest(lamarck::simulationSettingsYaml(*pinned_));
-  }
-  int threads = 0;
-  private_nh.param("threads", threads, threads);
-  private_nh.param("frame_rate", frame_rate_, 30.0);
-  private_nh.param("max_vectors", limits_.max_vectors, limits_.max_vectors);
-  private_nh.param("max_simulated_seconds", limits_.max_simulated_seconds, limits_.max_simulated_seconds);
-  private_nh.param("max_steps", limits_.max_steps, limits_.max_steps);
-  if (limits_.max_vectors < 1 || !(limits_.max_simulated_seconds > 0.0) || !(limits_.max_steps > 0.0)) {
-    throw std::runtime_error("~max_vectors, ~max_simulated_seconds and ~max_steps must be positive");
   }
   queue_ = std::make_unique<lamarck::EvaluationQueue>(threads);  // 0: every core
   // For an evolver's estimate of a run's wall time: read from the master, it never waits on a
@@ -86,9 +90,6 @@ SimServer::SimServer(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   private_nh.setParam("simulation_threads", queue_->threads());
   // Frame names carry a prefix (by default the namespace), so that the watch sessions of several
   // sim servers can share one ROS graph.
-  lamarck_conversions::SceneFrames frames;
-  private_nh.param<std::string>("fixed_frame", frames.fixed_frame, frames.fixed_frame);
-  private_nh.param<std::string>("frame_prefix", frames.prefix, lamarck_conversions::framePrefixOf(nh.getNamespace()));
   scene_ = std::make_unique<lamarck_conversions::ScenePublisher>(nh, frames);
   evaluate_service_ = nh.advertiseService("evaluate", &SimServer::evaluate, this);
   watch_service_ = nh.advertiseService("watch", &SimServer::watch, this);

@@ -5,6 +5,7 @@
 
 #include "lamarck_conversions/command_help.hpp"
 #include "lamarck_conversions/master_watch.hpp"
+#include "lamarck_conversions/parameters.hpp"
 #include "lamarck_sim/sim_server.hpp"
 
 namespace {
@@ -27,15 +28,14 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
   try {
-    lamarck_sim::SimServer server(nh, private_nh);
     // Several requests at once: a long Watch does not hold up Evaluate, and the pieces of several
     // learners (each keeps two open per server) run side by side instead of waiting in line.
-    int parallel = 4;
-    private_nh.param("parallel_requests", parallel, parallel);
-    ros::AsyncSpinner spinner(static_cast<std::uint32_t>(std::max(1, parallel)));
+    const int parallel = lamarck_conversions::readInt(private_nh, "parallel_requests", 4, 1);
+    const double master_probe_period =
+        lamarck_conversions::readDouble(private_nh, "master_probe_period", 1.0, lamarck_conversions::above(0.0));
+    lamarck_sim::SimServer server(nh, private_nh);
+    ros::AsyncSpinner spinner(static_cast<std::uint32_t>(parallel));
     spinner.start();
-    double master_probe_period = 1.0;
-    private_nh.param("master_probe_period", master_probe_period, master_probe_period);
     const lamarck_conversions::MasterWatch master(server.serviceNames(), master_probe_period);
     ros::waitForShutdown();
   } catch (const std::exception& e) {
