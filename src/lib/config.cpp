@@ -3,7 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -33,11 +35,72 @@ void visitEnvironment(Visitor& s, EnvironmentConfig& e) {
   s.read("direction", e.direction);
 }
 
-/// Which file each key of a merged configuration came from (dotted key -> path), for errors.
+/// Which file and line each key of a merged configuration came from (dotted key -> path, line),
+/// for errors: a key merged from another file into its base is a new node without a line.
 struct Origins {
   std::string top;  ///< the file that was loaded: its lines need no file name
   std::map<std::string, std::string> files;
+  std::map<std::string, std::string> lines;
 };
+
+/// The entry of `table` for a dotted key or, failing that, for the nearest key that holds it
+/// ("evolution.environments[1].angle" is in the file of "evolution.environments").
+const std::string* entryFor(const std::map<std::string, std::string>& table, std::string dotted) {
+  while (!dotted.empty()) {
+    const auto it = table.find(dotted);
+    if (it != table.end()) {
+      return &it->second;
+    }
+    const std::size_t cut = dotted.find_last_of(".[");
+    dotted = cut == std::string::npos ? "" : dotted.substr(0, cut);
+  }
+  return nullptr;
+}
+
+/// "line N" of a key's node (its own line, else the one noted when its file was read), with its
+/// file when that is not the file loaded; "" when neither is known.
+std::string whereIs(const std::string& dotted, const YAML::Node& node, const Origins* origins) {
+  std::string line = node ? yaml_values::lineOf(node) : "";
+  if (origins == nullptr) {
+    return line;
+  }
+  if (line.empty()) {
+    const auto it = origins->lines.find(dotted);
+    line = it == origins->lines.end() ? "" : it->second;
+  }
+  const std::string* file = entryFor(origins->files, dotted);
+  if (file != nullptr && *file != origins->top) {
+    line += (line.empty() ? "in " : " of ") + *file;
+  }
+  return line;
+}
+
+/// The node of a dotted key such as "task.duration" or "evolution.environments[1].angle";
+/// an invalid node when the text does not hold it.
+YAML::Node nodeOfKey(const YAML::Node& root, const std::string& dotted) {
+  // Rebound with reset(), never assigned: assigning a Node would overwrite the tree's value.
+  YAML::Node node;
+  node.reset(root);
+  std::istringstream parts(dotted);
+  for (std::string part; std::getline(parts, part, '.');) {
+    const std::size_t bracket = part.find('[');
+    const std::string name = part.substr(0, bracket);
+    const YAML::Node& map = node;
+    if (!map.IsMap() || !map[name]) {
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+    node.reset(map[name]);
+    if (bracket != std::string::npos) {
+      const std::size_t index = std::stoul(part.substr(bracket + 1));
+      const YAML::Node& list = node;
+      if (!list.IsSequence() || index >= list.size()) {
+        return YAML::Node(YAML::NodeType::Undefined);
+      }
+      node.reset(list[index]);
+    }
+  }
+  return node;
+}
 
 /// Reads the keys of one YAML map into fields, remembering which keys it consumed so that
 /// unknown keys can be reported.
@@ -131,15 +194,8 @@ class Section {
   std::string name(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   std::string at(const std::string& key) const { return where(name(key), node_[key]); }
 
-  /// "line N" of a node, with its file when that is not the file loaded.
   std::string where(const std::string& dotted, const YAML::Node& node) const {
-    std::string line = yaml_values::lineOf(node);
-    if (origins_ != nullptr) {
-      const auto it = origins_->files.find(dotted);
-      if (it != origins_->files.end() && it->second != origins_->top) {
-        line += (line.empty() ? "in " : " of ") + it->second;
-      }
-    }
+    const std::string line = whereIs(dotted, node, origins_);
     return line.empty() ? "no line" : line;
   }
 
@@ -308,7 +364,16 @@ Config fromNode(const YAML::Node& root, const Origins* origins = nullptr) {
   Section top(root, "", origins);
   visitConfig(c, [&top](const std::string& key) { return top.child(key); });
   top.finish();
-  validateConfig(c);
+  try {
+    validateConfig(c);
+  } catch (const ConfigValueError& e) {
+    // The value's line; a key the text leaves out holds its default.
+    const YAML::Node node = nodeOfKey(root, e.key());
+    const std::string line = node.IsDefined() ? whereIs(e.key(), node, origins) : "";
+    const std::string where = node.IsDefined() ? (line.empty() ? "" : " (" + line + ")") : " (the default)";
+    throw std::runtime_error("config: " + e.key() + (e.value().empty() ? "" : ": " + e.value()) + where + " " +
+                             e.rule());
+  }
   return c;
 }
 
@@ -334,6 +399,7 @@ void noteOrigins(const YAML::Node& node, const std::string& prefix, const std::s
   for (const auto& item : node) {
     const auto key = prefix + item.first.as<std::string>();
     origins.files[key] = file;
+    origins.lines[key] = yaml_values::lineOf(item.first);
     if (item.second.IsMap()) {
       noteOrigins(item.second, key + ".", file, origins);
     }
@@ -354,13 +420,16 @@ void mergeInto(YAML::Node base, const YAML::Node& overrides) {
 }
 
 /// Loads a file and, when it names a `base` file (relative to itself), that file beneath it.
-YAML::Node loadMerged(const std::string& path, int depth, Origins& origins) {
+/// `named_by` says which file's `base` named this one ("" for the file loaded).
+YAML::Node loadMerged(const std::string& path, int depth, Origins& origins, const std::string& named_by) {
   if (depth > 8) {
-    throw std::runtime_error("config: 'base' files nest too deeply at " + path);
+    throw std::runtime_error(named_by + ": 'base' files nest too deeply at " + path);
   }
   std::ifstream in(path);
   if (!in) {
-    throw std::runtime_error("config: cannot read " + path);
+    const std::string reason = std::strerror(errno);
+    throw std::runtime_error(named_by.empty() ? "cannot read the configuration file " + path + ": " + reason
+                                              : named_by + ", which cannot be read (" + path + ": " + reason + ")");
   }
   std::stringstream text;
   text << in.rdbuf();
@@ -386,7 +455,8 @@ YAML::Node loadMerged(const std::string& path, int depth, Origins& origins) {
   }
   const std::size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  YAML::Node merged = loadMerged(base_name.front() == '/' ? base_name : dir + base_name, depth + 1, origins);
+  const std::string named = path + ": 'base' (" + yaml_values::lineOf(root["base"]) + ") names " + base_name;
+  YAML::Node merged = loadMerged(base_name.front() == '/' ? base_name : dir + base_name, depth + 1, origins, named);
   root.remove("base");
   noteOrigins(root, "", path, origins);
   mergeInto(merged, root);
@@ -396,8 +466,8 @@ YAML::Node loadMerged(const std::string& path, int depth, Origins& origins) {
 }  // namespace
 
 Config loadConfig(const std::string& path) {
-  Origins origins{path, {}};
-  const YAML::Node root = loadMerged(path, 0, origins);
+  Origins origins{path, {}, {}};
+  const YAML::Node root = loadMerged(path, 0, origins, "");
   try {
     return fromNode(root, &origins);
   } catch (const std::runtime_error& e) {

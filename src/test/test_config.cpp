@@ -203,3 +203,66 @@ TEST(Config, AValueErrorInABaseFileNamesThatFile) {
                             ": config: 'revde.iterations' (line 3 of /tmp/lamarck_test_config_bad_base.yaml) must "
                             "be an integer, not 'many'");
 }
+
+namespace {
+
+/// The message of the runtime_error that loading `path` throws ("" when it loads).
+std::string loadError(const std::string& path) {
+  try {
+    lamarck::loadConfig(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+}  // namespace
+
+TEST(Config, AValueOutOfRangeNamesItsKeyValueAndLine) {
+  using lamarck_test::parseError;
+  EXPECT_EQ(parseError("# a run\nevolution:\n\n  population: -3\n"),
+            "config: evolution.population: -3 (line 4) must be >= 2");
+  EXPECT_EQ(parseError("evolution: {population: 4, offspring: 0}\n"),
+            "config: evolution.offspring: 0 (line 1) must be >= 1");
+  EXPECT_EQ(parseError("task:\n  duration: -1\n"), "config: task.duration: -1 (line 2) must be in (0, 3600] s");
+  EXPECT_EQ(parseError("evolution:\n  environment_schedule: switch\n  environments:\n    - {kind: flat}\n"
+                       "    - {kind: rough, amplitude: 2}\n"),
+            "config: evolution.environments[1].amplitude: 2 (line 5) must be in (0, 1] m (for no bumps: kind flat)");
+  // A rule broken by a key the file leaves out: its default.
+  EXPECT_EQ(parseError("evolution:\n  population: 5\n"),
+            "config: evolution.offspring: 25 (the default) must not exceed evolution.population (5)");
+}
+
+TEST(Config, ErrorsThroughABaseFileNameTheLineInTheirFile) {
+  const std::string base = "/tmp/lamarck_test_config_range_base.yaml";
+  const std::string top = "/tmp/lamarck_test_config_range_top.yaml";
+  writeFile(base, "# the base\nrevde:\n  iterations: 3\n");
+  writeFile(top, "base: lamarck_test_config_range_base.yaml\n\nevolution:\n  populaton: 3\n");
+  // A key of the top file, merged into its base's tree, keeps its line.
+  EXPECT_EQ(loadError(top).rfind(top + ": config: unknown key 'evolution.populaton' (line 4); valid keys: ", 0), 0U)
+      << loadError(top);
+  writeFile(top, "base: lamarck_test_config_range_base.yaml\n\nevolution:\n  population: -3\n");
+  EXPECT_EQ(loadError(top), top + ": config: evolution.population: -3 (line 4) must be >= 2");
+  writeFile(base, "# the base\nrevde:\n  iterations: 0\n");
+  writeFile(top, "base: lamarck_test_config_range_base.yaml\n");
+  EXPECT_EQ(loadError(top), top + ": config: revde.iterations: 0 (line 3 of " + base + ") must be >= 1");
+  // Every shipped configuration has a base: an unknown key laid over quick.yaml.
+  writeFile(top, std::string("base: ") + LAMARCK_CONFIG_DIR + "/quick.yaml\ntask:\n  duraton: 3\n");
+  EXPECT_EQ(loadError(top).rfind(top + ": config: unknown key 'task.duraton' (line 3); valid keys: ", 0), 0U)
+      << loadError(top);
+}
+
+TEST(Config, AFileThatCannotBeReadIsNamedOnce) {
+  EXPECT_EQ(loadError("/tmp/lamarck_test_config_absent.yaml"),
+            "cannot read the configuration file /tmp/lamarck_test_config_absent.yaml: No such file or directory");
+  const std::string top = "/tmp/lamarck_test_config_on_absent_base.yaml";
+  writeFile(top, "# on a base that is not there\nbase: lamarck_test_config_no_such_base.yaml\n");
+  EXPECT_EQ(loadError(top), top +
+                                ": 'base' (line 2) names lamarck_test_config_no_such_base.yaml, which cannot be read "
+                                "(/tmp/lamarck_test_config_no_such_base.yaml: No such file or directory)");
+}

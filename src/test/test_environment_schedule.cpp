@@ -193,7 +193,7 @@ TEST(EnvironmentSchedule, BadSchedulesAreErrorsNamingTheKey) {
   Config c = scheduled(EnvironmentSchedule::kSwitch, 0, 2);
   EXPECT_NE(validationError(c).find("evolution.environment_period"), std::string::npos);
   c = scheduled(EnvironmentSchedule::kSwitch, 2, 1);
-  EXPECT_NE(validationError(c).find("evolution.environments must list 2"), std::string::npos);
+  EXPECT_NE(validationError(c).find("evolution.environments: 1 environment must list 2"), std::string::npos);
   c = scheduled(EnvironmentSchedule::kRandom, 1, 0);
   EXPECT_NE(validationError(c).find("evolution.environments"), std::string::npos);
   c = scheduled(EnvironmentSchedule::kAlternate, 1, 1);
@@ -205,7 +205,8 @@ TEST(EnvironmentSchedule, BadSchedulesAreErrorsNamingTheKey) {
   EXPECT_NE(validationError(c).find("evolution.environments[1].amplitude"), std::string::npos);
   c = scheduled(EnvironmentSchedule::kAlternate, 1, 2);
   c.environment = slope(0.2);
-  EXPECT_NE(validationError(c).find("leave the section environment out"), std::string::npos);
+  EXPECT_NE(validationError(c).find("environment must be left out with a schedule other than static"),
+            std::string::npos);
   // As YAML: the list's entries are sections of their own, with their own unknown keys.
   const Config parsed = lamarck::parseConfig(
       "evolution: {environment_schedule: switch, environment_period: 4, survivors_in_new_environment: reevaluate,\n"

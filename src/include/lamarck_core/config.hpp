@@ -426,7 +426,25 @@ Config configFromSimulationSettings(const std::string& yaml_text);
 /// A fingerprint of settings text (16 hex digits): a response states the digest of what it ran.
 std::string settingsDigest(const std::string& text);
 
-/// Checks values that the types cannot: positive timestep, known integrator, and so on.
+/// A value out of its range, as validateConfig and its parts find it. what() is
+/// "config: <key>: <value> <rule>" (e.g. "config: evolution.population: -3 must be >= 2"); the
+/// file readers (parseConfig, loadConfig) add the line of the key, and its file when that is a
+/// `base` file. A rule about a whole section has no value: "config: <key> <rule>".
+class ConfigValueError : public std::runtime_error {
+ public:
+  ConfigValueError(const std::string& key, const std::string& value, const std::string& rule);
+  const std::string& key() const { return key_; }
+  const std::string& value() const { return value_; }
+  const std::string& rule() const { return rule_; }
+
+ private:
+  std::string key_;
+  std::string value_;
+  std::string rule_;
+};
+
+/// Checks values that the types cannot: positive timestep, known integrator, and so on. Throws
+/// ConfigValueError naming the first value out of its range.
 void validateConfig(const Config& config);
 void validateTask(const TaskConfig& task);
 /// Checks one environment; `key` names it in the error ("environment", "evolution.environments[1]").
