@@ -73,6 +73,8 @@ if(CATKIN_ENABLE_TESTING)
   # Starts real runs through scripts/run_study.sh (the repository's, beside the package).
   catkin_add_nosetests(test/test_study_command.py)
   catkin_add_nosetests(test/test_body_variation.py)
+  # export_robot, export_urdf and report.py failing in one line; --force, --rank.
+  catkin_add_nosetests(test/test_export_commands.py)
 endif()
 
 install(TARGETS lamarck_evolution_ros evolver replay export_replay export_urdf ted body_measures body_variation

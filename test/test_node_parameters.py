@@ -76,7 +76,8 @@ class NodeParametersTest(unittest.TestCase):
         self.refused("lamarck_sim", "sim_server", [("threads", "abc")],
                      '~threads is "abc" (text); expected an integer >= 0')
         self.refused("lamarck_sim", "sim_server", [("threads", "-2")], "~threads is -2; expected an integer >= 0")
-        self.refused("lamarck_sim", "sim_server", [("frame_rate", "0")], "~frame_rate is 0; expected a finite number > 0")
+        self.refused("lamarck_sim", "sim_server", [("frame_rate", "0")],
+                     "~frame_rate is 0; expected a finite number > 0")
         self.refused("lamarck_sim", "sim_server", [("parallel_requests", "0")],
                      "~parallel_requests is 0; expected an integer >= 1")
         self.refused("lamarck_sim", "sim_server", [("config", "1")], "~config is 1; expected text")

@@ -1,4 +1,4 @@
-// export_urdf RUN.bag [--best | --rank K | --id N] [--out ROBOT.urdf] [--prefix P]
+// export_urdf RUN.bag [--best | --rank K | --id N] [--out ROBOT.urdf [--force]] [--prefix P]
 //
 // Writes the URDF of an individual of a run's bag, built from the model the simulator compiles
 // of its body with the run's recorded robot and physics settings. Without --out it goes to
@@ -24,10 +24,13 @@ int main(int argc, char** argv) {
   app.add_flag("--best", best, "the fittest individual of the last generation (the default)");
   app.add_option("--rank", rank, "the K-th fittest of the last generation (1: the fittest; 0: unset)");
   app.add_option("--id", id, "the individual with this id (-1: unset)");
+  bool force = false;
   app.add_option("--out", out_path, "the URDF file to write (default: standard output)");
+  app.add_flag("--force", force, "replace the --out file when it exists");
   app.add_option("--prefix", prefix, "before every link's name, e.g. replay/");
   CLI11_PARSE(app, argc, argv);
   try {
+    lamarck_conversions::refuseToReplace(out_path, force);
     if (static_cast<int>(best) + static_cast<int>(rank > 0) + static_cast<int>(id >= 0) > 1) {
       throw std::invalid_argument("give one of --best, --rank K and --id N");
     }

@@ -1,4 +1,4 @@
-// export_urdf ROBOT_FILE [--out ROBOT.urdf] [--config FILE] [--prefix P]
+// export_urdf ROBOT_FILE [--out ROBOT.urdf [--force]] [--config FILE] [--prefix P]
 //
 // Writes the URDF of a robot file's body, built from the model the simulator compiles of it
 // with the configuration's robot and physics settings (links, boxes, masses, inertias, hinge
@@ -20,11 +20,14 @@ int main(int argc, char** argv) {
   std::string out_path;     // empty: standard output
   std::string prefix;
   app.add_option("robot", robot_path, "robot file (YAML: body and brain)")->required();
+  bool force = false;
   app.add_option("--out", out_path, "the URDF file to write (default: standard output)");
+  app.add_flag("--force", force, "replace the --out file when it exists");
   app.add_option("--config", config_path, "configuration file (default: config/paper.yaml of lamarck_core)");
   app.add_option("--prefix", prefix, "before every link's name, e.g. robot_1/");
   CLI11_PARSE(app, argc, argv);
   try {
+    lamarck_conversions::refuseToReplace(out_path, force);
     if (std::filesystem::path(robot_path).extension() == ".bag") {
       throw std::invalid_argument(robot_path + " is a bag: rosrun lamarck_evolution export_urdf " + robot_path +
                                   " --best writes the URDF of a run's individual");

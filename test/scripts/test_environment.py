@@ -77,7 +77,7 @@ class EnvironmentTest(unittest.TestCase):
         robot = os.path.join(self.dir, "robot_%d.yaml" % individual)
         config = os.path.join(self.dir, "config_%d.yaml" % individual)
         subprocess.run(["rosrun", "lamarck_evolution", "export_robot", self.bag, str(individual), "--out", robot,
-                        "--config-out", config], check=True, capture_output=True, timeout=60)
+                        "--config-out", config, "--force"], check=True, capture_output=True, timeout=60)
         if config_edit:
             with open(config) as stream:
                 data = yaml.safe_load(stream)

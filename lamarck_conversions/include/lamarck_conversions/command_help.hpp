@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
@@ -20,6 +21,14 @@ inline bool printHelpIfAsked(int argc, char** argv, const char* usage) {
     }
   }
   return false;
+}
+
+/// Throws std::runtime_error when `path` names an existing file and `replace` (a command's
+/// --force) is not given: a command's output never replaces a file by accident.
+inline void refuseToReplace(const std::string& path, bool replace) {
+  if (!path.empty() && !replace && std::filesystem::exists(path)) {
+    throw std::runtime_error(path + " exists (--force replaces it)");
+  }
 }
 
 /// Writes `text` to the file `path`, or to standard output when `path` is empty (so that a

@@ -137,6 +137,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     except ReportError as error:
         print(f"report.py: error: {error}", file=sys.stderr)
         return 2
+    except OSError as error:  # the output directory or a file in it cannot be written
+        print(f"report.py: error: cannot write {error.filename or args.out}: {error.strerror or error}",
+              file=sys.stderr)
+        return 2
     print(markdown_table(TABLE_HEADER, table_rows(summary)))
     if summary["tests"]:
         print()
