@@ -12,22 +12,22 @@
        With the defaults (every host "localhost") it runs as four sim servers on this machine.
        For more hosts, copy a machine entry and its group. Learners share every sim server: each
        server takes pieces of work when it is free, so a slow host slows only its own share. -->
-  <arg name="mode" default="lamarckian"/>
-  <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
-  <arg name="seed" default="1"/>
-  <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag"/>
+  <arg name="mode" default="lamarckian" doc="the system: lamarckian, darwinian, fixed_body_lamarckian or fixed_body_darwinian"/>
+  <arg name="config" default="$(find lamarck_core)/config/paper.yaml" doc="the experiment file (relative: from the directory roslaunch was started in)"/>
+  <arg name="seed" default="1" doc="the run's seed, an integer >= 0"/>
+  <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag" doc="the run's bag; an existing one is resumed"/>
   <!-- A seed that is not a non-negative integer makes no namespace of its own (a name such as
        lamarckian_-3 is not a valid one, and every node would abort on it): the evolver, started
        in the namespace <mode>_invalid_seed, refuses it by name. -->
-  <arg name="ns" default="$(eval mode + '_' + (str(seed) if str(seed).isdigit() else 'invalid_seed'))"/>
-  <arg name="threads" default="0"/>  <!-- sim threads per host; 0: all of its cores -->
-  <arg name="max_in_flight" default="0"/>  <!-- Learn requests in flight at once; 0: a generation -->
-  <arg name="host_a" default="localhost"/>
-  <arg name="host_b" default="localhost"/>
-  <arg name="host_c" default="localhost"/>
-  <arg name="host_d" default="localhost"/>
-  <arg name="user" default="$(optenv USER root)"/>
-  <arg name="env_loader" default="$(find lamarck_evolution)/scripts/env_loader.sh"/>
+  <arg name="ns" default="$(eval mode + '_' + (str(seed) if str(seed).isdigit() else 'invalid_seed'))" doc="the run's namespace; by default MODE_SEED"/>
+  <arg name="threads" default="0" doc="simulation threads of each host's sim server; 0: all of its cores"/>
+  <arg name="max_in_flight" default="0" doc="Learn requests in flight at once; 0: a whole generation"/>
+  <arg name="host_a" default="localhost" doc="host of the first sim server and learner"/>
+  <arg name="host_b" default="localhost" doc="host of the second sim server and learner"/>
+  <arg name="host_c" default="localhost" doc="host of the third sim server"/>
+  <arg name="host_d" default="localhost" doc="host of the fourth sim server"/>
+  <arg name="user" default="$(optenv USER root)" doc="the ssh user on every host"/>
+  <arg name="env_loader" default="$(find lamarck_evolution)/scripts/env_loader.sh" doc="the script that sets up ROS on each host"/>
 
   <machine name="host_a" address="$(arg host_a)" user="$(arg user)" env-loader="$(arg env_loader)"/>
   <machine name="host_b" address="$(arg host_b)" user="$(arg user)" env-loader="$(arg env_loader)"/>

@@ -1,19 +1,18 @@
 <launch>
   <!-- One evolution run: a sim server, a learner and the evolver, in a namespace of their own.
        The mode files (lamarckian, darwinian, fixed_body_lamarckian, fixed_body_darwinian) include this one. -->
-  <arg name="mode"/>
-  <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
-  <arg name="seed" default="1"/>
-  <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag"/>
-  <arg name="threads" default="0"/>        <!-- sim threads; 0: the machine's cores -->
-  <arg name="max_in_flight" default="0"/>  <!-- Learn requests in flight at once; 0: a generation -->
+  <arg name="mode" doc="the system: lamarckian, darwinian, fixed_body_lamarckian or fixed_body_darwinian"/>
+  <arg name="config" default="$(find lamarck_core)/config/paper.yaml" doc="the experiment file (relative: from the directory roslaunch was started in)"/>
+  <arg name="seed" default="1" doc="the run's seed, an integer >= 0"/>
+  <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag" doc="the run's bag; an existing one is resumed"/>
+  <arg name="threads" default="0" doc="simulation threads of the sim server; 0: every core"/>
+  <arg name="max_in_flight" default="0" doc="Learn requests in flight at once; 0: a whole generation"/>
   <!-- A seed that is not a non-negative integer makes no namespace of its own (a name such as
        lamarckian_-3 is not a valid one, and every node would abort on it): the evolver, started
        in the namespace <mode>_invalid_seed, refuses it by name. -->
-  <arg name="ns" default="$(eval mode + '_' + (str(seed) if str(seed).isdigit() else 'invalid_seed'))"/>
-  <!-- seconds between the evolver's progress lines: at most one per min, at least one per max -->
-  <arg name="progress_min_interval" default="30.0"/>
-  <arg name="progress_max_interval" default="60.0"/>
+  <arg name="ns" default="$(eval mode + '_' + (str(seed) if str(seed).isdigit() else 'invalid_seed'))" doc="the run's namespace; by default MODE_SEED"/>
+  <arg name="progress_min_interval" default="30.0" doc="seconds: at most one progress line this often (when there is news)"/>
+  <arg name="progress_max_interval" default="60.0" doc="seconds: at least one progress line this often"/>
 
   <group ns="$(arg ns)">
     <!-- The sim server and the learner keep only deployment parameters: the settings come with

@@ -1,7 +1,7 @@
 <launch>
   <!-- Replay an individual of a run's bag in rviz from its recorded motion (no simulation):
          roslaunch lamarck_evolution replay.launch bag:=results/quick/lamarckian_1.bag
-         ... best:=true (the default: the fittest of the last generation), rank:=K, or id:=N
+         ... rank:=K (the K-th fittest of the last generation; by default the fittest) or id:=N
        rate: times real time; loop: play again until stopped; inherited: the brain as born
        (simulated here with the run's recorded configuration). The physics always come from the
        bag. A relative bag:= is taken from the directory roslaunch was started in. The replay
@@ -9,16 +9,15 @@
        NS/core); robot_state_publisher computes the other links (NS/servo_<i>, NS/module_<i>)
        from the body's URDF (NS/robot_description). NS, a namespace of this session's own,
        keeps several replays and watches apart in one ROS graph. -->
-  <arg name="bag"/>
-  <arg name="best" default="true"/>
-  <arg name="rank" default="0"/>
-  <arg name="id" default="-1"/>
-  <arg name="rate" default="1.0"/>
-  <arg name="loop" default="true"/>
-  <arg name="inherited" default="false"/>
-  <arg name="ns" default="replay"/>
-  <arg name="frame_rate" default="30.0"/>
-  <arg name="rviz" default="true"/>
+  <arg name="bag" doc="the run's bag (relative: from the directory roslaunch was started in)"/>
+  <arg name="rank" default="0" doc="the K-th fittest of the last generation (1: the fittest; 0: unset, the fittest)"/>
+  <arg name="id" default="-1" doc="the individual with this id (-1: unset)"/>
+  <arg name="rate" default="1.0" doc="times real time (0: as fast as possible)"/>
+  <arg name="loop" default="true" doc="true: play again from the start until stopped"/>
+  <arg name="inherited" default="false" doc="true: the brain as born, before learning (simulated again)"/>
+  <arg name="ns" default="replay" doc="the namespace of this replay's topics and frames"/>
+  <arg name="frame_rate" default="30.0" doc="frames per simulated second"/>
+  <arg name="rviz" default="true" doc="true: open rviz"/>
 
   <group ns="$(arg ns)">
     <!-- The command runs in roslaunch's own directory, the caller's. -->

@@ -5,11 +5,11 @@
        (tf world -> core); robot_state_publisher computes the other links from the body's URDF
        (robot_description, from export_urdf). Relative paths (robot:=, config:=) are taken
        from the directory roslaunch was started in. -->
-  <arg name="robot" default="$(find lamarck_core)/config/robots/plus.yaml"/>
-  <arg name="config" default="$(find lamarck_core)/config/paper.yaml"/>
-  <arg name="speed" default="1.0"/>
-  <arg name="loop" default="true"/>
-  <arg name="rviz" default="true"/>
+  <arg name="robot" default="$(find lamarck_core)/config/robots/plus.yaml" doc="the robot file (relative: from the directory roslaunch was started in)"/>
+  <arg name="config" default="$(find lamarck_core)/config/paper.yaml" doc="the configuration file (relative: as robot)"/>
+  <arg name="speed" default="1.0" doc="times real time (0: as fast as possible)"/>
+  <arg name="loop" default="true" doc="true: walk again until stopped; false: once, rviz stays"/>
+  <arg name="rviz" default="true" doc="true: open rviz"/>
 
   <!-- The command runs in roslaunch's own directory, the caller's. -->
   <param name="robot_description" command="rosrun lamarck_sim export_urdf '$(arg robot)' --config '$(arg config)'"/>

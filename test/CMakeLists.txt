@@ -28,4 +28,6 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test_watch_launch.py)
   # Every node refusing a parameter of the wrong type or out of range, also through the launch files.
   catkin_add_nosetests(test_node_parameters.py)
+  # Every launch argument documented (roslaunch --ros-args).
+  catkin_add_nosetests(test_launch_args.py)
 endif()
