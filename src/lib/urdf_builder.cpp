@@ -82,6 +82,11 @@ class UrdfWriter {
     std::ostringstream xml;
     xml << "<?xml version=\"1.0\"?>\n<robot name=\"lamarck_robot\">\n";
     writeMaterials(xml);
+    // The root link has no inertia (KDL, and so robot_state_publisher, ignores a root's and warns
+    // about it): it is the core's frame, and the core's rigid body hangs from it on a fixed joint.
+    xml << "  <link name=\"" << prefix_ << bodyName(1) << "\"/>\n";
+    xml << "  <joint name=\"" << linkName(1) << "\" type=\"fixed\"><parent link=\"" << prefix_ << bodyName(1)
+        << "\"/><child link=\"" << prefix_ << linkName(1) << "\"/>" << origin({0, 0, 0}, {0, 0, 0}) << "</joint>\n";
     for (int b = 1; b < m_->nbody; ++b) {
       writeLink(xml, b);
       if (b > 1) {
@@ -101,6 +106,10 @@ class UrdfWriter {
     return name != nullptr ? name : "body_" + std::to_string(b);
   }
 
+  /// The link that carries body b's mass and geoms: the root body's is "<root>_body", below the
+  /// massless root link of the body's own name.
+  std::string linkName(int b) const { return b == 1 ? bodyName(b) + "_body" : bodyName(b); }
+
   void writeMaterials(std::ostringstream& xml) const {
     std::map<std::string, int> first_geom;
     for (int g = 0; g < m_->ngeom; ++g) {
@@ -117,7 +126,7 @@ class UrdfWriter {
 
   void writeLink(std::ostringstream& xml, int b) const {
     const Vec3& anchor = anchor_[static_cast<std::size_t>(b)];
-    xml << "  <link name=\"" << prefix_ << bodyName(b) << "\">\n";
+    xml << "  <link name=\"" << prefix_ << linkName(b) << "\">\n";
     const mjtNum* inertia = m_->body_inertia + 3 * b;
     xml << "    <inertial>" << origin(subtract(m_->body_ipos + 3 * b, anchor), rpyOf(m_->body_iquat + 4 * b))
         << "<mass value=\"" << number(m_->body_mass[b]) << "\"/><inertia ixx=\"" << number(inertia[0])
@@ -154,7 +163,7 @@ class UrdfWriter {
     const char* joint_name = hinged ? mj_id2name(m_, mjOBJ_JOINT, j) : nullptr;
     const std::string name = joint_name != nullptr ? joint_name : bodyName(b) + "_joint";
     xml << "  <joint name=\"" << name << "\" type=\"" << (hinged ? "revolute" : "fixed") << "\">"
-        << "<parent link=\"" << prefix_ << bodyName(parent) << "\"/><child link=\"" << prefix_ << bodyName(b) << "\"/>"
+        << "<parent link=\"" << prefix_ << linkName(parent) << "\"/><child link=\"" << prefix_ << linkName(b) << "\"/>"
         << origin(xyz, rpyOf(m_->body_quat + 4 * b));
     if (hinged) {
       xml << "<axis xyz=\"" << numbers({m_->jnt_axis[3 * j], m_->jnt_axis[3 * j + 1], m_->jnt_axis[3 * j + 2]})
@@ -173,7 +182,7 @@ class UrdfWriter {
     }
     const int b = m_->site_bodyid[s];
     xml << "  <link name=\"" << prefix_ << site << "\"/>\n";
-    xml << "  <joint name=\"" << site << "_frame\" type=\"fixed\"><parent link=\"" << prefix_ << bodyName(b)
+    xml << "  <joint name=\"" << site << "_frame\" type=\"fixed\"><parent link=\"" << prefix_ << linkName(b)
         << "\"/><child link=\"" << prefix_ << site << "\"/>"
         << origin(subtract(m_->site_pos + 3 * s, anchor_[static_cast<std::size_t>(b)]), rpyOf(m_->site_quat + 4 * s))
         << "</joint>\n";

@@ -82,8 +82,8 @@ std::array<double, 9> worldInertia(const mjModel* m, const mjData* d, int b) {
 void expectSameRobot(const Models& models, std::uint32_t seed) {
   const mjModel* sim = models.simulated.get();
   const mjModel* urdf = models.from_urdf.get();
-  // Every simulated body, and a massless one per module frame.
-  ASSERT_EQ(urdf->nbody, sim->nbody + sim->nsite);
+  // Every simulated body, a massless one per module frame and the massless root.
+  ASSERT_EQ(urdf->nbody, sim->nbody + sim->nsite + 1);
   ASSERT_EQ(urdf->njnt, sim->njnt - 1);  // all but the free joint
   mjData* ds = mj_makeData(sim);
   mjData* du = mj_makeData(urdf);
@@ -104,7 +104,8 @@ void expectSameRobot(const Models& models, std::uint32_t seed) {
   mj_comPos(urdf, du);
   for (int b = 1; b < sim->nbody; ++b) {
     const char* name = mj_id2name(sim, mjOBJ_BODY, b);
-    const int bu = mj_name2id(urdf, mjOBJ_BODY, name);
+    // The core's mass is on the link core_body, fixed to the massless root core at its frame.
+    const int bu = mj_name2id(urdf, mjOBJ_BODY, b == 1 ? "core_body" : name);
     ASSERT_GE(bu, 0) << name;
     // A servo link's frame is on its joint's axis.
     mjtNum anchor[3] = {0, 0, 0};
@@ -160,7 +161,8 @@ TEST(UrdfBuilder, EveryLinkCarriesThePrefixAndEveryModuleHasAFrame) {
   for (std::size_t m = 0; m < body.size(); ++m) {
     EXPECT_NE(urdf.find("<link name=\"robot_a/module_" + std::to_string(m) + "\"/>"), std::string::npos) << m;
   }
-  EXPECT_NE(urdf.find("<link name=\"robot_a/core\">"), std::string::npos);
+  EXPECT_NE(urdf.find("<link name=\"robot_a/core\"/>"), std::string::npos);
+  EXPECT_NE(urdf.find("<link name=\"robot_a/core_body\">"), std::string::npos);
   EXPECT_EQ(urdf.find("link=\"core\""), std::string::npos);
   EXPECT_EQ(urdf.find("<link name=\"core"), std::string::npos);
 }
@@ -189,7 +191,25 @@ TEST(UrdfBuilder, CheckUrdfAcceptsIt) {
   for (std::size_t at = output.find("child("); at != std::string::npos; at = output.find("child(", at + 1)) {
     links += std::isdigit(static_cast<unsigned char>(output[at + 6])) != 0 ? 1 : 0;
   }
-  EXPECT_EQ(links, 1 + body.hinges().size() + body.size() - 1) << output;
+  EXPECT_EQ(links, 1 + 1 + body.hinges().size() + body.size() - 1) << output;
+}
+
+TEST(UrdfBuilder, TheRootLinkIsMasslessAndCarriesTheCoreOnAFixedJoint) {
+  // KDL ignores a root link's inertia, and robot_state_publisher warns at every launch.
+  const lamarck::Config config;
+  const std::string urdf = lamarck::buildUrdf(mixedBody(), config.robot, config.physics, "replay/");
+  EXPECT_NE(urdf.find("<link name=\"replay/core\"/>"), std::string::npos) << urdf;
+  EXPECT_NE(urdf.find("<joint name=\"core_body\" type=\"fixed\"><parent link=\"replay/core\"/><child "
+                      "link=\"replay/core_body\"/><origin xyz=\"0 0 0\" rpy=\"0 0 0\"/></joint>"),
+            std::string::npos)
+      << urdf;
+  // No other joint has the root as its child, so it is the root; it is nobody else's parent.
+  EXPECT_EQ(urdf.find("<child link=\"replay/core\"/>"), std::string::npos);
+  const std::size_t parent_of_root = urdf.find("<parent link=\"replay/core\"/>");
+  EXPECT_EQ(urdf.find("<parent link=\"replay/core\"/>", parent_of_root + 1), std::string::npos) << urdf;
+  const std::size_t body = urdf.find("<link name=\"replay/core_body\">");
+  ASSERT_NE(body, std::string::npos);
+  EXPECT_NE(urdf.find("<inertial>", body), std::string::npos);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 // URDF of a body, read from the very model the simulator compiles of it (buildMjcf), so that
 // ROS tools (robot_state_publisher, rviz's RobotModel, check_urdf) see the simulated robot.
 //
-// Every MuJoCo body becomes a link: "core" (the root: the core's rigid body) and "servo_<i>" for
-// the servo of hinge module i, joined to its parent by the revolute joint "hinge_<i>" with the
-// simulated axis, range, effort (robot.hinge_effort) and velocity (robot.hinge_velocity) limits.
+// The root link "core" is massless (KDL, which robot_state_publisher uses, takes no inertia on
+// the root): the core's rigid body is the link "core_body" on a fixed joint "core_body" at the
+// same frame. Every other MuJoCo body becomes a link "servo_<i>" for the servo of hinge module
+// i, joined to its parent by the revolute joint "hinge_<i>" with the simulated axis, range,
+// effort (robot.hinge_effort) and velocity (robot.hinge_velocity) limits.
 // A servo link's frame sits on its joint's axis (URDF joints turn about the child link's
 // origin), so it lies hinge_joint_offset - hinge_servo_offset from MuJoCo's body frame along x.
 // Each link carries the compiled mass, centre of mass and principal inertia of its body, and one
@@ -11,7 +13,7 @@
 // "hinge"). Every "module_<i>" site becomes a massless link "module_<i>" on a fixed joint, so
 // the module frames of the simulation come out of robot_state_publisher. The floating base
 // (MuJoCo's free joint) is no URDF joint: whoever plays a motion publishes it as the transform
-// of the core link.
+// of the root link "core".
 #pragma once
 
 #include <string>
