@@ -30,4 +30,6 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test_node_parameters.py)
   # Every launch argument documented (roslaunch --ros-args).
   catkin_add_nosetests(test_launch_args.py)
+  # Every rosrun command of README.md and docs/ finds its executable.
+  catkin_add_nosetests(test_doc_commands.py)
 endif()
