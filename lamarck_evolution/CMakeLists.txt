@@ -75,6 +75,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_body_variation.py)
   # export_robot, export_urdf and report.py failing in one line; --force, --rank.
   catkin_add_nosetests(test/test_export_commands.py)
+  # play_replay stopped by SIGTERM or Ctrl-C leaves nothing running and /use_sim_time as it was.
+  catkin_add_nosetests(test/test_play_replay.py)
 endif()
 
 install(TARGETS lamarck_evolution_ros evolver replay export_replay export_urdf ted body_measures body_variation
