@@ -52,11 +52,13 @@ export PATH=/usr/bin:/bin:$PATH
 export PYTHONUNBUFFERED=1 ROSCONSOLE_STDOUT_LINE_BUFFERED=1
 ALL_SYSTEMS="lamarckian darwinian fixed_body_lamarckian fixed_body_darwinian"
 
+# usage [CODE]: the usage line, then exit CODE (2, a wrong call: on stderr; 0, --help: on stdout).
 usage() {
+  local code="${1:-2}"
   echo "usage: run_study.sh CONFIG OUT_DIR --seeds SEEDS [--systems a,b,..] [--summaries DIR] [--parallel K]" \
        "[--threads T] [--max-in-flight M] [--learn-deadline-floor S] [--no-pictures]" \
-       "(SEEDS: N for 1..N, A-B, or a list: 3,7 or 1-5,9)" >&2
-  exit 2
+       "(SEEDS: N for 1..N, A-B, or a list: 3,7 or 1-5,9)" >&"$((code == 0 ? 1 : 2))"
+  exit "$code"
 }
 
 # expand_seeds SPEC: the seeds SPEC names, one per line, in order and without repeats; nothing
@@ -79,6 +81,9 @@ expand_seeds() {
   printf '%s\n' "${list[@]}"
 }
 
+for arg in "$@"; do
+  case "$arg" in -h|--help) usage 0 ;; esac
+done
 [ $# -ge 2 ] || usage
 config="$(realpath "$1")" || usage
 out="$(realpath -m "$2")"

@@ -136,6 +136,16 @@ class StudyFailures(unittest.TestCase):
             self.assertIn("run_study.sh", result.stderr)
 
 
+class StudyHelp(unittest.TestCase):
+    def test_help_prints_the_usage_and_succeeds(self):
+        for flag in ("--help", "-h"):
+            result = subprocess.run(["bash", str(STUDY), flag], capture_output=True, text=True, timeout=60)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertTrue(result.stdout.startswith("usage: run_study.sh CONFIG OUT_DIR --seeds SEEDS"),
+                            result.stdout)
+            self.assertEqual(result.stderr, "")
+
+
 class StudySeedsAndSummaries(unittest.TestCase):
     """--seeds as a range, run summaries beside the bags and in --summaries DIR, a study that meets
     its runs there, and a run made again from its seed with the same summary."""
