@@ -43,6 +43,8 @@ class WatchLaunchTest(unittest.TestCase):
                 if "has died" in line:
                     break
             self.assertTrue(any("fitness " in line for line in output), "".join(output))
+            # The line names the robot and the walk.
+            self.assertTrue(any("watch: spider, walk 1: fitness " in line for line in output), "".join(output))
             time.sleep(3.0)
             self.assertIsNone(launch.poll(), "the launch ended with the walk:\n" + "".join(output))
             nodes = subprocess.run(["rosnode", "list"], env=env, capture_output=True, text=True, timeout=30).stdout

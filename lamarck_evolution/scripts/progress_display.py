@@ -45,11 +45,12 @@ def counted_down(eta, since):
 
 def format_line(msg, since=0.0):
     """The display line for one Progress message received `since` seconds ago; the most important
-    first, as a narrow terminal cuts the end. Generations are numbered as in the evolver's lines."""
+    first, as a narrow terminal cuts the end. Generations are counted from 1, as in the evolver's
+    lines: "generation 4 of 30" is the one of index 3."""
     if getattr(msg, "finished", False):
         return "run complete: %d generations | best %.4f | %s" % (msg.generations, msg.best_fitness, msg.mode)
-    return "gen %d/%d | %d/%d learned | left: %s (gen), %s (run) | best %.4f | %.1f evals/s | %s" % (
-        msg.generation, max(0, msg.generations - 1), msg.individuals_done, msg.individuals_total,
+    return "generation %d of %d | %d/%d learned | left: %s (gen), %s (run) | best %.4f | %.1f evals/s | %s" % (
+        msg.generation + 1, msg.generations, msg.individuals_done, msg.individuals_total,
         format_duration(counted_down(msg.eta_generation_seconds, since)),
         format_duration(counted_down(msg.eta_seconds, since)), msg.best_fitness, msg.evaluations_per_second,
         msg.mode)

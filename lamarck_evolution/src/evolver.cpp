@@ -344,10 +344,10 @@ bool Evolver::run() {
     const lamarck_msgs::Progress progress =
         publishProgress(summary.index, newborns.size(), newborns.size(), evolution_->done());
     ROS_INFO(
-        "evolver: generation %u/%d: best %.4f mean %.4f (newborns before learning %.4f), %.1f evaluations/s, %s "
+        "evolver: %s: best %.4f mean %.4f (newborns before learning %.4f), %.1f evaluations/s, %s "
         "left in the run",
-        summary.index, config_.evolution.generations - 1, summary.best_fitness, summary.mean_fitness,
-        summary.mean_fitness_before, progress.evaluations_per_second,
+        lamarck::generationLabel(summary.index, progress.generations).c_str(), summary.best_fitness,
+        summary.mean_fitness, summary.mean_fitness_before, progress.evaluations_per_second,
         lamarck::formatDuration(progress.eta_seconds).c_str());
   }
   if (evolution_->done()) {

@@ -41,12 +41,13 @@ bool Evolver::reevaluateSurvivors() {
     if (evolution_->survivorsToReevaluate().empty()) {
       return true;
     }
-    ROS_WARN("evolver: generation %u: the bag's re-evaluations do not cover the survivors; evaluating the rest",
-             generation);
+    ROS_WARN("evolver: %s: the bag's re-evaluations do not cover the survivors; evaluating the rest",
+             lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations)).c_str());
   }
   const std::vector<std::uint32_t> todo = evolution_->survivorsToReevaluate();
-  ROS_INFO("evolver: generation %u: a new environment (%u of the schedule): evaluating the %zu survivors again",
-           generation, lamarck::environmentIndex(config_.evolution, seed_, generation), todo.size());
+  ROS_INFO("evolver: %s: a new environment (%u of the schedule): evaluating the %zu survivors again",
+           lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations)).c_str(),
+           lamarck::environmentIndex(config_.evolution, seed_, generation), todo.size());
   std::vector<LearnJob> jobs;
   for (std::uint32_t id : todo) {
     // The brain it lives with: the learned one (the inherited one when it was not learned).
@@ -69,7 +70,9 @@ bool Evolver::reevaluateSurvivors() {
     learners().run(jobs, hooks);
   } catch (const std::exception& e) {
     if (ros::ok() && !failed) {
-      ROS_ERROR("evolver: the survivors of generation %u could not be evaluated again: %s", generation, e.what());
+      ROS_ERROR("evolver: the survivors of %s could not be evaluated again: %s",
+                lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations)).c_str(),
+                e.what());
     }
     return false;
   }
@@ -136,9 +139,9 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
     best_so_far_ = std::max(best_so_far_, result.fitness_after);
     const lamarck_msgs::Progress progress = publishProgress(generation, ++done, ids.size());
     // The bag records every newborn; the log only has the throttled progress lines below.
-    ROS_DEBUG("evolver: generation %u: %zu/%zu learned (individual %u: fitness %.4f -> %.4f), %.1f evaluations/s",
-              generation, done, ids.size(), id, result.fitness_before, result.fitness_after,
-              progress.evaluations_per_second);
+    ROS_DEBUG("evolver: %s: %zu/%zu learned (individual %u: fitness %.4f -> %.4f), %.1f evaluations/s",
+              lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations)).c_str(),
+              done, ids.size(), id, result.fitness_before, result.fitness_after, progress.evaluations_per_second);
     clock.changed();
   };
   // Results come in this thread, one at a time: record each at once (the bag is always whole).
@@ -184,10 +187,11 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
     if (done < ids.size() && clock.due(now)) {
       const lamarck_msgs::Progress progress = publishProgress(generation, done, ids.size());
       ROS_INFO(
-          "evolver: generation %u/%u: %u/%u newborns learned, %.1f evaluations/s, %s left in the generation, %s "
+          "evolver: %s: %u/%u newborns learned, %.1f evaluations/s, %s left in the generation, %s "
           "left in the run",
-          generation, progress.generations - 1, progress.individuals_done, progress.individuals_total,
-          progress.evaluations_per_second, lamarck::formatDuration(progress.eta_generation_seconds).c_str(),
+          lamarck::generationLabel(generation, progress.generations).c_str(), progress.individuals_done,
+          progress.individuals_total, progress.evaluations_per_second,
+          lamarck::formatDuration(progress.eta_generation_seconds).c_str(),
           lamarck::formatDuration(progress.eta_seconds).c_str());
       clock.logged(now);
     }
@@ -196,7 +200,9 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
     learners().run(jobs, hooks);
   } catch (const std::exception& e) {
     if (ros::ok() && !failed) {
-      ROS_ERROR("evolver: generation %u could not be learned: %s", generation, e.what());
+      ROS_ERROR("evolver: %s could not be learned: %s",
+                lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations)).c_str(),
+                e.what());
     }
     return false;
   }

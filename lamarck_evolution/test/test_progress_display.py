@@ -45,7 +45,9 @@ class ProgressDisplayTest(unittest.TestCase):
 
     def test_line_and_countdown(self):
         line = display.format_line(progress(), since=5.0)
-        self.assertEqual(line, "gen 3/29 | 12/25 learned | left: 2 min 00 s (gen), 1 h 59 min (run) | best 0.1235 | "
+        # The fourth of 30 generations (index 3), counted as the evolver's lines count it.
+        self.assertEqual(line, "generation 4 of 30 | 12/25 learned | left: 2 min 00 s (gen), 1 h 59 min (run) | "
+                               "best 0.1235 | "
                                "41.2 evals/s | lamarckian")
         self.assertEqual(display.counted_down(-1.0, 100.0), -1.0)  # unknown stays unknown
         self.assertEqual(display.counted_down(10.0, 100.0), 0.0)
@@ -60,7 +62,7 @@ class ProgressDisplayTest(unittest.TestCase):
         screen.on_progress(progress())
         last = out.getvalue().split(display.CLEAR_LINE)[-1]
         self.assertLess(len(last), 60)
-        self.assertTrue(last.startswith("gen 3/29 | 12/25 learned"))
+        self.assertTrue(last.startswith("generation 4 of 30 | 12/25 learned"))
         self.assertNotIn("\n", out.getvalue())
 
     def test_plain_lines_at_most_every_interval(self):
@@ -74,7 +76,7 @@ class ProgressDisplayTest(unittest.TestCase):
             plain.on_progress(progress(individuals_done=t % 26))
         lines = out.getvalue().splitlines()
         self.assertEqual(len(lines), 4)  # at 0, 30, 60 and 90 s
-        self.assertTrue(all(line.startswith("gen 3/29") for line in lines))
+        self.assertTrue(all(line.startswith("generation 4 of 30") for line in lines))
         silent = io.StringIO()
         quiet = display.Display("progress", False, 0.0, out=silent, clock=clock)
         quiet.on_progress(progress())

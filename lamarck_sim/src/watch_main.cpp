@@ -60,7 +60,12 @@ int main(int argc, char** argv) {
       std::cerr << "watch: no sim_server offers the watch service\n";
       return 1;
     }
+    // Each walk's line names the robot (its file's name, else the file) and the walk.
+    const std::string robot_name =
+        (robot.name.empty() ? std::filesystem::path(robot_path).filename().string() : robot.name);
+    int walk = 0;
     do {
+      ++walk;
       if (!ros::service::call("watch", srv)) {
         if (!ros::ok()) {
           break;  // stopped during a walk
@@ -72,7 +77,7 @@ int main(int argc, char** argv) {
         std::cerr << "watch: " << srv.response.message << std::endl;
         return 1;
       }
-      std::cout << "fitness " << srv.response.fitness << std::endl;
+      std::cout << "watch: " << robot_name << ", walk " << walk << ": fitness " << srv.response.fitness << std::endl;
     } while (loop && ros::ok());
     return 0;
   } catch (const std::exception& e) {

@@ -58,6 +58,10 @@ std::size_t laterIndividuals(int generations, int offspring, int current) {
   return static_cast<std::size_t>(later) * static_cast<std::size_t>(std::max(0, offspring));
 }
 
+std::string generationLabel(std::uint32_t index, std::uint32_t generations) {
+  return "generation " + std::to_string(index + 1) + " of " + std::to_string(generations);
+}
+
 std::string formatDuration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0.0) {
     return "unknown";

@@ -171,3 +171,10 @@ TEST(ProgressClock, RejectsIntervalsOutOfOrder) {
   EXPECT_NO_THROW(lamarck::ProgressClock(0.0, kMax, 0.0));  // a line for every newborn, at least every kMax
   EXPECT_NO_THROW(lamarck::ProgressClock(kMax, kMax, 0.0));
 }
+
+TEST(Progress, AGenerationIsCountedFromOneOfAll) {
+  // The fourth of 30: index 3 in the bag, as people count it in the progress lines.
+  EXPECT_EQ(lamarck::generationLabel(3, 30), "generation 4 of 30");
+  EXPECT_EQ(lamarck::generationLabel(0, 1), "generation 1 of 1");
+  EXPECT_EQ(lamarck::generationLabel(29, 30), "generation 30 of 30");
+}

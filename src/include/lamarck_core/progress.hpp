@@ -51,6 +51,11 @@ std::size_t laterIndividuals(int generations, int offspring, int current);
 /// negative (kUnknownSeconds) or not finite. Rounded to whole seconds.
 std::string formatDuration(double seconds);
 
+/// A generation for people, counted from 1 as a run's progress lines and displays count it:
+/// generationLabel(3, 30) is "generation 4 of 30" for the generation of index 3 (the bag's
+/// numbering, which starts at the initial population's 0).
+std::string generationLabel(std::uint32_t index, std::uint32_t generations);
+
 /// When a progress line is due: at most every `min_interval` seconds, and only when something
 /// changed since the last line; at least every `max_interval` seconds, changed or not, so that a
 /// long stretch without news still shows the run is alive.
