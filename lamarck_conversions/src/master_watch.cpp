@@ -59,6 +59,10 @@ MasterWatch::MasterWatch(std::vector<std::string> services, double period)
   if (!(period_ > 0.0)) {
     throw std::runtime_error("~master_probe_period must be positive");
   }
+  // Read now, while roscpp runs: ros::shutdown() resets the TCP server whose port this is, and
+  // asking for the port after that dereferences a null pointer (roscpp's getTCPPort checks none).
+  service_api_ =
+      "rosrpc://" + ros::network::getHost() + ":" + std::to_string(ros::ConnectionManager::instance()->getTCPPort());
   if (!ros::param::get(ros::this_node::getName(), parameters_)) {
     parameters_ = XmlRpc::XmlRpcValue();
   }
@@ -79,13 +83,17 @@ void MasterWatch::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (!stopping_) {
     wake_.wait_for(lock, std::chrono::duration<double>(period_));
-    if (stopping_ || !ros::ok()) {
+    // ros::ok() stays true until ros::shutdown() has torn everything down; isShuttingDown() is
+    // true from its start, when the node's registrations are withdrawn on purpose.
+    if (stopping_ || !ros::ok() || ros::isShuttingDown()) {
       continue;
     }
     lock.unlock();
     bool master_answers = false;
     if (!knownToMaster(master_answers)) {
-      if (master_answers) {
+      if (ros::isShuttingDown()) {
+        // The node withdrew its registrations itself: a shutdown began during the probe.
+      } else if (master_answers) {
         registerAgain();
         master_was_down = false;
       } else if (!master_was_down) {
@@ -148,10 +156,8 @@ void MasterWatch::registerAgain() {
       callSelf("publisherUpdate", update, result);
     }
   }
-  const std::string service_api =
-      "rosrpc://" + ros::network::getHost() + ":" + std::to_string(ros::ConnectionManager::instance()->getTCPPort());
   for (const std::string& service : services_) {
-    XmlRpc::XmlRpcValue args = registration(service, service_api);
+    XmlRpc::XmlRpcValue args = registration(service, service_api_);
     registered += callMaster("registerService", args, payload) ? 1 : 0;
   }
   ++re_registrations_;

@@ -5,7 +5,8 @@
 // node (a new one, or one that lost it), registers again everything the node offers: its
 // publications, its subscriptions (with the publishers the master names), the services it was
 // given and its private parameters as they were at start. Calls in flight are not touched: they
-// go over connections between the nodes, not through the master.
+// go over connections between the nodes, not through the master. While roscpp shuts down (it
+// unregisters everything first, so the master stops knowing the node) nothing is registered.
 #pragma once
 
 #include <XmlRpcValue.h>
@@ -38,6 +39,7 @@ class MasterWatch {
   void registerAgain();
 
   std::vector<std::string> services_;
+  std::string service_api_;  // rosrpc://host:port of this node's services, read at start
   double period_;
   XmlRpc::XmlRpcValue parameters_;  // the private namespace at start
   std::atomic<int> re_registrations_{0};
