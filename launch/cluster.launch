@@ -21,6 +21,11 @@
        in the namespace <mode>_invalid_seed, refuses it by name. -->
   <arg name="ns" default="$(eval mode + '_' + (str(seed) if str(seed).isdigit() else 'invalid_seed'))" doc="the run's namespace; by default MODE_SEED"/>
   <arg name="threads" default="0" doc="simulation threads of each host's sim server; 0: all of its cores"/>
+  <!-- The sim servers restart when they fail (respawn), and log to files: one refusing its
+       threads would restart again and again unseen. A value that is not an integer >= 0 stops
+       roslaunch before it starts anything, with an error that quotes it. -->
+  <arg name="checked_threads"
+       value="$(eval int(threads) if str(threads).isdigit() else int('threads must be an integer &gt;= 0, not ' + str(threads)))"/>
   <arg name="max_in_flight" default="0" doc="Learn requests in flight at once; 0: a whole generation"/>
   <arg name="host_a" default="localhost" doc="host of the first sim server and learner"/>
   <arg name="host_b" default="localhost" doc="host of the second sim server and learner"/>
@@ -39,7 +44,7 @@
          and its work meanwhile goes to the others. -->
     <group ns="host_a">
       <node machine="host_a" pkg="lamarck_sim" type="sim_server" name="sim_server" respawn="true" respawn_delay="2">
-        <param name="threads" value="$(arg threads)"/>
+        <param name="threads" value="$(arg checked_threads)"/>
       </node>
       <node machine="host_a" pkg="lamarck_learning" type="learner" name="learner" respawn="true" respawn_delay="2">
         <rosparam param="sim_servers" subst_value="true">[/$(arg ns)/host_a/evaluate, /$(arg ns)/host_b/evaluate, /$(arg ns)/host_c/evaluate, /$(arg ns)/host_d/evaluate]</rosparam>
@@ -47,7 +52,7 @@
     </group>
     <group ns="host_b">
       <node machine="host_b" pkg="lamarck_sim" type="sim_server" name="sim_server" respawn="true" respawn_delay="2">
-        <param name="threads" value="$(arg threads)"/>
+        <param name="threads" value="$(arg checked_threads)"/>
       </node>
       <node machine="host_b" pkg="lamarck_learning" type="learner" name="learner" respawn="true" respawn_delay="2">
         <rosparam param="sim_servers" subst_value="true">[/$(arg ns)/host_b/evaluate, /$(arg ns)/host_c/evaluate, /$(arg ns)/host_d/evaluate, /$(arg ns)/host_a/evaluate]</rosparam>
@@ -55,12 +60,12 @@
     </group>
     <group ns="host_c">
       <node machine="host_c" pkg="lamarck_sim" type="sim_server" name="sim_server" respawn="true" respawn_delay="2">
-        <param name="threads" value="$(arg threads)"/>
+        <param name="threads" value="$(arg checked_threads)"/>
       </node>
     </group>
     <group ns="host_d">
       <node machine="host_d" pkg="lamarck_sim" type="sim_server" name="sim_server" respawn="true" respawn_delay="2">
-        <param name="threads" value="$(arg threads)"/>
+        <param name="threads" value="$(arg checked_threads)"/>
       </node>
     </group>
     <!-- The only reader of the experiment file: it sends the settings with every request. -->

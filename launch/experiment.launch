@@ -6,6 +6,11 @@
   <arg name="seed" default="1" doc="the run's seed, an integer >= 0"/>
   <arg name="bag" default="$(env PWD)/results/$(arg mode)_$(arg seed).bag" doc="the run's bag; an existing one is resumed"/>
   <arg name="threads" default="0" doc="simulation threads of the sim server; 0: every core"/>
+  <!-- The sim servers restart when they fail (respawn), and log to files: one refusing its
+       threads would restart again and again unseen. A value that is not an integer >= 0 stops
+       roslaunch before it starts anything, with an error that quotes it. -->
+  <arg name="checked_threads"
+       value="$(eval int(threads) if str(threads).isdigit() else int('threads must be an integer &gt;= 0, not ' + str(threads)))"/>
   <arg name="max_in_flight" default="0" doc="Learn requests in flight at once; 0: a whole generation"/>
   <!-- A seed that is not a non-negative integer makes no namespace of its own (a name such as
        lamarckian_-3 is not a valid one, and every node would abort on it): the evolver, started
@@ -19,7 +24,7 @@
          each request from the evolver, the only reader of the experiment file. A crashed one is
          started again (respawn); meanwhile its work goes elsewhere or waits for it. -->
     <node pkg="lamarck_sim" type="sim_server" name="sim_server" output="log" respawn="true" respawn_delay="1">
-      <param name="threads" value="$(arg threads)"/>
+      <param name="threads" value="$(arg checked_threads)"/>
     </node>
     <node pkg="lamarck_learning" type="learner" name="learner" output="log" respawn="true" respawn_delay="1">
       <rosparam param="sim_servers" subst_value="true">[/$(arg ns)/evaluate]</rosparam>

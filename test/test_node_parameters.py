@@ -105,6 +105,17 @@ class NodeParametersTest(unittest.TestCase):
         self.launch_refused("abc")
         self.launch_refused("-3")
 
+    def test_launch_refuses_invalid_threads_before_it_starts_anything(self):
+        # The sim server would refuse them, but it restarts (respawn) and logs to a file: unseen.
+        for threads in ("abc", "-2"):
+            run = subprocess.run(["roslaunch", "-p", str(self.port), "lamarck_evolution", "lamarckian.launch",
+                                  "threads:=" + threads, "config:=" + self.config,
+                                  "bag:=" + os.path.join(self.work.name, "threads.bag")],
+                                 env=self.env, capture_output=True, text=True, timeout=120)
+            self.assertNotEqual(run.returncode, 0)
+            self.assertIn("threads must be an integer >= 0, not " + threads, run.stdout + run.stderr)
+            self.assertNotIn("process[", run.stdout, "roslaunch started a node")
+
 
 if __name__ == "__main__":
     unittest.main()
