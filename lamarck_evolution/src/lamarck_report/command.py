@@ -118,8 +118,8 @@ def make_report(bags: Sequence[str | Path], out: Path, make_video: bool = False,
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = argparse.ArgumentParser(
         description="Figures, summary table and statistics of evolution runs, from their bags.")
-    parser.add_argument("bags", nargs="+", metavar="BAG", help="one bag per run (with --summaries: run summaries "
-                                                            "or directories of them)")
+    parser.add_argument("bags", nargs="+", metavar="BAG",
+                        help="one bag per run (with --summaries: run summaries or directories of them)")
     parser.add_argument("--summaries", action="store_true",
                         help="the inputs are run summaries (run_summary write), not bags: the findings, "
                              "tables and figures of fitness, learning and morphology, without trajectories, "
