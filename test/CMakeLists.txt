@@ -26,4 +26,12 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test_help.py)
   # watch.launch with relative paths, and staying up after its walk.
   catkin_add_nosetests(test_watch_launch.py)
+  # Every node refusing a parameter of the wrong type or out of range, also through the launch files.
+  catkin_add_nosetests(test_node_parameters.py)
+  # Every launch argument documented (roslaunch --ros-args).
+  catkin_add_nosetests(test_launch_args.py)
+  # Every rosrun command of README.md and docs/ finds its executable.
+  catkin_add_nosetests(test_doc_commands.py)
+  # An ordinary shutdown of a node with a fast master probe: exit 0, no failed assertion.
+  catkin_add_nosetests(test_shutdown.py)
 endif()
