@@ -128,14 +128,15 @@ def main(argv=None):
             if not other.exists() or (summaries.comparable(summaries.read_summary(other))
                                       != summaries.comparable(summaries.read_summary(path))):
                 differ.append(path.name)
-        restarts = out.count("starting it again")
+        restarts = sum(log_file.read_text(errors="replace").count("starting it again to resume")
+                       for log_file in (tmp / "faulted" / "logs").glob("*.log"))
         total = len(list((tmp / "unbroken").glob("*.json")))
         if differ:
             print("fault_study: summaries that differ from the undisturbed study's: " + ", ".join(differ),
                   file=sys.stderr)
             return 1
         print(f"{len(log)} faults survived: the faulted study's {total} run summaries equal the undisturbed "
-              f"study's, value for value, timings aside ({restarts} evolver restarts in the study's output)")
+              f"study's, value for value, timings aside ({restarts} evolver restarts by supervised_evolver in the runs' logs)")
         return 0
     finally:
         if args.keep:
