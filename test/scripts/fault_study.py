@@ -136,7 +136,8 @@ def main(argv=None):
                   file=sys.stderr)
             return 1
         print(f"{len(log)} faults survived: the faulted study's {total} run summaries equal the undisturbed "
-              f"study's, value for value, timings aside ({restarts} evolver restarts by supervised_evolver in the runs' logs)")
+              f"study's, value for value, timings aside ({restarts} evolver restarts by supervised_evolver in "
+              "the runs' logs)")
         return 0
     finally:
         if args.keep:
