@@ -306,5 +306,22 @@ class SeveralSystemsTogether(unittest.TestCase):
         self.assertAlmostEqual(row["difference"], seeds.mean(), places=12)
 
 
+class EfficiencySentence(unittest.TestCase):
+
+    def test_both_systems_are_measured_the_same_way(self):
+        # Both reach the Darwinian final value at generation 0: no saving may be claimed against
+        # the Darwinian final generation's evaluations.
+        from lamarck_report import page
+        summary = {"systems": {}, "findings": {"rows": []}, "learning_delta": {"percent_above_own_control": {}},
+                   "efficiency": {"darwinian_final_generation": 4, "darwinian_final_mean_max_fitness": 0.3,
+                                  "darwinian_final_evaluations": 1500.0, "lamarckian_generation_reaching_it": 0,
+                                  "lamarckian_evaluations_by_then": 700.0, "darwinian_generation_reaching_it": 0,
+                                  "darwinian_evaluations_by_then": 700.0}}
+        sentence = next(line for line in page.findings(summary) if "Darwinian final value" in line)
+        self.assertIn("at generation 0 in the Lamarckian runs, after 700 evaluations per run", sentence)
+        self.assertIn("at generation 0 in the Darwinian runs, after 700", sentence)
+        self.assertNotIn("1,500", sentence)
+
+
 if __name__ == "__main__":
     unittest.main()

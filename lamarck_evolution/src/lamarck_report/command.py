@@ -126,7 +126,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser.add_argument("--out", required=True, type=Path, help="directory to write into")
     parser.add_argument("--video", action="store_true",
                         help="also write best_<system>.mp4: the best robot of each system walking its "
-                             "recorded path (needs ffmpeg)")
+                             "recorded path (needs ffmpeg; about 2 minutes per system on two cores)")
     parser.add_argument("--no-pictures", action="store_true",
                         help="do not render the best robots (MuJoCo, offscreen, under xvfb-run without a display)")
     args = parser.parse_args(argv)

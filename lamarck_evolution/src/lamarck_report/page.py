@@ -93,12 +93,14 @@ def findings(summary: dict) -> list[str]:
             lines.append(f"The Lamarckian mean max fitness never reaches the Darwinian final "
                          f"one ({eff['darwinian_final_mean_max_fitness']:.4g}){verdict('efficiency')}.")
         else:
+            # Both systems measured the same way: the first generation whose mean max reaches
+            # the Darwinian final value, and the evaluations spent by then.
             lines.append(
-                f"The Lamarckian mean max fitness reaches the Darwinian final one "
-                f"({eff['darwinian_final_mean_max_fitness']:.4g}, generation "
-                f"{eff['darwinian_final_generation']}) at generation {gen}, after "
-                f"{eff['lamarckian_evaluations_by_then']:,.0f} evaluations per run against "
-                f"{eff['darwinian_final_evaluations']:,.0f}{verdict('efficiency')}.")
+                f"The mean max fitness reaches the Darwinian final value "
+                f"({eff['darwinian_final_mean_max_fitness']:.4g}) at generation {gen} in the Lamarckian "
+                f"runs, after {eff['lamarckian_evaluations_by_then']:,.0f} evaluations per run, and at "
+                f"generation {eff['darwinian_generation_reaching_it']} in the Darwinian runs, after "
+                f"{eff['darwinian_evaluations_by_then']:,.0f}{verdict('efficiency')}.")
     for name, percent in summary["learning_delta"]["percent_above_own_control"].items():
         if percent is not None and math.isfinite(percent):
             control = summary["learning_delta"]["control_of"][name]

@@ -138,7 +138,8 @@ def group_systems(runs: Sequence[Run]) -> list[System]:
 
 def efficiency(systems: list[System]) -> Optional[dict]:
     """When the Lamarckian mean max fitness first reaches the Darwinian final one (the
-    paper's 'savings' argument), and the evaluations spent by then."""
+    paper's 'savings' argument), and the evaluations spent by then; and, measured the same way,
+    when the Darwinian mean max first reached it (at the latest its last generation)."""
     named = {s.name: s for s in systems}
     if not all(n in named for n in COMPARED):
         return None
@@ -155,6 +156,9 @@ def efficiency(systems: list[System]) -> Optional[dict]:
               "darwinian_final_evaluations": float(dar_evals[-1]),
               "lamarckian_generation_reaching_it": None,
               "lamarckian_evaluations_by_then": None}
+    darwinian_first = int(np.nonzero(dar_max >= target)[0][0])
+    result["darwinian_generation_reaching_it"] = int(dar_idx[darwinian_first])
+    result["darwinian_evaluations_by_then"] = float(dar_evals[darwinian_first])
     if reached.size:
         first = int(reached[0])
         result["lamarckian_generation_reaching_it"] = int(lam_idx[first])
