@@ -160,6 +160,15 @@ class ReportOnThreeSystems(unittest.TestCase):
             for p in re.findall(r"p = ([0-9.e+-]+)", caption):
                 self.assertTrue(any(f"{r.get('p_holm') or -1:.3g}" == p for r in rows.values()), (p, caption))
 
+    def test_the_pca_figure_draws_the_sample_of_its_finding(self):
+        """The PCA figure and finding (viii) take one sample, the final populations: the variance
+        the figure's axes explain is the row's."""
+        rows = {r["id"]: r for r in self.summary["findings"]["rows"]}
+        caption = next(f["caption"] for f in self.summary["figures"] if f["file"] == "pca_traits.png")
+        shown = [float(x) for x in re.findall(r"explain ([0-9.]+)% and ([0-9.]+)%", caption)[0]]
+        self.assertEqual(shown, [round(100 * e, 1) for e in rows["pca"]["explained"]])
+        self.assertIn("final population", caption)
+
     def test_tree_distance_against_fitness(self):
         """The figure's line is drawn over the pooled newborns; its r is finding (vii)'s."""
         fits = self.summary["morphology"]["distance_vs_fitness"]

@@ -268,29 +268,37 @@ def plot_diversity(systems: list[System], out: Path) -> Optional[Figure]:
                "selection, per generation, averaged over runs."))
 
 
+PCA_SYSTEMS = ("lamarckian", "darwinian")  # whose final populations finding (viii) compares
+
+
 def plot_pca(systems: list[System], out: Path) -> Optional[Figure]:
-    """PCA of the standardised traits of every individual; a biplot of the first two axes."""
+    """PCA of the standardised traits of the final populations (the sample of finding (viii)); a
+    biplot of the first two axes."""
     drawn = [s for s in systems if has_traits(s)]
     rows, labels = [], []
     for system in drawn:
         for run in system.runs:
-            for robot in run.robots.values():
-                if robot.traits is not None:
+            for i in (run.final.population if run.final else ()):
+                robot = run.robots.get(i)
+                if robot is not None and robot.traits is not None:
                     rows.append(robot.traits)
                     labels.append(system.name)
     if len(rows) < 3:
         return None
     data = np.array(rows, dtype=float)
-    spread = data.std(axis=0)
+    labels = np.array(labels)
+    # The axes of finding (viii): from the Lamarckian and Darwinian final populations when both
+    # are drawn (other systems are shown on them), else from every point drawn.
+    basis = np.isin(labels, PCA_SYSTEMS) if all(n in labels for n in PCA_SYSTEMS) else np.ones(len(rows), bool)
+    spread = data[basis].std(axis=0)
     keep = spread > 0
     if keep.sum() < 2:
         return None
-    z = (data[:, keep] - data[:, keep].mean(axis=0)) / spread[keep]
-    _, singular, axes = np.linalg.svd(z, full_matrices=False)
+    centre = data[basis][:, keep].mean(axis=0)
+    _, singular, axes = np.linalg.svd((data[basis][:, keep] - centre) / spread[keep], full_matrices=False)
     explained = singular ** 2 / np.sum(singular ** 2)
-    scores = z @ axes[:2].T
+    scores = ((data[:, keep] - centre) / spread[keep]) @ axes[:2].T
     fig, ax = plt.subplots(figsize=(7.5, 6.5))
-    labels = np.array(labels)
     for system in drawn:
         mine = labels == system.name
         ax.scatter(scores[mine, 0], scores[mine, 1], s=8, alpha=0.5, color=system.color,
@@ -312,9 +320,17 @@ def plot_pca(systems: list[System], out: Path) -> Optional[Figure]:
     spread_labels(ax, labels_drawn)
     bands = save(fig, out, "pca_traits.png")
     left_out = [t for t, k in zip(TRAITS, keep) if not k]
-    caption = ("Principal components of the eight traits (each standardised) of every individual "
-               "of every run; points: individuals, arrows: the traits' loadings on the first two "
-               "components, each labelled near its tip (labels moved apart where they would overlap).")
+    caption = ("Principal components of the eight traits (each standardised) of the members of every "
+               "run's final population, as finding (viii) takes them; points: individuals, arrows: the "
+               "traits' loadings on the first two components, each labelled near its tip (labels moved "
+               f"apart where they would overlap). PC1 and PC2 explain {explained[0] * 100:.1f}% and "
+               f"{explained[1] * 100:.1f}% of the variance"
+               + (" of the lamarckian and darwinian final populations, on whose axes the others are drawn."
+                  if not basis.all() else "."))
+    coincide = len(rows) - len({tuple(r) for r in rows})
+    if coincide:
+        caption += (f" {coincide} of the {len(rows)} points lie on another (the same traits), where the "
+                    "colours of their systems mix.")
     if left_out:
         caption += " Constant traits left out: " + ", ".join(left_out) + "."
     return Figure("pca_traits.png", "PCA of the traits", join(caption, runs_text(drawn)), bands, run_counts(drawn))
