@@ -235,6 +235,8 @@ class PlanStudy(unittest.TestCase):
         self.assertGreater(plan["seconds_per_evaluation"], 0)
         self.assertEqual(plan["measurement"]["robots"], ["plus", "snake", "spider", "tee"])
         self.assertEqual(plan["measurement"]["concurrent"], os.cpu_count())
+        # The machine's load before the measurement, and whether it was busy (the figure then too high).
+        self.assertEqual(plan["measurement"]["busy"], plan["measurement"]["load_before"] > 0.25 * os.cpu_count())
 
 
 if __name__ == "__main__":
