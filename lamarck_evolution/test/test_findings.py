@@ -168,7 +168,13 @@ class PlantedEffects(unittest.TestCase):
         gains = {mode: truth_values(self.truths, mode, run_gain) for mode in ("lamarckian", "darwinian")}
         r = self.rows["inheritance_gain"]
         self.assertEqual(r["family"], verdicts.PRIMARY)
-        together = gains["lamarckian"] + gains["darwinian"]
+        # Both systems together: one value per seed, the mean of its two runs (they share generation 0).
+        by_seed = {}
+        for t in self.truths:
+            if t.mode in ("lamarckian", "darwinian"):
+                by_seed.setdefault(t.seed, []).append(run_gain(t))
+        together = [float(np.mean(v)) for _, v in sorted(by_seed.items())]
+        self.assertEqual(r["seeds"], len(together))
         self.assertAlmostEqual(r["difference"], np.mean(together), places=12)
         self.assertAlmostEqual(r["p"], scipy_stats.ttest_1samp(together, 0).pvalue, places=12)
         low, high = r["difference_ci"]
