@@ -5,34 +5,22 @@ expects. Also through the launch files: seed:=abc or seed:=-3 make no namespace 
 (every node would abort on an invalid name) and the evolver refuses the seed by name. Starts its
 own master on a free port."""
 import os
-import socket
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
 
 import rospkg
 
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("localhost", 0))
-        return s.getsockname()[1]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from own_master import start_master  # noqa: E402
 
 
 class NodeParametersTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.port = free_port()
-        cls.env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % cls.port)
-        cls.master = subprocess.Popen(["roscore", "-p", str(cls.port)], env=cls.env, stdout=subprocess.DEVNULL,
-                                      stderr=subprocess.DEVNULL)
-        deadline = time.time() + 60
-        while time.time() < deadline:
-            with socket.socket() as s:
-                if s.connect_ex(("localhost", cls.port)) == 0:
-                    break
-            time.sleep(0.2)
+        cls.port, cls.env, cls.master = start_master()
         cls.work = tempfile.TemporaryDirectory()
         cls.config = os.path.join(rospkg.RosPack().get_path("lamarck_core"), "config", "test.yaml")
 
