@@ -12,6 +12,10 @@
 
 namespace lamarck_evolution {
 
+std::string Evolver::generationName(std::uint32_t generation) const {
+  return lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations));
+}
+
 LearnJob Evolver::learnRequest(std::uint32_t id, const std::vector<double>& weights, double motion_rate,
                                bool evaluate_only, const std::string& purpose) const {
   auto job = std::make_shared<lamarck_msgs::Learn::Request>();
@@ -44,12 +48,12 @@ bool Evolver::reevaluateSurvivors() {
       return true;
     }
     ROS_WARN("evolver: %s: the bag's re-evaluations do not cover the survivors; evaluating the rest",
-             lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations)).c_str());
+             generationName(generation).c_str());
   }
   const std::vector<std::uint32_t> todo = evolution_->survivorsToReevaluate();
   ROS_INFO("evolver: %s: a new environment (%u of the schedule): evaluating the %zu survivors again",
-           lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations)).c_str(),
-           lamarck::environmentIndex(config_.evolution, seed_, generation), todo.size());
+           generationName(generation).c_str(), lamarck::environmentIndex(config_.evolution, seed_, generation),
+           todo.size());
   std::vector<LearnJob> jobs;
   for (std::uint32_t id : todo) {
     // The brain it lives with: the learned one (the inherited one when it was not learned).
@@ -70,9 +74,7 @@ bool Evolver::reevaluateSurvivors() {
     evaluations_total_ += response.evaluations;
   };
   return runJobs(jobs, hooks, failed,
-                 "the survivors of " +
-                     lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations)) +
-                     " could not be evaluated again");
+                 "the survivors of " + generationName(generation) + " could not be evaluated again");
 }
 
 bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
@@ -136,8 +138,8 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
     const lamarck_msgs::Progress progress = publishProgress(generation, ++done, ids.size());
     // The bag records every newborn; the log only has the throttled progress lines below.
     ROS_DEBUG("evolver: %s: %zu/%zu learned (individual %u: fitness %.4f -> %.4f), %.1f evaluations/s",
-              lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations)).c_str(),
-              done, ids.size(), id, result.fitness_before, result.fitness_after, progress.evaluations_per_second);
+              generationName(generation).c_str(), done, ids.size(), id, result.fitness_before, result.fitness_after,
+              progress.evaluations_per_second);
     clock.changed();
   };
   // Results come in this thread, one at a time: record each at once (the bag is always whole).
@@ -192,9 +194,7 @@ bool Evolver::learnNewborns(const std::vector<std::uint32_t>& ids) {
       clock.logged(now);
     }
   };
-  return runJobs(jobs, hooks, failed,
-                 lamarck::generationLabel(generation, static_cast<std::uint32_t>(config_.evolution.generations)) +
-                     " could not be learned");
+  return runJobs(jobs, hooks, failed, generationName(generation) + " could not be learned");
 }
 
 bool Evolver::runJobs(const std::vector<LearnJob>& jobs, const LearnDispatcher::Hooks& hooks, const bool& failed,

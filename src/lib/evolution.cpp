@@ -358,16 +358,13 @@ std::vector<std::uint32_t> Evolution::breed() {
     BrainGenotype brain = brain_parent.brain;
     Rng brain_mutation = stream(generation, n, RandomPurpose::kBrainMutation);
     brain.mutate(config_.brain, brain_mutation);
-    std::optional<BrainGenotype> twin;
-    if (e.inheritance_twin) {
-      // The same stream again: the twin gets the newborn's mutation noise, and no other draw moves.
-      twin = flippedBrain(brain_parent, config_.cpg);
-      Rng same_noise = stream(generation, n, RandomPurpose::kBrainMutation);
-      twin->mutate(config_.brain, same_noise);
-    }
     Individual born = makeIndividual(generation, {first.id, second.id}, std::move(genome), std::move(brain));
-    if (twin && !born.body.hinges().empty()) {
-      born.twin = twin->read(CpgLayout::fromBody(born.body, config_.cpg));
+    if (e.inheritance_twin && !born.body.hinges().empty()) {
+      // The same stream again: the twin gets the newborn's mutation noise, and no other draw moves.
+      BrainGenotype twin = flippedBrain(brain_parent, config_.cpg);
+      Rng same_noise = stream(generation, n, RandomPurpose::kBrainMutation);
+      twin.mutate(config_.brain, same_noise);
+      born.twin = twin.read(CpgLayout::fromBody(born.body, config_.cpg));
       born.twin_lacks_change = brain_parent.written_back > 0.0;
     }
     newborns_.push_back(born.id);

@@ -57,6 +57,8 @@ class Evolver {
   bool waitForOpenCalls(double timeout) const;
 
  private:
+  /// "generation 4 of 30" for the generation of index 3, as the log names it.
+  std::string generationName(std::uint32_t generation) const;
   /// The Learn request of individual `id` in this generation's settings: its body and `weights`,
   /// learned from (or, with `evaluate_only`, evaluated once as they are). `purpose` tells it from
   /// the individual's other requests in its request_key.
