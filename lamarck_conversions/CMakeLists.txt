@@ -28,7 +28,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 # the core's types, name lists from parameters, the default configuration's path (found through
 # the package lamarck_core, in the devel and the install space), and a simulated robot's state
 # as rviz messages (tf frames and markers).
-add_library(lamarck_conversions src/conversions.cpp src/default_config.cpp src/master_watch.cpp src/parameters.cpp
+add_library(lamarck_conversions src/conversions.cpp src/crash_report.cpp src/default_config.cpp src/master_watch.cpp src/parameters.cpp
   src/run_messages.cpp src/scene_messages.cpp src/scene_publisher.cpp)
 target_link_libraries(lamarck_conversions ${catkin_LIBRARIES} mujoco::mujoco)
 add_dependencies(lamarck_conversions ${catkin_EXPORTED_TARGETS})

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "lamarck_conversions/command_help.hpp"
+#include "lamarck_conversions/crash_report.hpp"
 #include "lamarck_conversions/master_watch.hpp"
 #include "lamarck_conversions/parameters.hpp"
 #include "lamarck_evolution/evolver.hpp"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   if (lamarck_conversions::printHelpIfAsked(argc, argv, kUsage)) {
     return 0;
   }
+  lamarck_conversions::installCrashReport("evolver");
   ros::init(argc, argv, "evolver");
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");

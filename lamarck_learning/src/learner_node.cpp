@@ -2,6 +2,7 @@
 #include <ros/ros.h>
 
 #include "lamarck_conversions/command_help.hpp"
+#include "lamarck_conversions/crash_report.hpp"
 #include "lamarck_conversions/master_watch.hpp"
 #include "lamarck_conversions/parameters.hpp"
 #include "lamarck_learning/learner.hpp"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   if (lamarck_conversions::printHelpIfAsked(argc, argv, kUsage)) {
     return 0;
   }
+  lamarck_conversions::installCrashReport("learner");
   ros::init(argc, argv, "learner");
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");

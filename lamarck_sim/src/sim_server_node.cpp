@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "lamarck_conversions/command_help.hpp"
+#include "lamarck_conversions/crash_report.hpp"
 #include "lamarck_conversions/master_watch.hpp"
 #include "lamarck_conversions/parameters.hpp"
 #include "lamarck_sim/sim_server.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   if (lamarck_conversions::printHelpIfAsked(argc, argv, kUsage)) {
     return 0;
   }
+  lamarck_conversions::installCrashReport("sim_server");
   ros::init(argc, argv, "sim_server");
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");

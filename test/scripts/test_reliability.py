@@ -282,6 +282,9 @@ class ReliabilityTest(unittest.TestCase):
         code, log = finish(process, bag, 600)
         self.assertEqual(code, 0, log[-2000:])
         self.assertEqual(log.count("starting it again to resume its run from the bag"), 2, log[-3000:])
+        # The aborted evolver left its stack in the log: where a crash of a long study happened.
+        self.assertRegex(log, r"evolver: fatal signal 6 \(ABRT\); its stack:\n(.*\(.*\) ?\[0x[0-9a-f]+\]\n)+")
+        self.assertIn("lamarck_conversions", log[log.index("fatal signal 6"):])
         self.assert_same_run(bag)
 
     def test_z_a_restarted_master_loses_the_run_nothing(self):
