@@ -11,7 +11,7 @@ export CCACHE_NOHASHDIR := true
 CATKIN := catkin_make --source . -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
 	-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache
 
-.PHONY: deps build run test bench soak fault-study clean
+.PHONY: deps build run test bench soak fault-study study-docs clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -40,6 +40,11 @@ soak: build
 # summaries must equal those of the same study undisturbed.
 fault-study: build
 	@bash -c 'set +u; source devel/setup.bash; /usr/bin/python3 test/scripts/fault_study.py'
+
+# docs/study.md's tables and every picture of docs/ made again from the run summaries committed in
+# docs/study/ (scripts/study_docs.py; `make test` checks that they are current).
+study-docs: build
+	@bash -c 'set +u; source devel/setup.bash; /usr/bin/python3 scripts/study_docs.py'
 
 clean:
 	rm -rf build devel

@@ -32,6 +32,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test_launch_args.py)
   # Every rosrun command of README.md and docs/ finds its executable.
   catkin_add_nosetests(test_doc_commands.py)
+  # docs/study.md's tables and docs/images made from today's run summaries and report code.
+  catkin_add_nosetests(test_study_docs.py)
   # An ordinary shutdown of a node with a fast master probe: exit 0, no failed assertion.
   catkin_add_nosetests(test_shutdown.py)
 endif()
