@@ -52,7 +52,7 @@ def band_text(bands: int, systems: Sequence[System]) -> str:
                 " one run"
         return text + "."
     if single and len(single) == len(systems):
-        return ("No confidence bands: an interval needs two or more runs of a system, and these bags hold "
+        return ("No confidence bands: an interval needs two or more runs of a system, and these runs hold "
                 "one run per system.")
     return "No confidence bands: no generation has values from two or more runs of a system."
 

@@ -54,7 +54,7 @@ ONE_SAMPLE = "one-sample t-test of mean = 0, one value per run"
 ONE_SAMPLE_SEEDS = ("one-sample t-test of mean = 0, one value per seed: the mean of its systems' runs (Wilcoxon "
                     "signed-rank beside it)")
 CONTRAST = "Welch-Satterthwaite t-test of the contrast of four system means, one value per run"
-NO_TWIN = "no inheritance twin in these bags"
+NO_TWIN = "no inheritance twin in these runs"
 
 
 # --------------------------------------------------------------------------------------------
@@ -82,7 +82,7 @@ def missing(key: str, finding: str, title: str, paper: str, claim: str, test: st
             systems: dict[str, System]) -> dict:
     absent = [n for n in names if n not in systems]
     return row(key, finding, title, paper, claim, test, verdict=NOT_TESTED,
-               note="no " + " and no ".join(absent) + " runs in these bags")
+               note="no " + " and no ".join(absent) + " runs among these")
 
 
 def per_seed(system: System, value: Callable[[Run], float]) -> tuple[np.ndarray, dict]:

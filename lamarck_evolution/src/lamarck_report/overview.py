@@ -32,7 +32,7 @@ def controls_note(summary: dict) -> str:
     if has_controls(summary) or not summary.get("findings"):
         return ""
     return ("Finding (iv), whether evolving bodies learn more than the fixed initial bodies, needs the "
-            "fixed-body control runs (" + " and ".join(CONTROLS) + "): these bags hold none, so it is not "
+            "fixed-body control runs (" + " and ".join(CONTROLS) + "): these runs include none, so it is not "
             "tested.")
 
 
@@ -42,7 +42,7 @@ def runs_sentence(summary: dict) -> str:
         seeds = ", ".join(str(seed) for seed in s["seeds"])
         parts.append(f"{name}: {s['runs']} run{'s' if s['runs'] != 1 else ''} (seed{'s' if s['runs'] != 1 else ''} "
                      f"{seeds})")
-    return "These bags: " + "; ".join(parts) + "."
+    return "These runs: " + "; ".join(parts) + "."
 
 
 def strength_sentence(summary: dict) -> str:
@@ -92,7 +92,7 @@ def findings_sentences(summary: dict) -> list[str]:
                      f"{max(seeds)} runs per system")
         lines.append(text + " (the table below has each).")
     elif not resolved:
-        lines.append(f"None of the {len(rows)} findings could be tested with these bags.")
+        lines.append(f"None of the {len(rows)} findings could be tested with these runs.")
     if untested:
         lines.append(f"{len(untested)} not tested: the bags lack a system or a measure they need.")
     return lines

@@ -141,7 +141,7 @@ def video_caption(v: dict) -> str:
 def write_markdown(summary: dict, out: Path) -> None:
     parts = ["# Evolution report", "", "## What this shows", ""]
     parts += [f"- {line}" for line in overview.what_this_shows(summary)]
-    parts += ["", "Bags: " + ", ".join(f"`{b}`" for b in summary["bags"]),
+    parts += ["", "Read from: " + ", ".join(f"`{b}`" for b in summary["bags"]),
               "", "## Systems", "", markdown_table(TABLE_HEADER, table_rows(summary)), "",
               "Final best / mean: of the last generation's population (fitness after learning), "
               "mean over runs (± the 95% CI where a system has two or more runs). Evaluations and wall "
