@@ -8,12 +8,30 @@
 # build of the workspace first (the lamarck_msgs headers in devel/include).
 set -uo pipefail
 
+usage="usage: test/fuzz/run_fuzzers.sh [SECONDS] [TARGET...]
+Builds the fuzz targets with clang and runs each for SECONDS (default 600), one after the other;
+targets: robot_body_message evaluate_request robot_file config (default: all). See docs/fuzzing.md."
+case "${1:-}" in
+  -h|--help) echo "$usage"; exit 0 ;;
+esac
 seconds=${1:-600}
+if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -eq 0 ]; then
+  echo "run_fuzzers.sh: SECONDS must be a whole number > 0, not '$seconds'" >&2
+  echo "$usage" >&2
+  exit 2
+fi
 shift || true
 targets=("$@")
+all_targets=(robot_body_message evaluate_request robot_file config)
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(robot_body_message evaluate_request robot_file config)
+  targets=("${all_targets[@]}")
 fi
+for target in "${targets[@]}"; do
+  if [[ " ${all_targets[*]} " != *" $target "* ]]; then
+    echo "run_fuzzers.sh: no fuzz target '$target' (targets: ${all_targets[*]})" >&2
+    exit 2
+  fi
+done
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=$root/build/fuzz
