@@ -172,8 +172,9 @@ clear_line=""
 $progress_tty && clear_line=$'\r\033[K'
 progress() {
   exec /usr/bin/python3 - "$state" "$out" "$interval" "$progress_tty" "$@" <<'PY'
-import json, os, sys, time
+import json, os, signal, sys, time
 
+signal.signal(signal.SIGINT, signal.SIG_DFL)  # Ctrl-C of the study: no traceback of this line's
 state, out, interval, tty = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4] == "true"
 once = "--once" in sys.argv[5:]
 plan = json.load(open(os.path.join(state, "plan.json")))

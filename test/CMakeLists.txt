@@ -30,8 +30,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test_node_parameters.py)
   # Every launch argument documented (roslaunch --ros-args).
   catkin_add_nosetests(test_launch_args.py)
-  # Every rosrun command of README.md and docs/ finds its executable.
-  catkin_add_nosetests(test_doc_commands.py)
+  # The commands of README.md and docs/ run as written (test/doc_commands.py sorts them): about
+  # 5 minutes, most of it the runs, viewers and studies each started and stopped.
+  catkin_add_nosetests(test_doc_commands.py TIMEOUT 1800)
   # docs/study.md's tables and docs/images made from today's run summaries and report code.
   catkin_add_nosetests(test_study_docs.py)
   # An ordinary shutdown of a node with a fast master probe: exit 0, no failed assertion.

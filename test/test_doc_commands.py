@@ -1,14 +1,110 @@
 #!/usr/bin/env python3
-"""Every `rosrun PACKAGE EXECUTABLE` that README.md and docs/*.md tell a user to type names an
-executable installed here, without rosrun's "package not found" (`rosrun tf tf_echo` on Debian,
-whose tf package is not a ROS package it finds)."""
+"""The commands README.md and docs/*.md tell a user to type run as written (test/doc_commands.py
+finds them and says what is done with each kind):
+- every `rosrun PACKAGE EXECUTABLE` names an executable installed here, without rosrun's "package
+  not found" (`rosrun tf tf_echo` on Debian, whose tf package is not a ROS package it finds);
+- in a directory of the repository's files with the bags `make run` writes (results/quick/, made
+  here by the experiment launch files from config/test_doc_commands.yaml), every quick command and
+  Python example ends with exit 0, and every run, viewer and study starts and works until stopped;
+- every option of a usage line is one its command knows.
+"""
 import glob
 import os
 import re
+import shutil
+import signal
 import subprocess
+import sys
+import tempfile
+import threading
+import time
 import unittest
 
-ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import doc_commands  # noqa: E402
+from own_master import start_master  # noqa: E402
+
+ROOT = doc_commands.ROOT
+FIXTURE_CONFIG = "config/test_doc_commands.yaml"
+QUICK_TIMEOUT = 600  # seconds: report.py --video of the fixture's bags is the longest
+# A run, viewer or study: working after this long without an error, or its marker printed first.
+LONG_WAIT = 15.0
+MARKERS = (
+    (re.compile(r"^roslaunch .*(lamarckian|darwinian)\.launch"), re.compile(r"evolver: \w+ run, seed \d+")),
+    (re.compile(r"^scripts/run_study\.sh"), re.compile(r"started \w+ seed \d+|study: \d+/\d+ runs done")),
+    (re.compile(r"replay\.launch"), re.compile(r"replay: ")),
+    (re.compile(r"^rostopic echo .*progress"), re.compile(r"generation: ")),
+    (re.compile(r"progress_display"), re.compile(r"generation \d+ of \d+")),
+    (re.compile(r"^roscore"), re.compile(r"started core service")),
+)
+FAILURE = re.compile(r"\[ERROR\]|\[FATAL\]|Traceback|REQUIRED process|has died|Invalid <arg>|unused args|"
+                     r"cannot|not found|No such file")
+TOPIC_READERS = re.compile(r"^rostopic echo|progress_display")
+
+
+def tail(text, n=2500):
+    return text if len(text) <= n else "..." + text[-n:]
+
+
+class Session:
+    """A command started in the work directory, its output gathered as it comes."""
+
+    def __init__(self, command, cwd, env):
+        self.output = ""
+        self.process = subprocess.Popen(["bash", "-c", command], cwd=cwd, env=env, stdout=subprocess.PIPE,
+                                        stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, text=True,
+                                        errors="replace", start_new_session=True)
+        self.reader = threading.Thread(target=self._read, daemon=True)
+        self.reader.start()
+
+    def _read(self):
+        for line in self.process.stdout:
+            self.output += line
+
+    def wait_for(self, marker, seconds):
+        """True when `marker` was printed, or the command still works after `seconds` without one."""
+        deadline = time.time() + seconds
+        while time.time() < deadline:
+            if marker is not None and marker.search(self.output):
+                return True
+            if self.process.poll() is not None:
+                self.reader.join(5)
+                return self.process.returncode == 0 and (marker is None or bool(marker.search(self.output)))
+            time.sleep(0.2)
+        return marker is None or bool(marker.search(self.output))
+
+    def stop(self):
+        """Ctrl-C to the command's processes (also those it left in the background, as `roscore &`),
+        as a user stops them; what is left after 60 s is killed."""
+        for sig, grace in ((signal.SIGINT, 60), (signal.SIGKILL, 10)):
+            try:
+                os.killpg(self.process.pid, sig)
+            except ProcessLookupError:
+                break
+            deadline = time.time() + grace
+            while time.time() < deadline:
+                self.process.poll()
+                try:
+                    os.killpg(self.process.pid, 0)
+                except ProcessLookupError:
+                    break
+                time.sleep(0.1)
+        self.process.wait(10)
+        self.reader.join(5)
+
+
+def marker_of(text):
+    return next((marker for pattern, marker in MARKERS if pattern.search(text)), None)
+
+
+def settings(commands, name):
+    """The `source devel/setup.bash` and `bag=` lines a page's commands run after (the README's
+    bag= stands for the pages that use $bag without saying it again)."""
+    lines = ["set -e", "source devel/setup.bash"]
+    bags = [c["text"] for c in commands if c["kind"] == "setting" and c["text"].startswith("bag=")]
+    own = [c["text"] for c in commands if c["kind"] == "setting" and c["file"] == name and c["text"].startswith("bag=")]
+    lines += own or bags[:1]
+    return "\n".join(lines) + "\n"
 
 
 class DocCommandsTest(unittest.TestCase):
@@ -28,6 +124,141 @@ class DocCommandsTest(unittest.TestCase):
             if found.returncode != 0 or "not found" in found.stderr or "Couldn't find" in found.stderr:
                 missing.append("rosrun %s %s: %s" % (package, executable, found.stderr.strip()))
         self.assertEqual(missing, [])
+
+
+class DocCommandsRunTest(unittest.TestCase):
+    maxDiff = None  # a failure lists every command that failed
+
+    @classmethod
+    def setUpClass(cls):
+        cls.commands = doc_commands.commands()
+        cls.work = tempfile.mkdtemp(prefix="lamarck_doc_commands_")
+        # The repository as a user's checkout: its files (docs/ copied, as commands write into it),
+        # and results/ of its own.
+        for name in os.listdir(ROOT):
+            if name in ("results", ".git", "docs"):
+                continue
+            os.symlink(os.path.join(ROOT, name), os.path.join(cls.work, name))
+        shutil.copytree(os.path.join(ROOT, "docs"), os.path.join(cls.work, "docs"))
+        os.makedirs(os.path.join(cls.work, "results", "quick"))
+        cls.port, cls.env, cls.master = start_master()
+        cls.display, cls.xvfb = start_display()
+        cls.env["DISPLAY"] = cls.display
+        cls.env["PYTHONUNBUFFERED"] = "1"
+        cls.env["ROSCONSOLE_STDOUT_LINE_BUFFERED"] = "1"
+        cls.env["PATH"] = "/usr/bin:/bin:" + cls.env.get("PATH", "")
+        # The bags `make run` writes, by the experiment launch files; the progress readers of the
+        # docs read the first run's topics while it runs.
+        cls.topic_readers = {}
+        for mode in ("lamarckian", "darwinian"):
+            run = Session("source devel/setup.bash; roslaunch lamarck_evolution %s.launch config:=%s seed:=1 "
+                          "bag:=$PWD/results/quick/%s_1.bag" % (mode, FIXTURE_CONFIG, mode), cls.work, cls.env)
+            if mode == "lamarckian":
+                readers = {}
+                for c in cls.commands:
+                    if c["kind"] == "long" and TOPIC_READERS.search(c["text"]):
+                        script = settings(cls.commands, c["file"]) + c["text"]
+                        readers[(c["file"], c["line"])] = (c, Session(script, cls.work, cls.env))
+                for key, (command, reader) in readers.items():
+                    works = reader.wait_for(marker_of(command["text"]), 120)
+                    reader.stop()
+                    cls.topic_readers[key] = (works, reader.output)
+            run.process.wait(900)
+            run.reader.join(5)
+            if run.process.returncode != 0:
+                raise AssertionError("the %s run behind the docs' commands failed:\n%s" % (mode, tail(run.output)))
+
+    @classmethod
+    def tearDownClass(cls):
+        for process in (cls.master, cls.xvfb):
+            process.terminate()
+            process.wait(30)
+        shutil.rmtree(cls.work, ignore_errors=True)
+
+    def test_every_command_is_sorted(self):
+        kinds = {c["kind"] for c in self.commands}
+        self.assertLessEqual(kinds, {"quick", "long", "python", "synopsis", "machine", "setting"})
+        self.assertGreater(sum(c["kind"] in ("quick", "long", "python") for c in self.commands), 25)
+        # No exception stands for a command the docs no longer have.
+        for pattern, why in doc_commands.MACHINE + doc_commands.NEEDS_MORE:
+            self.assertTrue(any(pattern.search(c["text"]) for c in self.commands), "no command for: " + why)
+
+    def test_the_commands_run_as_written(self):
+        failed = []
+        for command in self.commands:
+            where = "%s:%d: %s" % (command["file"], command["line"], command["text"].splitlines()[0])
+            script = settings(self.commands, command["file"])
+            started = time.time()
+            output = None
+            if command["kind"] == "quick":
+                done = subprocess.run(["bash", "-c", script + command["text"]], cwd=self.work, env=self.env,
+                                      capture_output=True, text=True, timeout=QUICK_TIMEOUT)
+                output = done.stdout + done.stderr
+                if done.returncode != 0:
+                    failed.append("%s\n  exit %d: %s" % (where, done.returncode, tail(output)))
+            elif command["kind"] == "python":
+                done = subprocess.run([sys.executable, "-c", command["text"]], cwd=self.work, env=self.env,
+                                      capture_output=True, text=True, timeout=QUICK_TIMEOUT)
+                output = done.stdout + done.stderr
+                if done.returncode != 0 or not done.stdout.strip():
+                    failed.append("%s\n  exit %d: %s" % (where, done.returncode, tail(output)))
+            elif command["kind"] == "long":
+                key = (command["file"], command["line"])
+                if key in self.topic_readers:
+                    works, output = self.topic_readers[key]
+                else:
+                    env = self.env
+                    if command["text"].startswith("roscore"):
+                        env = dict(self.env, ROS_MASTER_URI="http://localhost:11311")
+                    session = Session(script + command["text"], self.work, env)
+                    works = session.wait_for(marker_of(command["text"]), LONG_WAIT)
+                    session.stop()
+                    output = session.output
+                if not works or FAILURE.search(output):
+                    failed.append("%s\n  %s" % (where, tail(output)))
+            # What a newcomer typing the docs' commands saw: the command, its kind, its last line.
+            last = [line for line in (output or command["why"]).splitlines() if line.strip()][-1:] or [""]
+            print("%-8s %5.1f s  %s\n         -> %s" % (command["kind"], time.time() - started, where, last[0][:160]))
+        self.assertEqual(failed, [], "\n\n".join(failed))
+
+    def test_every_option_of_a_usage_line_is_known(self):
+        unknown = []
+        for command in self.commands:
+            if command["kind"] != "synopsis":
+                continue
+            text = command["text"]
+            words = text.split()
+            if words[0] == "roslaunch":
+                known = subprocess.run(["roslaunch", "--ros-args", words[1], words[2]], env=self.env,
+                                       capture_output=True, text=True, timeout=60).stdout
+                names = [w.split(":=")[0] for w in words[3:] if ":=" in w]
+                unknown += ["%s: %s" % (text, n) for n in names
+                            if not re.search(r"^\s*%s \(" % re.escape(n), known, re.M)]
+                continue
+            program = words[:3] if words[0] == "rosrun" else words[:1]
+            if not os.access(os.path.join(self.work, program[-1]), os.X_OK) and words[0] != "rosrun":
+                unknown.append("%s: %s is not an executable of the repository" % (text, program[-1]))
+                continue
+            helped = subprocess.run(["bash", "-c", "source devel/setup.bash; " + " ".join(program) + " --help"],
+                                    cwd=self.work, env=self.env, capture_output=True, text=True, timeout=120)
+            options = set(re.findall(r"(?<![\w-])--[a-z][a-z-]*", text))
+            unknown += ["%s: %s" % (text, o) for o in sorted(options)
+                        if not re.search(r"(?<![\w-])%s(?![\w-])" % re.escape(o), helped.stdout + helped.stderr)]
+        self.assertEqual(unknown, [])
+
+
+def start_display():
+    """An X server of the test's own (Xvfb) for the viewers the commands open."""
+    for number in range(90, 140):
+        if not os.path.exists("/tmp/.X11-unix/X%d" % number) and not os.path.exists("/tmp/.X%d-lock" % number):
+            display = ":%d" % number
+            xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "1280x800x24"], stdout=subprocess.DEVNULL,
+                                    stderr=subprocess.DEVNULL)
+            deadline = time.time() + 30
+            while time.time() < deadline and not os.path.exists("/tmp/.X11-unix/X%d" % number):
+                time.sleep(0.1)
+            return display, xvfb
+    raise AssertionError("no free X display number for Xvfb")
 
 
 if __name__ == "__main__":
