@@ -144,6 +144,13 @@ class Summaries(unittest.TestCase):
         self.assertEqual(result.returncode, 1)
         self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
         self.assertFalse((self.tmp / "x.json").exists())
+        # A plan that is not plan_study's JSON: one line, no traceback.
+        (bad / "plan.json").write_text("")
+        result = run_summary("state", bad / "garbage.json", "--mode", "lamarckian", "--seed", 1, "--plan",
+                             bad / "plan.json")
+        self.assertEqual(result.returncode, 1)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertIn("not the JSON of plan_study --json", result.stderr)
 
 
 if __name__ == "__main__":

@@ -11,7 +11,6 @@ from typing import Any, Iterable, Optional, Sequence
 import numpy as np
 import yaml
 
-from . import morphology as report_morphology
 
 TOPIC_RUN_INFO = "/lamarck/run_info"
 TOPIC_INDIVIDUALS = "/lamarck/individuals"
@@ -106,6 +105,8 @@ class Run:
 
 
 def robot_from_message(msg: Any) -> Robot:
+    # Imported here: the morphology module draws (matplotlib), which reading a summary never needs.
+    from . import morphology as report_morphology
     path = np.array([(p.x, p.y) for p in msg.trajectory.core], dtype=float).reshape(-1, 2)
     return Robot(id=int(msg.id), generation=int(msg.generation),
                  parent_ids=tuple(int(i) for i in msg.parent_ids),
@@ -129,6 +130,7 @@ def twin_from_message(msg: Any) -> dict:
 
 
 def generation_from_message(msg: Any) -> GenerationRecord:
+    from . import morphology as report_morphology
     return GenerationRecord(index=int(msg.index), population=tuple(int(i) for i in msg.population),
                             offspring=tuple(int(i) for i in msg.offspring),
                             best_fitness=float(msg.best_fitness),

@@ -321,8 +321,12 @@ def summary_state(path: str | Path, mode: str, seed: int, wanted: dict) -> str:
 
 
 def wanted_config(plan_json: str | Path) -> dict:
-    """The configuration a study asks for, from plan_study's JSON."""
-    return json.loads(Path(plan_json).read_text())["config"]
+    """The configuration a study asks for, from plan_study's JSON (ReportError when it is not one)."""
+    text = Path(plan_json).read_text()
+    try:
+        return json.loads(text)["config"]
+    except (ValueError, KeyError, TypeError):
+        raise ReportError(f"{plan_json}: not the JSON of plan_study --json (no configuration in it)") from None
 
 
 def bag_state(bag: str | Path, mode: str, seed: int, wanted: dict) -> str:
