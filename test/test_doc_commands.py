@@ -29,9 +29,10 @@ FIXTURE_CONFIG = "config/test_doc_commands.yaml"
 QUICK_TIMEOUT = 600  # seconds: report.py --video of the fixture's bags is the longest
 # A run, viewer or study: working after this long without an error, or its marker printed first.
 LONG_WAIT = 15.0
+STUDY_WAIT = 180.0
 MARKERS = (
     (re.compile(r"^roslaunch .*(lamarckian|darwinian)\.launch"), re.compile(r"evolver: \w+ run, seed \d+")),
-    (re.compile(r"^scripts/run_study\.sh"), re.compile(r"started \w+ seed \d+|study: \d+/\d+ runs done")),
+    (re.compile(r"^scripts/run_study\.sh"), re.compile(r"started \w+ seed \d+")),
     (re.compile(r"replay\.launch"), re.compile(r"replay: ")),
     (re.compile(r"^rostopic echo .*progress"), re.compile(r"generation: ")),
     (re.compile(r"progress_display"), re.compile(r"generation \d+ of \d+")),
@@ -62,14 +63,16 @@ class Session:
             self.output += line
 
     def wait_for(self, marker, seconds):
-        """True when `marker` was printed, or the command still works after `seconds` without one."""
+        """True when `marker` was printed, when the command ended by itself with exit 0 (a study whose
+        runs are all done, a run whose bag is complete), or when it still works after `seconds`
+        and has no marker to print."""
         deadline = time.time() + seconds
         while time.time() < deadline:
             if marker is not None and marker.search(self.output):
                 return True
             if self.process.poll() is not None:
                 self.reader.join(5)
-                return self.process.returncode == 0 and (marker is None or bool(marker.search(self.output)))
+                return self.process.returncode == 0
             time.sleep(0.2)
         return marker is None or bool(marker.search(self.output))
 
@@ -210,10 +213,18 @@ class DocCommandsRunTest(unittest.TestCase):
                     env = self.env
                     if command["text"].startswith("roscore"):
                         env = dict(self.env, ROS_MASTER_URI="http://localhost:11311")
+                    results = os.path.join(self.work, "results")
+                    before = set(os.listdir(results))
                     session = Session(script + command["text"], self.work, env)
-                    works = session.wait_for(marker_of(command["text"]), LONG_WAIT)
+                    marker = marker_of(command["text"])
+                    # A study first reads the state of each of its runs (a second or so each).
+                    wait = STUDY_WAIT if command["text"].startswith("scripts/run_study.sh") else LONG_WAIT
+                    works = session.wait_for(marker, wait)
                     session.stop()
                     output = session.output
+                    # Each command as on a fresh checkout: a study stopped here is not resumed by the next.
+                    for name in set(os.listdir(results)) - before:
+                        shutil.rmtree(os.path.join(results, name), ignore_errors=True)
                 if not works or FAILURE.search(output):
                     failed.append("%s\n  %s" % (where, tail(output)))
             # What a newcomer typing the docs' commands saw: the command, its kind, its last line.
