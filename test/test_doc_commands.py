@@ -54,7 +54,7 @@ class Session:
         self.output = ""
         self.process = subprocess.Popen(["bash", "-c", command], cwd=cwd, env=env, stdout=subprocess.PIPE,
                                         stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, text=True,
-                                        errors="replace", start_new_session=True)
+                                        errors="replace", start_new_session=True, preexec_fn=interruptible)
         self.reader = threading.Thread(target=self._read, daemon=True)
         self.reader.start()
 
@@ -94,6 +94,12 @@ class Session:
                 time.sleep(0.1)
         self.process.wait(10)
         self.reader.join(5)
+
+
+def interruptible():
+    """Ctrl-C reaches the command as in a user's terminal, also where the test runner ignores
+    SIGINT (nosetests' worker processes do, and their children inherit it)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def marker_of(text):

@@ -90,9 +90,12 @@ class PlayReplaySignalsTest(unittest.TestCase):
     def has_param(self, name):
         return self.proxy.hasParam("/test", name)[2]
 
-    def stop_with(self, signum):
+    def stop_with(self, signum, started_ignoring_sigint=False):
+        def ignore_sigint():
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
         play = subprocess.Popen([sys.executable, str(SCRIPTS / "play_replay"), "--no-rviz", "--loop", self.bag],
-                                env=self.env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                                env=self.env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                                preexec_fn=ignore_sigint if started_ignoring_sigint else None)
         # A robot_state_publisher and rosbag play, both up.
         deadline = time.time() + 60
         started = []
@@ -120,6 +123,11 @@ class PlayReplaySignalsTest(unittest.TestCase):
 
     def test_ctrl_c_stops_everything_it_started(self):
         self.stop_with(signal.SIGINT)
+
+    def test_started_in_the_background_sigterm_stops_it_without_a_traceback(self):
+        # A background job of a script starts with SIGINT ignored, and so would its rosbag play,
+        # whose signal handlers then fail with a traceback.
+        self.stop_with(signal.SIGTERM, started_ignoring_sigint=True)
 
 
 if __name__ == "__main__":
