@@ -91,11 +91,13 @@ class PlayReplaySignalsTest(unittest.TestCase):
         return self.proxy.hasParam("/test", name)[2]
 
     def stop_with(self, signum, started_ignoring_sigint=False):
-        def ignore_sigint():
-            signal.signal(signal.SIGINT, signal.SIG_IGN)
+        # As from a terminal (the default SIGINT, which nosetests' workers ignore and hand on), or
+        # as a script's background job (SIGINT ignored).
+        def start_as_asked():
+            signal.signal(signal.SIGINT, signal.SIG_IGN if started_ignoring_sigint else signal.SIG_DFL)
         play = subprocess.Popen([sys.executable, str(SCRIPTS / "play_replay"), "--no-rviz", "--loop", self.bag],
                                 env=self.env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                                preexec_fn=ignore_sigint if started_ignoring_sigint else None)
+                                preexec_fn=start_as_asked)
         # A robot_state_publisher and rosbag play, both up.
         deadline = time.time() + 60
         started = []
