@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Run summaries (lamarck_report.summaries, scripts/run_summary): a summary read back is the run
 its bag holds, the report's findings from summaries equal those from the bags, a summary names
-its run's identity and cost, and `run_summary state` knows a finished run of a study's
+its run's identity and cost, `run_summary compare` names every value two summaries of one run
+disagree on (timings aside), and `run_summary state` knows a finished run of a study's
 configuration from another run or configuration.
 
     source devel/setup.bash && /usr/bin/python3 lamarck_evolution/test/test_summaries.py
@@ -102,6 +103,38 @@ class Summaries(unittest.TestCase):
         self.assertEqual(summaries.comparable(other), summaries.comparable(doc))
         other["robots"][0]["fitness_after"] += 1e-9
         self.assertNotEqual(summaries.comparable(other), summaries.comparable(doc))
+
+    def test_compare_names_each_value_that_differs_and_no_timing(self):
+        bag = self.bags[0]
+        summary = self.dir / (bag.stem + ".json")
+        doc = summaries.read_summary(summary)
+        again = json.loads(json.dumps(doc))
+        again["wall_seconds"] += 5.0
+        again["commit"] = "def456"
+        again["generation_records"][1]["wall_seconds"] += 1.0
+        made_again = self.tmp / "made_again.json"
+        made_again.write_text(json.dumps(again))
+        for other in (made_again, bag):  # a bag is summarised on the fly
+            result = run_summary("compare", summary, other)
+            self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+            self.assertTrue(result.stdout.startswith(f"the same run: {doc['mode']} seed {doc['seed']}"), result.stdout)
+        again["robots"][2]["fitness_after"] += 1e-12
+        again["values"]["final_mean_fitness"] = None
+        del again["generation_records"][-1]
+        made_again.write_text(json.dumps(again))
+        found = {path for path, _, _ in summaries.summary_differences(doc, again)}
+        self.assertEqual(found, {"robots[2].fitness_after", "values.final_mean_fitness",
+                                 "generation_records (length)"})
+        result = run_summary("compare", summary, made_again)
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("3 values differ", result.stdout)
+        self.assertIn("robots[2].fitness_after", result.stdout)
+        # An int where a float was is a difference too: the run must repeat every bit.
+        self.assertEqual([p for p, _, _ in summaries.differences({"a": 1}, {"a": 1.0})], ["a"])
+        self.assertEqual(list(summaries.differences({"r": float("nan")}, {"r": float("nan")})), [])
+        missing = run_summary("compare", summary, self.tmp / "none.json")
+        self.assertEqual(missing.returncode, 1)
+        self.assertEqual(len(missing.stderr.strip().splitlines()), 1, missing.stderr)
 
     def test_state_knows_a_finished_run_of_the_study(self):
         bag = self.bags[0]

@@ -22,7 +22,7 @@ import math
 import re
 import subprocess
 from pathlib import Path
-from typing import Any, Iterable, Optional
+from typing import Any, Iterable, Iterator, Optional
 
 import numpy as np
 import yaml
@@ -261,6 +261,36 @@ def comparable(doc: dict) -> dict:
     kept["generation_records"] = [{k: v for k, v in g.items() if k not in GENERATION_TIMING_FIELDS}
                                   for g in doc.get("generation_records", [])]
     return kept
+
+
+def differences(a: Any, b: Any, path: str = "") -> Iterator[tuple[str, Any, Any]]:
+    """Every place where a and b (summaries, or parts of them) differ, as (path, a's value,
+    b's value), the path in the summary's own keys and list indices (robots[3].fitness_after).
+    Values are compared exactly (NaN as NaN): a run made again from its seed repeats every bit."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        for key in sorted(set(a) | set(b)):
+            where = f"{path}.{key}" if path else str(key)
+            if key not in a or key not in b:
+                yield where, a.get(key, "(absent)"), b.get(key, "(absent)")
+            else:
+                yield from differences(a[key], b[key], where)
+    elif isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            yield f"{path} (length)", len(a), len(b)
+        for i, (x, y) in enumerate(zip(a, b)):
+            yield from differences(x, y, f"{path}[{i}]")
+    elif type(a) is not type(b) or (a != b and not both_nan(a, b)):
+        yield path, a, b
+
+
+def both_nan(a: Any, b: Any) -> bool:
+    """NaN (a statistic without data, e.g. a correlation of one newborn) repeats as NaN."""
+    return isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b)
+
+
+def summary_differences(first: dict, second: dict) -> list[tuple[str, Any, Any]]:
+    """Where two summaries of one run disagree, timings aside (comparable)."""
+    return list(differences(comparable(first), comparable(second)))
 
 
 # --------------------------------------------------------------------------------------------
