@@ -15,6 +15,7 @@ drawing that is no longer the repository's.
 import argparse
 import hashlib
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -33,6 +34,11 @@ TABLES = {
 }
 BEGIN = "<!-- study_docs: %s %s -->"
 END = "<!-- study_docs: end -->"
+BEGIN_LINE = re.compile("^" + re.escape(BEGIN).replace("%s", r"(\S+)") + "$")
+# A paragraph of docs/study.md that quotes a directory's tables: every number in it must be one of
+# theirs (rounded as written), so the answer a reader quotes cannot drift from the tables.
+QUOTED = "quoted"
+NUMBER = re.compile(r"(?<![\w.])[-+]?\d[\d,]*(?:\.\d+)?(?![\w])")
 
 # Per directory of run summaries: the report's figure -> the picture in docs/images.
 FIGURES = {
@@ -94,16 +100,45 @@ def tables(markdown):
     return found
 
 
-def page_tables(text):
-    """The tables docs/study.md shows between its markers: (directory, name) -> lines."""
+def marked_blocks(text):
+    """The lines docs/study.md holds between its markers: (directory, name) -> lines."""
     lines = text.splitlines()
     shown = {}
     for i, line in enumerate(lines):
-        if line.startswith("<!-- study_docs: ") and line != END:
-            directory, name = line[len("<!-- study_docs: "):-len(" -->")].split()
+        marker = BEGIN_LINE.match(line)
+        if marker:
             end = lines.index(END, i)
-            shown[(directory, name)] = lines[i + 1:end]
+            shown[marker.groups()] = lines[i + 1:end]
     return shown
+
+
+def page_tables(text):
+    """The report's tables docs/study.md shows: (directory, name) -> lines."""
+    return {key: lines for key, lines in marked_blocks(text).items() if key[1] in TABLES}
+
+
+def numbers(text):
+    """The numbers of a text as (value, decimals): "-0.042" -> (-0.042, 3), "1,505" -> (1505.0, 0)."""
+    found = []
+    for match in NUMBER.finditer(text.replace("\u2212", "-")):
+        digits = match.group().replace(",", "")
+        found.append((float(digits), len(digits.partition(".")[2])))
+    return found
+
+
+def unquoted_numbers(text):
+    """Per directory, the numbers of its quoted paragraph (a QUOTED block) that none of its tables on
+    the page shows, at the paragraph's rounding: "0.334" quotes a table's 0.3338, "219" its 219."""
+    blocks = marked_blocks(text)
+    missing = {}
+    for (directory, name), lines in blocks.items():
+        if name != QUOTED:
+            continue
+        shown = [value for key, table in page_tables(text).items() if key[0] == directory
+                 for value, _ in numbers("\n".join(table))]
+        missing[directory] = [number for number, decimals in numbers("\n".join(lines))
+                              if not any(abs(number - value) <= 0.5 * 10 ** -decimals * (1 + 1e-9) for value in shown)]
+    return missing
 
 
 def write_tables(text, directory, made):
@@ -165,6 +200,10 @@ def stale():
     for key, sha in shown.items():
         if found["table"].get(key) != sha:
             problems.append("table %s of %s is not the one made" % (key, STUDY_PAGE))
+    with open(os.path.join(ROOT, STUDY_PAGE)) as stream:
+        for directory, missing in unquoted_numbers(stream.read()).items():
+            problems += ["the %s paragraph of %s in %s says %g, which none of its tables shows"
+                         % (QUOTED, directory, STUDY_PAGE, number) for number in missing]
     problems += ["table %s is gone from %s" % (key, STUDY_PAGE) for key in found["table"] if key not in shown]
     listed = set(pictures())
     for directory, _, names in os.walk(os.path.join(ROOT, "docs", "images")):

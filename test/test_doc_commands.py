@@ -199,17 +199,14 @@ class DocCommandsRunTest(unittest.TestCase):
             script = settings(self.commands, command["file"])
             started = time.time()
             output = None
-            if command["kind"] == "quick":
-                done = subprocess.run(["bash", "-c", script + command["text"]], cwd=self.work, env=self.env,
-                                      capture_output=True, text=True, timeout=QUICK_TIMEOUT)
+            if command["kind"] in ("quick", "python"):
+                python = command["kind"] == "python"
+                argv = [sys.executable, "-c", command["text"]] if python else ["bash", "-c", script + command["text"]]
+                done = subprocess.run(argv, cwd=self.work, env=self.env, capture_output=True, text=True,
+                                      timeout=QUICK_TIMEOUT)
                 output = done.stdout + done.stderr
-                if done.returncode != 0:
-                    failed.append("%s\n  exit %d: %s" % (where, done.returncode, tail(output)))
-            elif command["kind"] == "python":
-                done = subprocess.run([sys.executable, "-c", command["text"]], cwd=self.work, env=self.env,
-                                      capture_output=True, text=True, timeout=QUICK_TIMEOUT)
-                output = done.stdout + done.stderr
-                if done.returncode != 0 or not done.stdout.strip():
+                # A Python example prints what it read: silence means it read nothing.
+                if done.returncode != 0 or (python and not done.stdout.strip()):
                     failed.append("%s\n  exit %d: %s" % (where, done.returncode, tail(output)))
             elif command["kind"] == "long":
                 key = (command["file"], command["line"])

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """docs/ shows the study as its committed run summaries make it (scripts/study_docs.py): the tables
-of docs/study.md are those report.py --summaries prints, number for number, and every picture of
-docs/images was made from today's summaries and report code."""
+of docs/study.md are those report.py --summaries prints, number for number, the paragraph that
+quotes them quotes only their numbers, and every picture of docs/images was made from today's
+summaries and report code."""
 import os
 import shutil
 import subprocess
@@ -48,11 +49,21 @@ class StudyDocsTest(unittest.TestCase):
                 stream.write("\n")
             shutil.copyfile(os.path.join(root, directory, first), os.path.join(root, directory, "lamarckian_999.json"))
             open(os.path.join(root, "docs", "images", "old.png"), "w").close()
+            # The quoted answer says a number its tables do not show.
+            page = os.path.join(root, study_docs.STUDY_PAGE)
+            with open(page) as stream:
+                text = stream.read()
+            begin = study_docs.BEGIN % (directory, study_docs.QUOTED)
+            self.assertIn(begin, text, "docs/study.md quotes no answer of %s" % directory)
+            head, _, quoted = text.partition(begin)
+            with open(page, "w") as stream:
+                stream.write(head + begin + quoted.replace(" each)", " each; 0.0123456)", 1))
             done = check(root)
             self.assertEqual(done.returncode, 1)
             self.assertIn("input %s/%s has changed" % (directory, first), done.stdout)
             self.assertIn("input %s/lamarckian_999.json is new" % directory, done.stdout)
             self.assertIn("picture docs/images/old.png is not made by scripts/study_docs.py", done.stdout)
+            self.assertIn("the quoted paragraph of %s in docs/study.md says 0.0123456" % directory, done.stdout)
             self.assertIn("run `make study-docs`", done.stdout)
 
 
