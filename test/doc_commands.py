@@ -37,6 +37,7 @@ NEEDS_MORE = (
     (re.compile(r"cluster\.launch"), "its nodes run on the cluster's machines node01 to node04, over ssh"),
     (re.compile(r"report\.py results/changing/"), "reads the bags of the studies above it, days of runs"),
     (re.compile(r"evaluate twin\.yaml"), "evaluates what the line above it exports for an individual of the reader's"),
+    (re.compile(r"run_summary compare results/again/"), "compares the run the line above it makes, minutes long"),
 )
 
 PLACEHOLDER = re.compile(r"\[|\.\.\.|(?<![\w$])[A-Z][A-Z_]*(\.[a-z]+)?(?![\w(])|\b[A-Z]\.yaml\b")
