@@ -49,6 +49,13 @@ FIGURES = {
         "diversity.png": "docs/images/study/pilot_diversity.png",
         "tree_distance_vs_fitness.png": "docs/images/study/pilot_tree_distance_vs_fitness.png",
     },
+    "docs/study/pilot_code": {
+        "fitness_mean_max.png": "docs/images/study/pilot_code_fitness_mean_max.png",
+        "newborn_fitness_before.png": "docs/images/study/pilot_code_newborn_fitness_before.png",
+        "inheritance_gain.png": "docs/images/study/pilot_code_inheritance_gain.png",
+        "diversity.png": "docs/images/study/pilot_code_diversity.png",
+        "tree_distance_vs_fitness.png": "docs/images/study/pilot_code_tree_distance_vs_fitness.png",
+    },
 }
 
 
