@@ -24,6 +24,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import doc_commands  # noqa: E402
 from own_master import start_master  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "scripts"))
+from lamarck_test_helpers import start_xvfb  # noqa: E402
+
 ROOT = doc_commands.ROOT
 FIXTURE_CONFIG = "config/test_doc_commands.yaml"
 QUICK_TIMEOUT = 600  # seconds: report.py --video of the fixture's bags is the longest
@@ -151,7 +154,7 @@ class DocCommandsRunTest(unittest.TestCase):
         shutil.copytree(os.path.join(ROOT, "docs"), os.path.join(cls.work, "docs"))
         os.makedirs(os.path.join(cls.work, "results", "quick"))
         cls.port, cls.env, cls.master = start_master()
-        cls.display, cls.xvfb = start_display()
+        cls.display, cls.xvfb = start_xvfb()
         cls.env["DISPLAY"] = cls.display
         cls.env["PYTHONUNBUFFERED"] = "1"
         cls.env["ROSCONSOLE_STDOUT_LINE_BUFFERED"] = "1"
@@ -259,20 +262,6 @@ class DocCommandsRunTest(unittest.TestCase):
             unknown += ["%s: %s" % (text, o) for o in sorted(options)
                         if not re.search(r"(?<![\w-])%s(?![\w-])" % re.escape(o), helped.stdout + helped.stderr)]
         self.assertEqual(unknown, [])
-
-
-def start_display():
-    """An X server of the test's own (Xvfb) for the viewers the commands open."""
-    for number in range(90, 140):
-        if not os.path.exists("/tmp/.X11-unix/X%d" % number) and not os.path.exists("/tmp/.X%d-lock" % number):
-            display = ":%d" % number
-            xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "1280x800x24"], stdout=subprocess.DEVNULL,
-                                    stderr=subprocess.DEVNULL)
-            deadline = time.time() + 30
-            while time.time() < deadline and not os.path.exists("/tmp/.X11-unix/X%d" % number):
-                time.sleep(0.1)
-            return display, xvfb
-    raise AssertionError("no free X display number for Xvfb")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,9 @@
-"""Helpers shared by the rostest nodes: robot files and configs as messages."""
+"""Helpers shared by the rostest nodes (and test/test_doc_commands.py): robot files and configs
+as messages, an X server of a test's own."""
 import math
 import os
+import subprocess
+import time
 
 import yaml
 from geometry_msgs.msg import Point
@@ -127,3 +130,22 @@ def node_binary(package, name):
         if os.access(path, os.X_OK):
             return path
     raise RuntimeError("no %s/%s in the workspace" % (package, name))
+
+
+def start_xvfb(log=subprocess.DEVNULL):
+    """An X server of the test's own (Xvfb on a free display number) for the viewers it opens:
+    (display, process), once it listens. A number another test took at the same moment makes
+    that Xvfb exit at once, and the next number is tried."""
+    for number in range(70, 200):
+        socket = "/tmp/.X11-unix/X%d" % number
+        if os.path.exists("/tmp/.X%d-lock" % number) or os.path.exists(socket):
+            continue
+        display = ":%d" % number
+        xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "1280x800x24"], stdout=log,
+                                stderr=subprocess.STDOUT)
+        deadline = time.time() + 30
+        while time.time() < deadline and xvfb.poll() is None and not os.path.exists(socket):
+            time.sleep(0.1)
+        if xvfb.poll() is None:
+            return display, xvfb
+    raise AssertionError("no free X display number for Xvfb")

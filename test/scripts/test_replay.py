@@ -14,6 +14,7 @@ import os
 import shutil
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -26,6 +27,9 @@ import rostest
 import tf2_ros
 from rosgraph_msgs.msg import Clock
 from tf2_msgs.msg import TFMessage
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lamarck_test_helpers import start_xvfb  # noqa: E402
 
 MOTIONS = "/lamarck/motions"
 FRAME_RATE = 25.0  # replay frames per simulated second: the recorded motion rate, so frames fall on samples
@@ -224,16 +228,8 @@ class ReplayTest(unittest.TestCase):
 
     def test_rviz_with_the_shipped_configuration_shows_the_module_colours(self):
         shot = os.path.join(self.dir, "rviz.png")
-        number = next(n for n in range(70, 200) if not os.path.exists("/tmp/.X%d-lock" % n)
-                      and not os.path.exists("/tmp/.X11-unix/X%d" % n))
-        display = ":%d" % number
         xvfb_log = open(os.path.join(self.dir, "xvfb.log"), "w")
-        xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "1280x800x24"], stdout=xvfb_log,
-                                stderr=subprocess.STDOUT)
-        for _ in range(100):  # until it listens
-            if os.path.exists("/tmp/.X11-unix/X%d" % number) or xvfb.poll() is not None:
-                break
-            time.sleep(0.1)
+        display, xvfb = start_xvfb(xvfb_log)
         env = dict(os.environ, DISPLAY=display)
         # replay.launch as a user starts it: replay, robot_state_publisher and rviz in one namespace.
         replay = subprocess.Popen(["roslaunch", "lamarck_evolution", "replay.launch", "bag:=" + self.bag,
