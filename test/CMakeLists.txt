@@ -22,6 +22,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test_install_space.py TIMEOUT 3600)
   # The style of every Python file of the repository (flake8, .flake8).
   catkin_add_nosetests(test_python_style.py)
+  # The format of every C++ file of the repository (clang-format, .clang-format).
+  catkin_add_nosetests(test_cpp_style.py)
   # Every installed command answers --help.
   catkin_add_nosetests(test_help.py)
   # watch.launch with relative paths, and staying up after its walk.

@@ -1,8 +1,8 @@
 // Innovation numbers and hidden-node ids of one run (InnovationDatabase), and their record.
+#include "lamarck_core/innovation_database.hpp"
+
 #include <set>
 #include <stdexcept>
-
-#include "lamarck_core/innovation_database.hpp"
 
 namespace lamarck {
 

@@ -1,7 +1,8 @@
 // The simulation service: Evaluate (a batch of brains on one body), Watch (one brain, published
-// live for rviz and robot_state_publisher: robot_description, joint_states, the base on tf) and ServerInfo (threads and limits, for learners). The settings that decide a
-// result come with each request; the server keeps only deployment parameters. A bad request is
-// answered with success = false and a message.
+// live for rviz and robot_state_publisher: robot_description, joint_states, the base on tf) and
+// ServerInfo (threads and limits, for learners). The settings that decide a result come with each
+// request; the server keeps only deployment parameters. A bad request is answered with
+// success = false and a message.
 #pragma once
 
 #include <lamarck_msgs/Evaluate.h>

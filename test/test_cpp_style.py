@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""clang-format on every C++ file of the repository, with the settings of its .clang-format
+(Google style, 120 columns): a file it would change fails the test, listed with the first lines
+it would change."""
+import shutil
+import subprocess
+import unittest
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+# Build, install and result trees are not sources (as in .gitignore).
+SKIPPED = {".git", "build", "devel", "install", "results"}
+SUFFIXES = {".cpp", ".hpp", ".h", ".cc"}
+
+
+def cpp_files(root):
+    found = []
+    for path in sorted(root.iterdir()):
+        if path.name in SKIPPED or path.is_symlink():
+            continue
+        if path.is_dir():
+            found += cpp_files(path)
+        elif path.suffix in SUFFIXES:
+            found.append(path)
+    return found
+
+
+class CppStyleTest(unittest.TestCase):
+    def test_clang_format_changes_nothing(self):
+        clang_format = shutil.which("clang-format")
+        self.assertIsNotNone(clang_format, "clang-format is not installed (make deps installs it)")
+        files = cpp_files(ROOT)
+        self.assertIn(ROOT / "lamarck_sim" / "include" / "lamarck_sim" / "sim_server.hpp", files)
+        off = []
+        for path in files:
+            result = subprocess.run([clang_format, "--dry-run", "--Werror", str(path)], cwd=ROOT,
+                                    capture_output=True, text=True, timeout=60)
+            if result.returncode != 0:
+                off.append("%s:\n%s" % (path.relative_to(ROOT), "\n".join(result.stderr.splitlines()[:6])))
+        self.assertEqual(off, [], "clang-format would change %d of %d files:\n%s" % (len(off), len(files),
+                                                                                    "\n".join(off)))
+
+
+if __name__ == "__main__":
+    unittest.main()
