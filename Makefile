@@ -11,7 +11,7 @@ export CCACHE_NOHASHDIR := true
 CATKIN := catkin_make --source . -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
 	-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache
 
-.PHONY: deps build run test bench soak fault-study study-docs clean
+.PHONY: deps build run test bench soak fault-study study-docs tidy clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -45,6 +45,11 @@ fault-study: build
 # docs/study/ (scripts/study_docs.py; `make test` checks that they are current).
 study-docs: build
 	@bash -c 'set +u; source devel/setup.bash; /usr/bin/python3 scripts/study_docs.py'
+
+# Not part of `make test` (about 8 minutes): clang-tidy's default checks on every translation unit;
+# exits 1 naming each warning (scripts/run_clang_tidy.sh).
+tidy: build
+	@bash scripts/run_clang_tidy.sh
 
 clean:
 	rm -rf build devel

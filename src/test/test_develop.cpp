@@ -27,7 +27,6 @@ namespace {
 
 constexpr int kCore = 0;
 constexpr int kBrick = 1;
-constexpr int kHinge = 2;
 
 std::uint32_t outputNode(int output) { return static_cast<std::uint32_t>(cppn::kNumInputs + output); }
 
