@@ -37,8 +37,8 @@ class CppStyleTest(unittest.TestCase):
                                     capture_output=True, text=True, timeout=60)
             if result.returncode != 0:
                 off.append("%s:\n%s" % (path.relative_to(ROOT), "\n".join(result.stderr.splitlines()[:6])))
-        self.assertEqual(off, [], "clang-format would change %d of %d files:\n%s" % (len(off), len(files),
-                                                                                    "\n".join(off)))
+        message = "clang-format would change %d of %d files:\n%s" % (len(off), len(files), "\n".join(off))
+        self.assertEqual(off, [], message)
 
 
 if __name__ == "__main__":
