@@ -4,32 +4,22 @@
 it would change."""
 import shutil
 import subprocess
+import sys
 import unittest
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from source_tree import source_files  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
-# Build, install and result trees are not sources (as in .gitignore).
-SKIPPED = {".git", "build", "devel", "install", "results"}
 SUFFIXES = {".cpp", ".hpp", ".h", ".cc"}
-
-
-def cpp_files(root):
-    found = []
-    for path in sorted(root.iterdir()):
-        if path.name in SKIPPED or path.is_symlink():
-            continue
-        if path.is_dir():
-            found += cpp_files(path)
-        elif path.suffix in SUFFIXES:
-            found.append(path)
-    return found
 
 
 class CppStyleTest(unittest.TestCase):
     def test_clang_format_changes_nothing(self):
         clang_format = shutil.which("clang-format")
         self.assertIsNotNone(clang_format, "clang-format is not installed (make deps installs it)")
-        files = cpp_files(ROOT)
+        files = source_files(ROOT, lambda path: path.suffix in SUFFIXES)
         self.assertIn(ROOT / "lamarck_sim" / "include" / "lamarck_sim" / "sim_server.hpp", files)
         off = []
         for path in files:

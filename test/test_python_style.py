@@ -4,36 +4,32 @@ its .flake8: *.py files and the commands without a suffix whose first line names
 finding fails the test and is listed, file:line:column code text."""
 import shutil
 import subprocess
+import sys
 import unittest
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from source_tree import source_files  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
-# Build, install and result trees are not sources (as in .flake8 and .gitignore).
-SKIPPED = {".git", "build", "devel", "install", "results", "__pycache__"}
 
 
-def python_files(root):
-    found = []
-    for path in sorted(root.iterdir()):
-        if path.name in SKIPPED or path.is_symlink():
-            continue
-        if path.is_dir():
-            found += python_files(path)
-        elif path.suffix == ".py":
-            found.append(path)
-        elif not path.suffix and path.is_file():
-            with open(path, "rb") as f:
-                first = f.readline(200)
-            if first.startswith(b"#!") and b"python" in first:
-                found.append(path)
-    return found
+def is_python(path):
+    """A *.py file, or a command without a suffix whose first line names python."""
+    if path.suffix == ".py":
+        return True
+    if path.suffix or not path.is_file():
+        return False
+    with open(path, "rb") as f:
+        first = f.readline(200)
+    return first.startswith(b"#!") and b"python" in first
 
 
 class PythonStyleTest(unittest.TestCase):
     def test_flake8_finds_nothing(self):
         flake8 = shutil.which("flake8")
         self.assertIsNotNone(flake8, "flake8 is not installed (make deps installs it)")
-        files = python_files(ROOT)
+        files = source_files(ROOT, is_python)
         self.assertIn(ROOT / "lamarck_evolution" / "scripts" / "export_robot", files)
         self.assertIn(ROOT / "lamarck_evolution" / "src" / "lamarck_report" / "command.py", files)
         names = [str(path.relative_to(ROOT)) for path in files]
