@@ -136,12 +136,12 @@ def numbers(text):
 def unquoted_numbers(text):
     """Per directory, the numbers of its quoted paragraph (a QUOTED block) that none of its tables on
     the page shows, at the paragraph's rounding: "0.334" quotes a table's 0.3338, "219" its 219."""
-    blocks = marked_blocks(text)
+    tables_shown = page_tables(text)
     missing = {}
-    for (directory, name), lines in blocks.items():
+    for (directory, name), lines in marked_blocks(text).items():
         if name != QUOTED:
             continue
-        shown = [value for key, table in page_tables(text).items() if key[0] == directory
+        shown = [value for key, table in tables_shown.items() if key[0] == directory
                  for value, _ in numbers("\n".join(table))]
         missing[directory] = [number for number, decimals in numbers("\n".join(lines))
                               if not any(abs(number - value) <= 0.5 * 10 ** -decimals * (1 + 1e-9) for value in shown)]
@@ -203,14 +203,14 @@ def stale():
                 problems.append("%s %s has changed" % (kind, path))
         problems += ["%s %s is gone" % (kind, path) for path in found[kind] if path not in now]
     with open(os.path.join(ROOT, STUDY_PAGE)) as stream:
-        shown = {"%s:%s" % key: table_digest(lines) for key, lines in page_tables(stream.read()).items()}
+        page = stream.read()
+    shown = {"%s:%s" % key: table_digest(lines) for key, lines in page_tables(page).items()}
     for key, sha in shown.items():
         if found["table"].get(key) != sha:
             problems.append("table %s of %s is not the one made" % (key, STUDY_PAGE))
-    with open(os.path.join(ROOT, STUDY_PAGE)) as stream:
-        for directory, missing in unquoted_numbers(stream.read()).items():
-            problems += ["the %s paragraph of %s in %s says %g, which none of its tables shows"
-                         % (QUOTED, directory, STUDY_PAGE, number) for number in missing]
+    for directory, missing in unquoted_numbers(page).items():
+        problems += ["the %s paragraph of %s in %s says %g, which none of its tables shows"
+                     % (QUOTED, directory, STUDY_PAGE, number) for number in missing]
     problems += ["table %s is gone from %s" % (key, STUDY_PAGE) for key in found["table"] if key not in shown]
     listed = set(pictures())
     for directory, _, names in os.walk(os.path.join(ROOT, "docs", "images")):
