@@ -118,6 +118,9 @@ class Summaries(unittest.TestCase):
             result = run_summary("compare", summary, other)
             self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
             self.assertTrue(result.stdout.startswith(f"the same run: {doc['mode']} seed {doc['seed']}"), result.stdout)
+        # The count is of the leaves compared: every value of maps and lists, timings aside.
+        self.assertEqual(summaries.value_count({"a": [1, {"b": 2, "c": [3, 4]}], "d": None}), 5)
+        self.assertIn(f"{summaries.value_count(summaries.comparable(doc))} values equal", result.stdout)
         again["robots"][2]["fitness_after"] += 1e-12
         again["values"]["final_mean_fitness"] = None
         del again["generation_records"][-1]

@@ -288,6 +288,15 @@ def both_nan(a: Any, b: Any) -> bool:
     return isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b)
 
 
+def value_count(tree: Any) -> int:
+    """How many values differences() compares in tree: its leaves, in maps and lists alike."""
+    if isinstance(tree, dict):
+        return sum(value_count(v) for v in tree.values())
+    if isinstance(tree, list):
+        return sum(value_count(v) for v in tree)
+    return 1
+
+
 def summary_differences(first: dict, second: dict) -> list[tuple[str, Any, Any]]:
     """Where two summaries of one run disagree, timings aside (comparable)."""
     return list(differences(comparable(first), comparable(second)))
