@@ -323,5 +323,20 @@ class EfficiencySentence(unittest.TestCase):
         self.assertNotIn("1,500", sentence)
 
 
+class LearningDeltaSentence(unittest.TestCase):
+
+    def test_a_delta_below_the_control_is_lower_not_negatively_higher(self):
+        from lamarck_report import page
+        summary = {"systems": {}, "findings": {"rows": []}, "efficiency": None,
+                   "learning_delta": {"percent_above_own_control": {"lamarckian": 14.0, "darwinian": -15.2},
+                                      "control_of": {"lamarckian": "fixed_body_lamarckian",
+                                                     "darwinian": "fixed_body_darwinian"}}}
+        lines = page.findings(summary)
+        self.assertIn("Mean learning delta of lamarckian (mean over runs) is 14% higher than that of its "
+                      "fixed-body control (fixed_body_lamarckian).", lines)
+        self.assertIn("Mean learning delta of darwinian (mean over runs) is 15% lower than that of its "
+                      "fixed-body control (fixed_body_darwinian).", lines)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -105,8 +105,9 @@ def findings(summary: dict) -> list[str]:
         if percent is not None and math.isfinite(percent):
             control = summary["learning_delta"]["control_of"][name]
             key = paper_findings.CONTROL_ROWS[name][0]
-            lines.append(f"Mean learning delta of {name} (mean over runs) is {percent:.0f}% higher than that of "
-                         f"its fixed-body control ({control}){verdict(key)}.")
+            direction = "higher" if percent >= 0 else "lower"
+            lines.append(f"Mean learning delta of {name} (mean over runs) is {abs(percent):.0f}% {direction} than "
+                         f"that of its fixed-body control ({control}){verdict(key)}.")
     return lines
 
 
