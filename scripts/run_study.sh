@@ -311,24 +311,61 @@ free_port() {
   echo "$port"
 }
 
+# stop_process PID GRACE: SIGTERM to PID, and when it still runs GRACE seconds later, SIGKILL to
+# it and to every process below it; then PID is reaped. roslaunch (roscore is one) given SIGTERM
+# while it is still starting shuts down what it has started so far, then starts the rest and stays
+# up, deaf to any further signal but SIGKILL.
+LAUNCH_GRACE=60   # s: a launch's own shutdown gives each node 15 s for SIGINT and 2 more for SIGTERM
+CORE_GRACE=10     # s: a master and rosout stop in about one
+stop_process() {
+  local pid="$1" grace="$2" ticks
+  [ -n "$pid" ] || return 0
+  kill -TERM "$pid" 2>/dev/null || return 0
+  for (( ticks = 0; ticks < grace * 10; ticks++ )); do
+    running "$pid" || break
+    sleep 0.1
+  done
+  if running "$pid"; then
+    echo "run_study.sh: process $pid ($(ps -o args= -p "$pid" | cut -c1-60)) still ran $grace s after SIGTERM; killed"
+    # shellcheck disable=SC2046  # one pid a word
+    kill -KILL $(descendants "$pid") "$pid" 2>/dev/null
+  fi
+  wait "$pid" 2>/dev/null
+  return 0
+}
+running() {
+  local stat
+  stat="$(ps -o stat= -p "$1" 2>/dev/null)"
+  [ -n "$stat" ] && [[ "$stat" != Z* ]]
+}
+descendants() {
+  local child
+  for child in $(pgrep -P "$1"); do
+    echo "$child"
+    descendants "$child"
+  done
+}
+
 # run_one MODE SEED PORT (in the background): one run under a master of its own on PORT, with the
 # evolver's Learn deadline floor set to --learn-deadline-floor, when given, before the launch.
 # Its exit status is roslaunch's. SIGTERM stops the launch (its bag stays resumable), then the
 # master.
 run_one() {
-  local mode="$1" seed="$2" port="$3" launch="" core tries
+  local mode="$1" seed="$2" port="$3" launch="" core="" tries
+  # Ctrl-C reaches this shell too (a subshell does not keep its parent's trap): it is left to the
+  # study's own trap, which stops each run with SIGTERM, so that every run cleans up what it started.
+  trap '' INT
+  trap 'stop_process "$launch" "$LAUNCH_GRACE"; stop_process "$core" "$CORE_GRACE"; exit 143' TERM
   export ROS_MASTER_URI="http://localhost:$port"
   roscore -p "$port" < /dev/null &
   core=$!
-  trap 'if [ -n "$launch" ]; then kill -TERM "$launch" 2>/dev/null; wait "$launch" 2>/dev/null; fi
-        kill -TERM "$core" 2>/dev/null; wait "$core" 2>/dev/null; exit 143' TERM
   for tries in $(seq 1 150); do
     if [ -n "$deadline_floor" ]; then
       rosparam set "/${mode}_${seed}/evolver/learn_deadline_floor" "$deadline_floor" 2> /dev/null && break
     else
       rosparam get /rosdistro > /dev/null 2>&1 && break  # the master is up
     fi
-    [ "$tries" -lt 150 ] || { echo "run_study.sh: the master on port $port did not come up"; kill -TERM "$core"; exit 1; }
+    [ "$tries" -lt 150 ] || { echo "run_study.sh: the master on port $port did not come up"; stop_process "$core" "$CORE_GRACE"; exit 1; }
     sleep 0.2
   done
   roslaunch --skip-log-check lamarck_evolution "$mode.launch" config:="$config" seed:="$seed" \
@@ -336,8 +373,8 @@ run_one() {
   launch=$!
   wait "$launch"
   local status=$?
-  kill -TERM "$core" 2>/dev/null
-  wait "$core" 2>/dev/null
+  launch=""
+  stop_process "$core" "$CORE_GRACE"
   # The CPU time of every process of the run (roslaunch waits for its nodes, the master is
   # waited for here): the second line of `times`, user and system.
   # (`times` in this shell itself: in a pipeline it would run in a subshell with no children.)

@@ -14,9 +14,11 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 from pathlib import Path
 
@@ -134,6 +136,64 @@ class StudyFailures(unittest.TestCase):
             result = study(TINY, self.tmp / "out", *arguments, timeout=60)
             self.assertEqual(result.returncode, 2, arguments)
             self.assertIn("run_study.sh", result.stderr)
+
+
+def processes_with(marker):
+    """The pids of the processes whose environment holds `marker` (inherited by everything a study
+    starts, also the nodes roslaunch puts in sessions of their own)."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        try:
+            if entry.name.isdigit() and marker.encode() in (entry / "environ").read_bytes():
+                found.append(int(entry.name))
+        except OSError:      # gone meanwhile, or not ours to read
+            pass
+    return found
+
+
+class StudyStoppedByCtrlC(unittest.TestCase):
+    """Ctrl-C (SIGINT to the study's process group, as a terminal sends it) while a run is starting
+    up, at moments from the instant the run is started to the middle of its first generation:
+    the study exits 130 and leaves no process behind (before, a master started within the first
+    seconds stayed up for good)."""
+
+    DELAYS = (0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 5.0)   # s after "started"
+
+    def test_leaves_no_process_behind(self):
+        for delay in self.DELAYS:
+            with self.subTest(delay=delay), tempfile.TemporaryDirectory(prefix="test_study_stop_") as tmp:
+                marker = f"LAMARCK_STOP_TEST={os.getpid()}_{delay}"
+                environment = dict(os.environ, LAMARCK_STUDY_PROGRESS_INTERVAL="1", LAMARCK_PROGRESS_DISPLAY="0",
+                                   LAMARCK_STOP_TEST=marker.split("=")[1])
+                process = subprocess.Popen(["bash", str(STUDY), str(TINY), str(Path(tmp) / "out"), "--seeds", "1",
+                                            "--systems", "darwinian", "--no-pictures"],
+                                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                           env=environment, start_new_session=True,
+                                           preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+                output = []
+                for line in process.stdout:
+                    output.append(line)
+                    if line.startswith("started darwinian seed 1"):
+                        break
+                time.sleep(delay)
+                os.killpg(process.pid, signal.SIGINT)
+                rest, _ = process.communicate(timeout=120)   # the graces: 60 s for a launch, 10 for a master
+                output.append(rest)
+                self.assertEqual(process.returncode, 130, "".join(output))
+                left = []
+                for _ in range(50):      # a killed process may need a moment to be gone from /proc
+                    left = processes_with(marker)
+                    if not left:
+                        break
+                    time.sleep(0.1)
+                leftover = [Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+                            for pid in left if Path(f"/proc/{pid}").exists()]
+                for pid in left:
+                    try:
+                        os.kill(pid, signal.SIGKILL)
+                    except ProcessLookupError:
+                        pass
+                self.assertEqual(leftover, [], "".join(output))
 
 
 class StudyHelp(unittest.TestCase):
