@@ -108,14 +108,18 @@ def tables(markdown):
 
 
 def marked_blocks(text):
-    """The lines docs/study.md holds between its markers: (directory, name) -> lines."""
+    """The lines docs/study.md holds between its markers: (directory, name) -> lines. A section may
+    quote its tables in several places: its QUOTED blocks are joined, in page order."""
     lines = text.splitlines()
     shown = {}
     for i, line in enumerate(lines):
         marker = BEGIN_LINE.match(line)
         if marker:
             end = lines.index(END, i)
-            shown[marker.groups()] = lines[i + 1:end]
+            before = shown.get(marker.groups())
+            if before is not None and marker.group(2) != QUOTED:
+                raise ValueError("%s holds two %s tables of %s" % (STUDY_PAGE, marker.group(2), marker.group(1)))
+            shown[marker.groups()] = (before + [""] if before else []) + lines[i + 1:end]
     return shown
 
 

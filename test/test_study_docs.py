@@ -35,6 +35,18 @@ class StudyDocsTest(unittest.TestCase):
                 self.assertIn((directory, name), shown, "docs/study.md has no %s table of %s" % (name, directory))
                 self.assertEqual(shown[(directory, name)], made[name], "%s table of %s" % (name, directory))
 
+    def test_every_quoted_block_of_a_section_is_held_to_its_tables(self):
+        def block(name, *lines):
+            return [study_docs.BEGIN % ("docs/study/x", name), *lines, study_docs.END, ""]
+        name = next(iter(study_docs.TABLES))
+        page = "\n".join(block(name, "| a | b |", "|---|---|", "| 0.3338 | 219 |")
+                         + block(study_docs.QUOTED, "The mean was 0.334, and 0.71 was never shown.")
+                         + ["Other text: 0.9."]
+                         + block(study_docs.QUOTED, "Later 0.33 over 219 runs."))
+        self.assertEqual(study_docs.unquoted_numbers(page), {"docs/study/x": [0.71]})
+        with self.assertRaises(ValueError):
+            study_docs.marked_blocks(page + "\n".join(block(name, "| 1 |")))
+
     def test_the_check_names_a_summary_changed_or_added_and_a_stray_picture(self):
         with tempfile.TemporaryDirectory() as root:
             for part in ("scripts/study_docs.py", "lamarck_evolution/scripts/report.py", "docs"):
