@@ -38,7 +38,7 @@ BEGIN_LINE = re.compile("^" + re.escape(BEGIN).replace("%s", r"(\S+)") + "$")
 # A paragraph of docs/study.md that quotes a directory's tables: every number in it must be one of
 # theirs (rounded as written), so the answer a reader quotes cannot drift from the tables.
 QUOTED = "quoted"
-NUMBER = re.compile(r"(?<![\w.])[-+]?\d[\d,]*(?:\.\d+)?(?![\w])")
+NUMBER = re.compile(r"(?<![\w.])[-+]?\d[\d,]*(?:\.\d+)?(?:e[-+]?\d+)?(?![\w])")
 
 # Per directory of run summaries: the report's figure -> the picture in docs/images.
 FIGURES = {
@@ -129,11 +129,13 @@ def page_tables(text):
 
 
 def numbers(text):
-    """The numbers of a text as (value, decimals): "-0.042" -> (-0.042, 3), "1,505" -> (1505.0, 0)."""
+    """The numbers of a text as (value, decimals): "-0.042" -> (-0.042, 3), "1,505" -> (1505.0, 0),
+    "1.62e-07" -> (1.62e-07, 9)."""
     found = []
     for match in NUMBER.finditer(text.replace("\u2212", "-")):
-        digits = match.group().replace(",", "")
-        found.append((float(digits), len(digits.partition(".")[2])))
+        digits, _, exponent = match.group().replace(",", "").partition("e")
+        found.append((float(digits + ("e" + exponent if exponent else "")),
+                      len(digits.partition(".")[2]) - int(exponent or 0)))
     return found
 
 

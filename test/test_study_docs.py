@@ -39,11 +39,11 @@ class StudyDocsTest(unittest.TestCase):
         def block(name, *lines):
             return [study_docs.BEGIN % ("docs/study/x", name), *lines, study_docs.END, ""]
         name = next(iter(study_docs.TABLES))
-        page = "\n".join(block(name, "| a | b |", "|---|---|", "| 0.3338 | 219 |")
+        page = "\n".join(block(name, "| a | b |", "|---|---|", "| 0.3338 | 219 | 1.62e-07 |")
                          + block(study_docs.QUOTED, "The mean was 0.334, and 0.71 was never shown.")
                          + ["Other text: 0.9."]
-                         + block(study_docs.QUOTED, "Later 0.33 over 219 runs."))
-        self.assertEqual(study_docs.unquoted_numbers(page), {"docs/study/x": [0.71]})
+                         + block(study_docs.QUOTED, "Later 0.33 over 219 runs, p 1.62e-07, not 1.7e-07."))
+        self.assertEqual(study_docs.unquoted_numbers(page), {"docs/study/x": [0.71, 1.7e-07]})
         with self.assertRaises(ValueError):
             study_docs.marked_blocks(page + "\n".join(block(name, "| 1 |")))
 
