@@ -133,9 +133,9 @@ def numbers(text):
     "1.62e-07" -> (1.62e-07, 9)."""
     found = []
     for match in NUMBER.finditer(text.replace("\u2212", "-")):
-        digits, _, exponent = match.group().replace(",", "").partition("e")
-        found.append((float(digits + ("e" + exponent if exponent else "")),
-                      len(digits.partition(".")[2]) - int(exponent or 0)))
+        written = match.group().replace(",", "")
+        mantissa, _, exponent = written.partition("e")
+        found.append((float(written), len(mantissa.partition(".")[2]) - int(exponent or 0)))
     return found
 
 

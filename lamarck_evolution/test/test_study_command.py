@@ -162,9 +162,10 @@ class StudyStoppedByCtrlC(unittest.TestCase):
     def test_leaves_no_process_behind(self):
         for delay in self.DELAYS:
             with self.subTest(delay=delay), tempfile.TemporaryDirectory(prefix="test_study_stop_") as tmp:
-                marker = f"LAMARCK_STOP_TEST={os.getpid()}_{delay}"
+                tag = f"{os.getpid()}_{delay}"
+                marker = f"LAMARCK_STOP_TEST={tag}"
                 environment = dict(os.environ, LAMARCK_STUDY_PROGRESS_INTERVAL="1", LAMARCK_PROGRESS_DISPLAY="0",
-                                   LAMARCK_STOP_TEST=marker.split("=")[1])
+                                   LAMARCK_STOP_TEST=tag)
                 process = subprocess.Popen(["bash", str(STUDY), str(TINY), str(Path(tmp) / "out"), "--seeds", "1",
                                             "--systems", "darwinian", "--no-pictures"],
                                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
@@ -186,12 +187,13 @@ class StudyStoppedByCtrlC(unittest.TestCase):
                     if not left:
                         break
                     time.sleep(0.1)
-                leftover = [Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
-                            for pid in left if Path(f"/proc/{pid}").exists()]
+                leftover = []
                 for pid in left:
                     try:
+                        leftover.append(Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode(
+                            errors="replace"))
                         os.kill(pid, signal.SIGKILL)
-                    except ProcessLookupError:
+                    except OSError:      # gone meanwhile
                         pass
                 self.assertEqual(leftover, [], "".join(output))
 
